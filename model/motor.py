@@ -1,0 +1,64 @@
+"""Drive motor of the bench (item 2 of Fig. 4 in [1]).
+
+The induction motor is its steady-state per-phase equivalent circuit [2]:
+stator resistance and leakage, magnetising branch, rotor leakage and
+``Rr / s``.  Electrical transients are far faster than the mechanical ones
+studied in [1], so the torque follows the slip instantly.
+
+The default data set is the public 4 kW, 4-pole, 400 V, 50 Hz machine
+(Rs = 1.405 Ohm, Rr = 1.395 Ohm, Ls = Lr = 0.178039 H, Lm = 0.1722 H); it
+gives 26.6 N m at 1436 rpm, the motor of Table 1 in [1].
+
+References
+----------
+[1] T. Khatir, M. Bouchetara, D. Boutchicha, "Dynamics study of the
+    operating behavior of hydrodynamic coupling by experimental and
+    numerical simulation", Mechanika 20(4), 2014.
+[2] A. E. Fitzgerald, C. Kingsley, S. D. Umans, "Electric Machinery",
+    6th ed., McGraw-Hill, 2003, section 6.5 (equivalent circuit, Eq. 6.33).
+"""
+
+import math
+
+
+def synchronous_speed(frequency, pole_pairs):
+    """Synchronous mechanical speed [rad/s] of a motor fed at ``frequency`` [Hz]
+    with ``pole_pairs`` [-]."""
+    return 2.0 * math.pi * frequency / pole_pairs
+
+
+def induction_torque(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm):
+    """Air-gap torque [N m] of a star-connected induction motor at ``speed`` [rad/s].
+
+    Parameters
+    ----------
+    speed : rotor speed [rad/s]; above synchronous speed the torque is negative
+        (generating).
+    voltage : line-to-line RMS supply voltage [V].
+    frequency : supply frequency [Hz].
+    pole_pairs : number of pole pairs [-].
+    Rs, Rr : stator and rotor (referred) resistances [Ohm].
+    Ls, Lr, Lm : stator, rotor self and magnetising inductances [H].
+
+    Notes
+    -----
+    ``T = 3 |I_r|^2 (Rr / s) / w_sync`` (Eq. 6.33 in [2]).  Multiplying the
+    rotor branch by the slip ``s`` gives the closed form
+
+        T = 3 V^2 Xm^2 s Rr / (|D|^2 w_sync),
+        D = Zs (s Zm + Rr + j s Xlr) + Zm (Rr + j s Xlr),
+
+    with ``Zs = Rs + j Xls`` and ``Zm = j Xm``, which stays finite at s = 0.
+    """
+    w_e = 2.0 * math.pi * frequency
+    w_sync = w_e / pole_pairs
+    s = (w_sync - speed) / w_sync
+    x_m = w_e * Lm
+    x_ls = w_e * (Ls - Lm)
+    x_lr = w_e * (Lr - Lm)
+    phase_voltage_sq = voltage * voltage / 3.0
+    c = Rr
+    d = s * (x_m + x_lr)
+    d_re = Rs * c - x_ls * d - x_m * s * x_lr
+    d_im = Rs * d + x_ls * c + x_m * Rr
+    return 3.0 * phase_voltage_sq * x_m * x_m * s * Rr / ((d_re * d_re + d_im * d_im) * w_sync)

@@ -1,0 +1,188 @@
+"""The bench's parameters: names, units, valid ranges and defaults.
+
+Names follow the paper [1] where it has one (``rho, r1, r2, A2, Phi, L, J1,
+J2``).  The paper gives no geometry, so the defaults are chosen to represent
+its coupling (Tables 1 and 2): a 4 kW, 1436 rpm drive, oil of 800 kg/m^3, a
+2.3 dm^3 working space filled to 1.84 dm^3 (80 %).  With them the steady slip
+at the rated 26.6 N m is 3.5 %, inside the 2-5 % that constant-fill coupling
+catalogues give, and with the turbine locked the motor settles at about
+1090 rpm, above its 960 rpm breakdown speed: it does not stall.
+
+``live`` parameters may be changed during a run by a ``set`` event; the
+others (geometry, density, inertias) fix stored energy and are set once.
+
+[1] T. Khatir, M. Bouchetara, D. Boutchicha, Mechanika 20(4), 2014.
+"""
+
+import math
+
+import param
+
+from .errors import ParameterError
+
+SERVICE_FILL = 1.84 / 2.3
+"""Service fill of Table 2 in [1]: 1.84 of 2.3 dm^3."""
+
+MAX_RECOMMENDED_FILL = 0.8
+"""Above this fill, thermal expansion of the oil can overpressure the casing."""
+
+MOTOR_MODELS = ("induction", "constant")
+
+
+class Quantity(param.Number):
+    """A number with a unit, and whether a run may change it (``live``)."""
+
+    __slots__ = ["unit", "live"]
+    _slot_defaults = dict(param.Number._slot_defaults, unit="-", live=False)
+
+    def __init__(self, default=0.0, *, unit="-", live=False, **params):
+        super().__init__(default=default, **params)
+        self.unit = unit
+        self.live = live
+
+
+class BenchParameters(param.Parameterized):
+    """Every parameter of the simulated bench (Fig. 4 of [1])."""
+
+    rho = Quantity(800.0, bounds=(500.0, 1500.0), unit="kg/m^3",
+                   doc="Oil density; 800 kg/m^3 from Table 1.")
+    r1 = Quantity(0.060, bounds=(0.005, 1.0), unit="m",
+                  doc="Inner radius of the mean streamline (pump inlet, turbine outlet).")
+    r2 = Quantity(0.135, bounds=(0.01, 1.5), unit="m",
+                  doc="Outer radius of the mean streamline; 2 r2 = 270 mm suits 4 kW at 1500 rpm.")
+    A2 = Quantity(7.7e-3, bounds=(1e-5, 1.0), unit="m^2",
+                  doc="Meridian flow section at the turbine inlet, set for 3.5 % rated slip.")
+    Phi = Quantity(0.30, bounds=(0.01, 10.0), unit="m",
+                   doc="Inertance length, integral of A2/A along the stream; about 2.3 dm^3 / A2.")
+    L = Quantity(2.0, bounds=(0.01, 100.0), unit="-",
+                 doc="Total friction coefficient of one full circulation (Eq. 9).")
+    J1 = Quantity(0.06, bounds=(1e-4, 100.0), unit="kg m^2",
+                  doc="Pump side with oil, without the motor rotor: wheel, shaft, clutch armature.")
+    J2 = Quantity(0.35, bounds=(1e-4, 100.0), unit="kg m^2",
+                  doc="Turbine side with oil, flywheel included: wheel, casing, flywheel.")
+    J_flywheel = Quantity(0.25, bounds=(0.0, 100.0), unit="kg m^2",
+                          doc="Share of J2 beyond torque meter 7: flywheel and brake disc.")
+    J_motor = Quantity(0.0131, bounds=(1e-4, 100.0), unit="kg m^2",
+                       doc="Motor rotor inertia of the 4 kW data set.")
+    fill = Quantity(SERVICE_FILL, bounds=(0.0, 1.0), unit="-", live=True,
+                    doc="Oil fill as a fraction of the 2.3 dm^3 working space; service 0.8.")
+    motor_model = param.Selector(default="induction", objects=list(MOTOR_MODELS),
+                                 doc="Motor torque: 'induction' curve or 'constant' motor_torque.")
+    motor_torque = Quantity(26.6, bounds=(-1000.0, 1000.0), unit="N m", live=True,
+                            doc="Motor torque when motor_model is 'constant' (the paper's M_p).")
+    motor_voltage = Quantity(400.0, bounds=(0.0, 1000.0), unit="V", live=True,
+                             doc="Line-to-line supply voltage of the induction motor.")
+    motor_frequency = Quantity(50.0, bounds=(1.0, 400.0), unit="Hz", live=True,
+                               doc="Supply frequency of the induction motor.")
+    motor_pole_pairs = Quantity(2.0, bounds=(1.0, 12.0), unit="-",
+                                doc="Pole pairs of the induction motor (2 for 4 poles).")
+    Rs = Quantity(1.405, bounds=(1e-3, 100.0), unit="Ohm", doc="Stator resistance per phase.")
+    Rr = Quantity(1.395, bounds=(1e-3, 100.0), unit="Ohm",
+                  doc="Rotor resistance per phase, referred to the stator.")
+    Ls = Quantity(0.178039, bounds=(1e-4, 10.0), unit="H", doc="Stator self-inductance per phase.")
+    Lr = Quantity(0.178039, bounds=(1e-4, 10.0), unit="H", doc="Rotor self-inductance per phase.")
+    Lm = Quantity(0.1722, bounds=(1e-4, 10.0), unit="H", doc="Magnetising inductance per phase.")
+    clutch_capacity = Quantity(120.0, bounds=(0.0, 10000.0), unit="N m", live=True,
+                               doc="Friction torque of the engaged clutch, above the motor's 92 N m peak.")
+    brake_torque = Quantity(26.6, bounds=(0.0, 10000.0), unit="N m", live=True,
+                            doc="Friction torque of the released brake: the load, rated 26.6 N m.")
+    brake_lock_torque = Quantity(250.0, bounds=(0.0, 100000.0), unit="N m", live=True,
+                                 doc="Holding torque of the locked brake, above any stall torque.")
+    heat_capacity = Quantity(11000.0, bounds=(10.0, 1e7), unit="J/K",
+                             doc="Oil (1.5 kg) plus casing (9 kg) heat capacity.")
+    cooling_conductance = Quantity(3.5, bounds=(0.0, 1e5), unit="W/K", live=True,
+                                   doc="Casing-to-air heat transfer; 40 K rise at rated slip.")
+    ambient_temperature = Quantity(25.0, bounds=(-50.0, 100.0), unit="degC", live=True,
+                                   doc="Ambient air temperature.")
+    plug_temperature = Quantity(140.0, bounds=(50.0, 300.0), unit="degC", live=True,
+                                doc="Melting point of the fusible plug; 140 degC is the catalogue value.")
+    drain_time = Quantity(2.0, bounds=(0.01, 1000.0), unit="s", live=True,
+                          doc="Time constant of the oil draining through a melted plug.")
+
+    def as_dict(self):
+        """The values as ``{name: value}``, in declaration order."""
+        return {name: getattr(self, name) for name in parameter_names()}
+
+
+def parameter_names():
+    """Names of every bench parameter, in declaration order."""
+    return [name for name in BenchParameters.param if name != "name"]
+
+
+def describe(name):
+    """``{"value", "unit", "min", "max", "description"}`` of parameter ``name``."""
+    spec = BenchParameters.param[name]
+    if isinstance(spec, param.Selector):
+        return {"value": spec.default, "unit": "-", "min": None, "max": None,
+                "choices": list(spec.objects), "description": spec.doc}
+    low, high = spec.bounds
+    return {"value": spec.default, "unit": spec.unit, "min": low, "max": high,
+            "description": spec.doc}
+
+
+def is_live(name):
+    """Whether a ``set`` event may change ``name`` during a run."""
+    return name == "motor_model" or BenchParameters.param[name].live
+
+
+def valid_range(name):
+    """A human-readable valid range of parameter ``name``."""
+    info = describe(name)
+    if "choices" in info:
+        return "one of " + ", ".join(repr(c) for c in info["choices"])
+    unit = "" if info["unit"] == "-" else f" {info['unit']}"
+    return f"[{info['min']:g}, {info['max']:g}]{unit}"
+
+
+def coerce(name, value):
+    """``value`` (a number or text) as the type parameter ``name`` takes.
+
+    Raises ParameterError naming the parameter and its valid range.
+    """
+    if name not in parameter_names():
+        raise ParameterError(f"unknown parameter {name!r}; known: {', '.join(parameter_names())}")
+    spec = BenchParameters.param[name]
+    if isinstance(spec, param.Selector):
+        text = str(value).strip()
+        if text not in spec.objects:
+            raise ParameterError(f"{name} = {value!r} is not valid; {name} must be {valid_range(name)}")
+        return text
+    if isinstance(value, bool):
+        raise ParameterError(f"{name} must be a number in {valid_range(name)}, not {value!r}")
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise ParameterError(f"{name} must be a number in {valid_range(name)}, not {value!r}") from None
+    low, high = spec.bounds
+    if not math.isfinite(number) or not low <= number <= high:
+        raise ParameterError(f"{name} = {value!r} is outside its valid range {valid_range(name)}")
+    return number
+
+
+def make_parameters(base=None, **overrides):
+    """Validated BenchParameters: ``base`` (a BenchParameters or dict) with ``overrides``.
+
+    Raises ParameterError for an unknown name, a non-numeric value, a value
+    outside its range, ``r1 >= r2`` or ``J_flywheel >= J2``.
+    """
+    values = dict(base.as_dict() if isinstance(base, BenchParameters) else base or {})
+    values.update(overrides)
+    checked = {name: coerce(name, value) for name, value in values.items()}
+    merged = {**BenchParameters().as_dict(), **checked}
+    if merged["r1"] >= merged["r2"]:
+        raise ParameterError(f"r1 = {merged['r1']:g} m must be smaller than r2 = {merged['r2']:g} m")
+    if merged["J_flywheel"] >= merged["J2"]:
+        raise ParameterError(
+            f"J_flywheel = {merged['J_flywheel']:g} kg m^2 must be smaller than J2 = {merged['J2']:g} kg m^2 "
+            "(J2 includes the flywheel and the turbine wheel)")
+    if merged["Lm"] >= min(merged["Ls"], merged["Lr"]):
+        raise ParameterError(f"Lm = {merged['Lm']:g} H must be smaller than Ls and Lr (leakage must be positive)")
+    return BenchParameters(**checked)
+
+
+def fill_warning(fill):
+    """The over-fill warning for ``fill`` [-], or None below the recommended maximum."""
+    if fill > MAX_RECOMMENDED_FILL + 1e-9:
+        return (f"fill {100 * fill:.0f} % is above the {100 * MAX_RECOMMENDED_FILL:.0f} % maximum: "
+                "thermal expansion of the hot oil can overpressure the casing")
+    return None

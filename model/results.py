@@ -1,0 +1,84 @@
+"""A run's output in the project's column schema (``schema.COLUMNS``)."""
+
+import math
+
+import numpy as np
+
+from . import kernel as k
+from .coupling import circulating_area, fluid_kinetic_energy
+from .schema import COLUMN_NAMES
+
+RPM = 30.0 / math.pi
+
+
+def _columns(rows, params):
+    """Schema columns from raw rows ``[time, state..., observed...]``."""
+    state = rows[:, 1:1 + k.N_STATE]
+    obs = rows[:, 1 + k.N_STATE:]
+    c2, wm, w1, w2, fill = (state[:, i] for i in (k.C2, k.WM, k.W1, k.W2, k.FILL))
+    kinetic = (0.5 * (params.J_motor * wm ** 2 + params.J1 * w1 ** 2 + params.J2 * w2 ** 2)
+               + fluid_kinetic_energy(c2, params.rho, circulating_area(params.A2, fill), params.Phi))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        slip = np.where(np.abs(w1) > 1e-9, 1.0 - w2 / w1, np.nan)
+    return {
+        "time_s": rows[:, 0],
+        "motor_speed_rpm": wm * RPM,
+        "pump_speed_rpm": w1 * RPM,
+        "turbine_speed_rpm": w2 * RPM,
+        "fluid_velocity_m_s": c2,
+        "motor_torque_Nm": obs[:, k.OBS_MOTOR],
+        "pump_torque_Nm": obs[:, k.OBS_PUMP],
+        "turbine_torque_Nm": obs[:, k.OBS_TURBINE],
+        "brake_torque_Nm": obs[:, k.OBS_BRAKE],
+        "oil_temperature_C": state[:, k.TOIL],
+        "energy_motor_J": state[:, k.E_MOTOR],
+        "energy_brake_J": state[:, k.E_BRAKE],
+        "energy_hydraulic_loss_J": state[:, k.E_HYDRAULIC],
+        "energy_clutch_loss_J": state[:, k.E_CLUTCH],
+        "energy_kinetic_J": kinetic,
+        "fluid_torque_Nm": obs[:, k.OBS_FLUID],
+        "slip": slip,
+        "fill": fill,
+        "hydraulic_loss_W": obs[:, k.OBS_LOSS],
+    }
+
+
+class Result:
+    """Rows of a run with their parameters, bench events and warnings.
+
+    ``result["turbine_speed_rpm"]`` is a column as a NumPy array;
+    ``to_frame()`` gives a pandas DataFrame in schema order.
+    """
+
+    def __init__(self, rows, params, scenario="", events=(), warnings=()):
+        self.columns = _columns(np.asarray(rows, dtype=float).reshape(-1, 1 + k.N_STATE + k.N_OBS), params)
+        self.parameters = params.as_dict()
+        self.scenario = scenario
+        self.events = list(events)
+        self.warnings = list(warnings)
+
+    def __getitem__(self, name):
+        return self.columns[name]
+
+    def __len__(self):
+        return len(self.columns["time_s"])
+
+    def row(self, index):
+        """Row ``index`` as ``{column: float}``."""
+        return {name: float(values[index]) for name, values in self.columns.items()}
+
+    def to_frame(self):
+        """A pandas DataFrame with the schema's columns, in order."""
+        import pandas as pd
+
+        return pd.DataFrame({name: self.columns[name] for name in COLUMN_NAMES})
+
+    def to_csv(self, path_or_buffer):
+        """Write the run as CSV in the project's schema (``.`` decimals, comma separated)."""
+        self.to_frame().to_csv(path_or_buffer, index=False, float_format="%.9g")
+
+    def energy_residual(self):
+        """Motor work less brake, hydraulic and clutch losses and the kinetic energy gained [J]."""
+        c = self.columns
+        return (c["energy_motor_J"] - c["energy_brake_J"] - c["energy_hydraulic_loss_J"]
+                - c["energy_clutch_loss_J"] - (c["energy_kinetic_J"] - c["energy_kinetic_J"][0]))

@@ -1,0 +1,243 @@
+"""Scenarios: a bench set-up, its initial state and a timed list of actions.
+
+A scenario is a TOML file::
+
+    duration = 6.0                 # [s]
+    [parameters]                   # optional overrides of the defaults
+    brake_torque = 26.6
+    [initial]
+    motor = "on"                   # on | off
+    clutch = "released"            # engaged | released
+    brake = "locked"               # locked | released
+    motor_speed_rpm = 1500.0       # speeds default to 0 (at rest)
+    pump_speed_rpm = 0.0
+    turbine_speed_rpm = 0.0
+    fluid_velocity_m_s = 0.0       # optional
+    oil_temperature_C = 25.0       # optional, default ambient_temperature
+    # steady = true                # instead of speeds: start at the steady
+    #                              # operating point (motor on, clutch engaged)
+    [[events]]
+    time = 1.0                     # [s], in time order
+    action = "clutch_engage"
+    [[events]]
+    time = 3.0
+    action = "set"                 # any other keys are live parameters
+    brake_torque = 10.0
+
+The built-in scenarios live beside this module in ``scenarios/``.
+"""
+
+import dataclasses
+import math
+import tomllib
+from pathlib import Path
+
+from .errors import ParameterError, ScenarioError
+from .parameters import coerce, is_live, make_parameters, parameter_names
+
+ACTIONS = ("motor_on", "motor_off", "clutch_engage", "clutch_release", "brake_lock", "brake_release", "set")
+BUILTIN_DIR = Path(__file__).with_name("scenarios")
+BUILTIN_NAMES = ("mode1", "mode2", "mode3", "mode4", "braking", "runup")
+MAX_DURATION = 3600.0
+MAX_SPEED_RPM = 20000.0
+
+_INITIAL_SWITCHES = {"motor": ("on", "off"), "clutch": ("engaged", "released"), "brake": ("locked", "released")}
+_INITIAL_NUMBERS = ("motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm", "fluid_velocity_m_s",
+                    "oil_temperature_C")
+_TOP_LEVEL = ("name", "title", "description", "duration", "parameters", "initial", "events")
+
+
+@dataclasses.dataclass(frozen=True)
+class InitialState:
+    """The bench at t = 0; speeds in rpm, ``oil_temperature_C`` None for ambient."""
+
+    motor: str = "off"
+    clutch: str = "released"
+    brake: str = "released"
+    motor_speed_rpm: float = 0.0
+    pump_speed_rpm: float = 0.0
+    turbine_speed_rpm: float = 0.0
+    fluid_velocity_m_s: float = 0.0
+    oil_temperature_C: float | None = None
+    steady: bool = False
+
+
+@dataclasses.dataclass(frozen=True)
+class Event:
+    """An action at ``time`` [s]; ``values`` holds the parameters of a ``set``."""
+
+    time: float
+    action: str
+    values: dict = dataclasses.field(default_factory=dict)
+
+    @property
+    def label(self):
+        if self.action == "set":
+            return "set " + ", ".join(f"{name} = {value:g}" if isinstance(value, float) else f"{name} = {value}"
+                                      for name, value in self.values.items())
+        return self.action.replace("_", " ")
+
+
+@dataclasses.dataclass(frozen=True)
+class Scenario:
+    """A validated scenario; build one with ``parse_scenario`` or ``load_scenario``."""
+
+    name: str
+    duration: float
+    initial: InitialState
+    parameters: dict = dataclasses.field(default_factory=dict)
+    events: tuple = ()
+    title: str = ""
+    description: str = ""
+
+
+def _number(value, field, low=-math.inf, high=math.inf, unit=""):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise ScenarioError(f"{field} must be a number in [{low:g}, {high:g}] {unit}, not {value!r}".rstrip())
+    if not low <= value <= high:
+        raise ScenarioError(f"{field} = {value!r} is outside its valid range [{low:g}, {high:g}] {unit}".rstrip())
+    return float(value)
+
+
+def _table(value, field):
+    if not isinstance(value, dict):
+        raise ScenarioError(f"{field} must be a table, not {value!r}")
+    return value
+
+
+def _parse_initial(table):
+    table = _table(table, "initial")
+    known = (*_INITIAL_SWITCHES, *_INITIAL_NUMBERS, "steady")
+    for key in table:
+        if key not in known:
+            raise ScenarioError(f"initial.{key} is not a known field; known: {', '.join(known)}")
+    values = {}
+    for key, choices in _INITIAL_SWITCHES.items():
+        value = table.get(key, InitialState.__dataclass_fields__[key].default)
+        if value not in choices:
+            raise ScenarioError(f"initial.{key} must be one of {', '.join(repr(c) for c in choices)}, not {value!r}")
+        values[key] = value
+    steady = table.get("steady", False)
+    if not isinstance(steady, bool):
+        raise ScenarioError(f"initial.steady must be true or false, not {steady!r}")
+    if steady:
+        given = [key for key in _INITIAL_NUMBERS[:4] if key in table]
+        if given:
+            raise ScenarioError(f"initial.steady = true computes the speeds; remove initial.{given[0]}")
+        if values["motor"] != "on" or values["clutch"] != "engaged":
+            raise ScenarioError("initial.steady = true needs initial.motor = 'on' and initial.clutch = 'engaged'")
+    values["steady"] = steady
+    for key in _INITIAL_NUMBERS[:3]:
+        if key in table:
+            values[key] = _number(table[key], f"initial.{key}", -MAX_SPEED_RPM, MAX_SPEED_RPM, "rpm")
+    if "fluid_velocity_m_s" in table:
+        values["fluid_velocity_m_s"] = _number(table["fluid_velocity_m_s"], "initial.fluid_velocity_m_s",
+                                               -100.0, 100.0, "m/s")
+    if "oil_temperature_C" in table:
+        values["oil_temperature_C"] = _number(table["oil_temperature_C"], "initial.oil_temperature_C",
+                                              -50.0, 300.0, "degC")
+    return InitialState(**values)
+
+
+def _parse_parameters(table, field):
+    values = {}
+    for name, value in _table(table, field).items():
+        try:
+            values[name] = coerce(name, value)
+        except ParameterError as error:
+            raise ScenarioError(f"{field}: {error}") from None
+    try:
+        make_parameters(**values)
+    except ParameterError as error:
+        raise ScenarioError(f"{field}: {error}") from None
+    return values
+
+
+def _parse_event(table, index):
+    field = f"events[{index}]"
+    table = dict(_table(table, field))
+    if "time" not in table:
+        raise ScenarioError(f"{field}.time is missing")
+    if "action" not in table:
+        raise ScenarioError(f"{field}.action is missing; actions: {', '.join(ACTIONS)}")
+    time = _number(table.pop("time"), f"{field}.time", 0.0, MAX_DURATION, "s")
+    action = table.pop("action")
+    if action not in ACTIONS:
+        raise ScenarioError(f"{field}.action {action!r} is not a known action; actions: {', '.join(ACTIONS)}")
+    if action != "set":
+        if table:
+            raise ScenarioError(f"{field}: action {action!r} takes no values, got {', '.join(table)}")
+        return Event(time, action)
+    if not table:
+        raise ScenarioError(f"{field}: action 'set' needs at least one parameter, such as brake_torque = 10")
+    for name in table:
+        if name in parameter_names() and not is_live(name):
+            raise ScenarioError(f"{field}.{name} cannot change during a run; set it in [parameters]")
+    return Event(time, action, _parse_parameters(table, field))
+
+
+def parse_scenario(data, name="scenario"):
+    """A Scenario from the table ``data`` (as read from TOML); raises ScenarioError."""
+    data = _table(data, "scenario")
+    for key in data:
+        if key not in _TOP_LEVEL:
+            raise ScenarioError(f"{key} is not a known scenario field; known: {', '.join(_TOP_LEVEL)}")
+    if "duration" not in data:
+        raise ScenarioError("duration is missing: give the run length in seconds, such as duration = 10")
+    duration = _number(data["duration"], "duration", 0.0, MAX_DURATION, "s")
+    if duration <= 0.0:
+        raise ScenarioError(f"duration must be positive, in (0, {MAX_DURATION:g}] s")
+    if "initial" not in data:
+        raise ScenarioError("[initial] is missing: give at least motor, clutch and brake")
+    initial = _parse_initial(data["initial"])
+    parameters = _parse_parameters(data.get("parameters", {}), "parameters")
+    raw_events = data.get("events", [])
+    if not isinstance(raw_events, list):
+        raise ScenarioError("events must be a list of [[events]] tables")
+    events = tuple(_parse_event(table, index) for index, table in enumerate(raw_events))
+    for index in range(1, len(events)):
+        if events[index].time < events[index - 1].time:
+            raise ScenarioError(
+                f"events[{index}].time = {events[index].time:g} s is earlier than events[{index - 1}].time = "
+                f"{events[index - 1].time:g} s: events must be in time order")
+    text = {key: data.get(key, "") for key in ("title", "description")}
+    for key, value in text.items():
+        if not isinstance(value, str):
+            raise ScenarioError(f"{key} must be text, not {value!r}")
+    scenario_name = data.get("name", name)
+    if not isinstance(scenario_name, str):
+        raise ScenarioError(f"name must be text, not {scenario_name!r}")
+    return Scenario(scenario_name, duration, initial, parameters, events, **text)
+
+
+def read_scenario_file(path):
+    """The Scenario in the TOML file at ``path``; raises ScenarioError."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise ScenarioError(f"cannot read scenario file {str(path)!r}: {error}") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as error:
+        raise ScenarioError(f"{path.name} is not valid TOML: {error}") from None
+    return parse_scenario(data, name=path.stem)
+
+
+def load_scenario(source):
+    """A Scenario from a built-in name, a TOML path, a table or a Scenario."""
+    if isinstance(source, Scenario):
+        return source
+    if isinstance(source, dict):
+        return parse_scenario(source)
+    if isinstance(source, str) and source in BUILTIN_NAMES:
+        return read_scenario_file(BUILTIN_DIR / f"{source}.toml")
+    if isinstance(source, (str, Path)) and Path(source).suffix == ".toml":
+        return read_scenario_file(source)
+    raise ScenarioError(f"unknown scenario {source!r}: give a built-in ({', '.join(BUILTIN_NAMES)}) "
+                        "or a .toml file")
+
+
+def builtin_scenarios():
+    """Every built-in scenario, by name."""
+    return {name: load_scenario(name) for name in BUILTIN_NAMES}

@@ -1,0 +1,328 @@
+"""The stepping simulator of the bench, and ``simulate`` which runs it to the end.
+
+``Simulator`` holds the hybrid state of the bench (Fig. 4 of [1]) and
+advances it with the compiled integrators of ``kernel``.  Scenario events
+fire at their times; ``apply`` acts at the present time, the way a hand on
+the bench would.  Every switch of the friction elements (stick, slip), the
+fusible plug and the drain is an event located by the integrator.
+
+[1] T. Khatir, M. Bouchetara, D. Boutchicha, Mechanika 20(4), 2014.
+"""
+
+import math
+
+import numpy as np
+
+from . import kernel as k
+from .coupling import circulating_area, fluid_kinetic_energy
+from .errors import ModelInputError, ParameterError
+from .parameters import coerce, fill_warning, is_live, make_parameters
+from .results import Result
+from .scenario import ACTIONS, Event, load_scenario
+from .steady import operating_point
+
+RPM = 30.0 / math.pi
+METHODS = ("adaptive", "paper")
+MAX_SAMPLE_INTERVAL = 10.0
+_EVENT_LABELS = {"clutch": ("clutch locked", "clutch slipping"), "brake": ("turbine held", "turbine turning")}
+
+
+def pack(params):
+    """The parameters as the float array the kernel reads (``kernel.PACKED_PARAMETERS``)."""
+    values = params.as_dict()
+    values["motor_model"] = k.MOTOR_CONSTANT if values["motor_model"] == "constant" else 0.0
+    return np.array([float(values[name]) for name in k.PACKED_PARAMETERS])
+
+
+def _check_option(name, value, low, high):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not low < value <= high:
+        raise ModelInputError(f"{name} must be a number in ({low:g}, {high:g}], not {value!r}")
+    return float(value)
+
+
+class Simulator:
+    """The bench, advanced step by step.
+
+    Parameters
+    ----------
+    scenario : a built-in name, a TOML path, a table or a Scenario.
+    method : ``"adaptive"`` (error-controlled Dormand-Prince 5(4), default)
+        or ``"paper"`` (the explicit scheme of Eq. (18), fixed ``step``).
+    sample_interval : spacing of the output rows [s].
+    rtol, atol : tolerances of the adaptive method [-].
+    step : time step of the paper's scheme [s].
+    **parameters : overrides of the scenario's parameters.
+    """
+
+    def __init__(self, scenario, *, method="adaptive", sample_interval=0.01, rtol=1e-6, atol=1e-8,
+                 step=1e-4, **parameters):
+        self.scenario = load_scenario(scenario)
+        if method not in METHODS:
+            raise ModelInputError(f"method must be one of {', '.join(METHODS)}, not {method!r}")
+        self.method = method
+        self.sample_interval = _check_option("sample_interval", sample_interval, 0.0, MAX_SAMPLE_INTERVAL)
+        self.rtol = _check_option("rtol", rtol, 0.0, 0.1)
+        self.atol = _check_option("atol", atol, 0.0, 1.0)
+        self.step = _check_option("step", step, 0.0, 0.1)
+        self.params = make_parameters(self.scenario.parameters, **parameters)
+        self._p = pack(self.params)
+        self.warnings = []
+        self.events = []
+        self._rows = []
+        self._next_sample = 1
+        self._h = 1e-4
+        self.steps = 0
+        self.time = 0.0
+        self._queue = list(self.scenario.events)
+        self._y, self._m = self._initial_state()
+        self._armed = np.zeros(k.N_EVENTS, dtype=np.bool_)
+        self._settle()
+        self._warn_fill()
+        self._rows.append(self._sample_now())
+
+    def _initial_state(self):
+        initial = self.scenario.initial
+        m = np.zeros(len(k.MODES), dtype=np.int64)
+        m[k.MODE_MOTOR_ON] = initial.motor == "on"
+        m[k.MODE_CLUTCH] = initial.clutch == "engaged"
+        m[k.MODE_BRAKE_LOCKED] = initial.brake == "locked"
+        y = np.zeros(k.N_STATE)
+        if initial.steady:
+            point = operating_point(self.params, initial.brake)
+            y[k.WM] = y[k.W1] = point["motor_speed"]
+            y[k.W2] = point["turbine_speed"]
+            y[k.C2] = point["fluid_velocity"]
+        else:
+            y[k.WM] = initial.motor_speed_rpm / RPM
+            y[k.W1] = initial.pump_speed_rpm / RPM
+            y[k.W2] = initial.turbine_speed_rpm / RPM
+            y[k.C2] = initial.fluid_velocity_m_s
+        temperature = initial.oil_temperature_C
+        y[k.TOIL] = self.params.ambient_temperature if temperature is None else temperature
+        y[k.FILL] = self.params.fill
+        return y, m
+
+    # --- discrete logic -------------------------------------------------
+
+    def _required_torques(self):
+        """Clutch and brake torques with both elements stuck, at the present state."""
+        m = self._m.copy()
+        m[k.MODE_CLUTCH_SLIP] = 0
+        m[k.MODE_BRAKE_SLIP] = 0
+        dydt = np.empty(k.N_STATE)
+        obs = np.empty(k.N_OBS)
+        k.evaluate(self._y, self._p, m, dydt, obs)
+        return obs[k.OBS_PUMP], obs[k.OBS_FLUID]
+
+    def _settle(self):
+        """Choose stick or slip for clutch and brake, and arm the events.
+
+        An element slips in the direction of its relative speed; at zero
+        relative speed it sticks if its capacity covers the torque that
+        sticking requires, and otherwise slips in that torque's direction.
+        """
+        y, m = self._y, self._m
+        clutch_torque, brake_torque = self._required_torques()
+        if m[k.MODE_CLUTCH] == 0:
+            m[k.MODE_CLUTCH_SLIP] = 0
+        elif y[k.WM] != y[k.W1]:
+            m[k.MODE_CLUTCH_SLIP] = np.sign(y[k.WM] - y[k.W1])
+        else:
+            m[k.MODE_CLUTCH_SLIP] = 0 if abs(clutch_torque) <= self.params.clutch_capacity else np.sign(
+                clutch_torque)
+        if y[k.W2] != 0.0:
+            m[k.MODE_BRAKE_SLIP] = np.sign(y[k.W2])
+        else:
+            capacity = k.brake_capacity(self._p, m)
+            m[k.MODE_BRAKE_SLIP] = 0 if abs(brake_torque) <= capacity else np.sign(brake_torque)
+        g = np.empty(k.N_EVENTS)
+        k.event_values(y, self._p, m, g)
+        slipping = {k.EV_CLUTCH: m[k.MODE_CLUTCH] == 1 and m[k.MODE_CLUTCH_SLIP] != 0,
+                    k.EV_BRAKE: m[k.MODE_BRAKE_SLIP] != 0}
+        for event in range(k.N_EVENTS):
+            # A slip that has just begun sits at zero relative speed; it may only end once it has grown.
+            self._armed[event] = g[event] > 0.0 if slipping.get(event, False) else True
+
+    def _log(self, action, label, source):
+        self.events.append({"time_s": self.time, "action": action, "label": label, "source": source})
+
+    def _snap_clutch(self):
+        y, jm, j1 = self._y, self.params.J_motor, self.params.J1
+        w = (jm * y[k.WM] + j1 * y[k.W1]) / (jm + j1)
+        y[k.E_CLUTCH] += 0.5 * (jm * y[k.WM] ** 2 + j1 * y[k.W1] ** 2 - (jm + j1) * w * w)
+        y[k.WM] = y[k.W1] = w
+
+    def _snap_turbine(self):
+        y = self._y
+        y[k.E_BRAKE] += 0.5 * self.params.J2 * y[k.W2] ** 2
+        y[k.W2] = 0.0
+
+    def _fluid_energy(self, fill):
+        return fluid_kinetic_energy(self._y[k.C2], self.params.rho, circulating_area(self.params.A2, fill),
+                                    self.params.Phi)
+
+    def _on_bench_event(self, event):
+        m = self._m
+        name = k.EVENTS[event]
+        if event == k.EV_CLUTCH:
+            if m[k.MODE_CLUTCH_SLIP] != 0:
+                self._snap_clutch()
+            self._settle()
+            self._log(name, _EVENT_LABELS[name][int(m[k.MODE_CLUTCH_SLIP] != 0)], "bench")
+        elif event == k.EV_BRAKE:
+            if m[k.MODE_BRAKE_SLIP] != 0:
+                self._snap_turbine()
+            self._settle()
+            self._log(name, _EVENT_LABELS[name][int(m[k.MODE_BRAKE_SLIP] != 0)], "bench")
+        elif event == k.EV_PLUG:
+            m[k.MODE_PLUG] = 1
+            self._settle()
+            self._log("plug_melted", "fusible plug melted", "bench")
+            self.warnings.append(
+                f"the fusible plug melted at t = {self.time:.2f} s (oil at {self._y[k.TOIL]:.0f} degC): "
+                "the oil drains and the coupling stops transmitting torque")
+        else:
+            self._y[k.E_HYDRAULIC] += self._fluid_energy(self._y[k.FILL])
+            self._y[k.FILL] = 0.0
+            m[k.MODE_DRAINED] = 1
+            self._settle()
+            self._log("drained", "coupling drained", "bench")
+
+    def _warn_fill(self):
+        warning = fill_warning(self._y[k.FILL])
+        if warning and warning not in self.warnings:
+            self.warnings.append(warning)
+
+    def _set(self, values):
+        checked = {}
+        for name, value in values.items():
+            checked[name] = coerce(name, value)
+            if not is_live(name):
+                raise ParameterError(f"{name} cannot change during a run; start a new run with it")
+        params = make_parameters(self.params, **checked)
+        if "fill" in checked:
+            if self._m[k.MODE_PLUG]:
+                raise ParameterError("fill cannot be set after the fusible plug has melted; start a new run")
+            y, old, new = self._y, self._y[k.FILL], checked["fill"]
+            if new > old:
+                # Fresh oil joins at rest: the stream's momentum is shared, the rest is a mixing loss.
+                before = self._fluid_energy(old)
+                y[k.C2] *= old / new
+                y[k.E_HYDRAULIC] += before - self._fluid_energy(new)
+            else:
+                y[k.E_HYDRAULIC] += self._fluid_energy(old) - self._fluid_energy(new)
+            y[k.FILL] = new
+        self.params = params
+        self._p = pack(params)
+        self._warn_fill()
+
+    def apply(self, action, source="user", **values):
+        """Carry out ``action`` (one of ``scenario.ACTIONS``) at the present time.
+
+        ``set`` takes live parameters as keywords.  Raises ModelInputError for
+        an unknown action or a bad value, leaving the bench unchanged.
+        """
+        if action not in ACTIONS:
+            raise ModelInputError(f"unknown action {action!r}; actions: {', '.join(ACTIONS)}")
+        if action != "set" and values:
+            raise ModelInputError(f"action {action!r} takes no values, got {', '.join(values)}")
+        if action == "set" and not values:
+            raise ModelInputError("action 'set' needs at least one parameter, such as brake_torque=10")
+        m = self._m
+        if action == "set":
+            self._set(values)
+        elif action in ("motor_on", "motor_off"):
+            m[k.MODE_MOTOR_ON] = action == "motor_on"
+        elif action in ("clutch_engage", "clutch_release"):
+            m[k.MODE_CLUTCH] = action == "clutch_engage"
+        else:
+            m[k.MODE_BRAKE_LOCKED] = action == "brake_lock"
+        self._settle()
+        self._log(action, Event(self.time, action, values).label, source)
+
+    # --- integration ----------------------------------------------------
+
+    def _sample_now(self):
+        row = np.empty(k.N_STATE + k.N_OBS)
+        k._record(self._y, self._p, self._m, row)
+        return np.concatenate(([self.time], row))[None, :]
+
+    def _integrate(self, t_end):
+        """Integrate to ``t_end`` or to the first bench event; returns the event or -1."""
+        first = self._next_sample
+        last = math.floor(t_end / self.sample_interval + 1e-9)
+        times = np.arange(first, last + 1) * self.sample_interval
+        samples = np.empty((times.size, k.N_STATE + k.N_OBS))
+        if self.method == "adaptive":
+            status, t, h, n, event, steps = k.integrate_adaptive(
+                self.time, self._y, t_end, self._h, self.rtol, self.atol, 0.05, self._p, self._m,
+                self._armed, times, samples)
+            self._h = h
+        else:
+            status, t, h, n, event, steps = k.integrate_paper(
+                self.time, self._y, t_end, self.step, self._p, self._m, self._armed, times, samples)
+        self.steps += steps
+        if status == k.STATUS_DONE:
+            t = t_end
+        if n:
+            self._rows.append(np.column_stack((times[:n], samples[:n])))
+            self._next_sample = first + n
+        self.time = t
+        if status == k.STATUS_STEP_UNDERFLOW:
+            raise ModelInputError(f"the integration cannot proceed at t = {t:.6g} s (step size underflow); "
+                                  "check for extreme parameter values")
+        return event
+
+    def advance(self, until):
+        """Run to time ``until`` [s], firing scenario events on the way; returns the new rows."""
+        until = _check_option("until", until, -math.inf, math.inf)
+        start = len(self._rows)
+        while True:
+            while self._queue and self._queue[0].time <= self.time:
+                event = self._queue.pop(0)
+                self.apply(event.action, source="scenario", **event.values)
+            if self.time >= until:
+                break
+            target = min(until, self._queue[0].time) if self._queue else until
+            event = self._integrate(target)
+            if event >= 0:
+                self._on_bench_event(event)
+        return self._result(start)
+
+    def run(self, duration=None):
+        """Run to the end of the scenario (or ``duration`` [s]) and return the whole Result."""
+        duration = self.scenario.duration if duration is None else duration
+        self.advance(_check_option("duration", duration, 0.0, 1e5))
+        return self.result()
+
+    def result(self):
+        """Every row so far, as a Result."""
+        return self._result(0)
+
+    def _result(self, first_chunk, chunks=None):
+        chunks = self._rows[first_chunk:] if chunks is None else chunks
+        rows = np.concatenate(chunks) if chunks else np.empty((0, 1 + k.N_STATE + k.N_OBS))
+        return Result(rows, self.params, scenario=self.scenario.name, events=list(self.events),
+                      warnings=list(self.warnings))
+
+    @property
+    def state(self):
+        """The present state as ``{column: value}`` in the schema's units."""
+        return self._result(0, [self._sample_now()]).row(0)
+
+    @property
+    def modes(self):
+        """The discrete state: ``{"motor_on", "clutch_engaged", "clutch_slip", ...}``."""
+        return {name: int(value) for name, value in zip(k.MODES, self._m, strict=True)}
+
+
+def simulate(scenario, *, duration=None, method="adaptive", sample_interval=0.01, rtol=1e-6, atol=1e-8,
+             step=1e-4, **parameters):
+    """Run ``scenario`` (built-in name, TOML path or Scenario) to its end; returns a Result.
+
+    ``duration`` [s] overrides the scenario's; other keywords are bench
+    parameters (see ``python -m model params``).
+    """
+    simulator = Simulator(scenario, method=method, sample_interval=sample_interval, rtol=rtol, atol=atol,
+                          step=step, **parameters)
+    return simulator.run(duration)

@@ -1,0 +1,100 @@
+"""Steady operation: the closed-form fluid state, the operating point, the catalogue curve.
+
+With ``dc2/dt = 0`` Eq. (16) of [1] gives ``c2`` in closed form, and the
+coupling torque follows from Eq. (14).  The operating point of the bench
+matches that torque to the motor curve and to the brake.
+
+[1] T. Khatir, M. Bouchetara, D. Boutchicha, Mechanika 20(4), 2014.
+"""
+
+import math
+
+import numpy as np
+from scipy.optimize import brentq
+
+from . import coupling, motor
+from .errors import ScenarioError
+from .parameters import make_parameters
+
+
+def steady_torque(w1, w2, params, fill=None):
+    """Steady coupling torque [N m] at pump and turbine speeds ``w1``, ``w2`` [rad/s].
+
+    ``params`` is a BenchParameters; ``fill`` [-] defaults to ``params.fill``.
+    """
+    fill = params.fill if fill is None else fill
+    r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, fill)
+    c2 = coupling.steady_fluid_velocity(w1, w2, r1e_sq, params.r2, params.L)
+    area = coupling.circulating_area(params.A2, fill)
+    return coupling.fluid_torque(c2, w1, w2, params.rho, area, r1e_sq, params.r2)
+
+
+def capacity_factor(torque, rho, speed, diameter):
+    """Dimensionless capacity factor ``lambda = M / (rho w^2 D^5)`` of a coupling
+    carrying ``torque`` [N m] at pump ``speed`` [rad/s], oil density ``rho``
+    [kg/m^3] and profile ``diameter`` [m]."""
+    return torque / (rho * speed * speed * diameter ** 5)
+
+
+def characteristic(params=None, pump_speed_rpm=1436.0, fill=None, slips=None):
+    """The catalogue curve: steady torque against slip at a fixed pump speed.
+
+    Returns ``{"slip", "turbine_speed_rpm", "torque_Nm", "capacity_factor"}``
+    as arrays; ``slips`` [-] default to 0..1 in 201 points, the diameter of
+    the capacity factor is ``2 r2``.
+    """
+    params = make_parameters() if params is None else params
+    slips = np.linspace(0.0, 1.0, 201) if slips is None else np.asarray(slips, dtype=float)
+    w1 = pump_speed_rpm * math.pi / 30.0
+    torque = np.array([steady_torque(w1, w1 * (1.0 - s), params, fill) for s in slips])
+    return {"slip": slips, "turbine_speed_rpm": pump_speed_rpm * (1.0 - slips), "torque_Nm": torque,
+            "capacity_factor": capacity_factor(torque, params.rho, w1, 2.0 * params.r2) if w1 else
+            np.full_like(torque, np.nan)}
+
+
+def _motor_curve(params):
+    if params.motor_model == "constant":
+        return lambda speed: params.motor_torque
+    return lambda speed: motor.induction_torque(speed, params.motor_voltage, params.motor_frequency,
+                                                params.motor_pole_pairs, params.Rs, params.Rr,
+                                                params.Ls, params.Lr, params.Lm)
+
+
+def _highest_root(function, high, points=400):
+    """The highest root of ``function`` in (0, high], scanning down from ``high``."""
+    grid = np.linspace(high, 0.0, points)
+    values = [function(w) for w in grid]
+    for upper, lower, f_upper, f_lower in zip(grid, grid[1:], values, values[1:], strict=False):
+        if f_upper == 0.0:
+            return upper
+        if f_upper * f_lower < 0.0:
+            return brentq(function, lower, upper, xtol=1e-13, rtol=1e-14)
+    return None
+
+
+def operating_point(params, brake="released"):
+    """Steady speeds [rad/s] and fluid velocity [m/s] with the motor on and the clutch engaged.
+
+    ``brake`` is ``"locked"`` or ``"released"`` (friction at ``brake_torque``).
+    Returns ``{"motor_speed", "turbine_speed", "fluid_velocity", "torque"}``;
+    the pump turns with the motor.  Raises ScenarioError when there is none.
+    """
+    drive = _motor_curve(params)
+    capacity = params.brake_lock_torque if brake == "locked" else params.brake_torque
+    w_top = motor.synchronous_speed(params.motor_frequency, params.motor_pole_pairs)
+    if params.motor_model == "constant":
+        w_top = 1e4
+    r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, params.fill)
+    w_stall = _highest_root(lambda w: drive(w) - steady_torque(w, 0.0, params), w_top)
+    if w_stall is not None and steady_torque(w_stall, 0.0, params) <= capacity:
+        return {"motor_speed": w_stall, "turbine_speed": 0.0, "torque": steady_torque(w_stall, 0.0, params),
+                "fluid_velocity": coupling.steady_fluid_velocity(w_stall, 0.0, r1e_sq, params.r2, params.L)}
+    if params.motor_model == "constant":
+        raise ScenarioError("initial.steady: with a constant motor torque and a turning turbine the speeds "
+                            "are not fixed by a steady state; give the initial speeds instead")
+    w1 = _highest_root(lambda w: drive(w) - capacity, w_top)
+    if w1 is None:
+        raise ScenarioError(f"initial.steady: the motor cannot carry brake_torque = {capacity:g} N m")
+    w2 = brentq(lambda w: steady_torque(w1, w, params) - capacity, 0.0, w1, xtol=1e-13, rtol=1e-14)
+    return {"motor_speed": w1, "turbine_speed": w2, "torque": capacity,
+            "fluid_velocity": coupling.steady_fluid_velocity(w1, w2, r1e_sq, params.r2, params.L)}
