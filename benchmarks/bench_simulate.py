@@ -1,0 +1,99 @@
+"""Time ``simulate("runup", duration=10, brake_torque=26.6)`` against a plain SciPy version.
+
+The baseline integrates the same equations, the same ten states and the
+same events with ``scipy.integrate.solve_ivp(method="RK45")`` and a
+pure-Python right-hand side built from the model's own uncompiled physics
+functions (``model.coupling``, ``model.motor``, ``model.thermal``).  Both use
+rtol = 1e-6, atol = 1e-8 and write rows every 10 ms; their accuracy is the
+largest turbine-speed error against a run at rtol = 1e-12.  Both are timed
+in this one process, interleaved, and the medians and their ratio printed.
+
+    python benchmarks/bench_simulate.py [--repeats N]
+"""
+
+import argparse
+import statistics
+import time
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from model import coupling, make_parameters, motor, simulate, thermal
+
+DURATION, LOAD, RTOL, ATOL = 10.0, 26.6, 1e-6, 1e-8
+TIMES = np.round(np.arange(0.0, DURATION + 1e-9, 0.01), 10)
+
+
+def baseline(params):
+    """Run-up with the plain solver: turbine held by the brake until the fluid torque exceeds the load."""
+    p = params
+
+    def forces(y):
+        c2, wm, w1, w2 = y[:4]
+        fill = y[5]
+        area = coupling.circulating_area(p.A2, fill)
+        r1e_sq = coupling.inner_radius_sq(p.r1, p.r2, fill)
+        fluid = coupling.fluid_torque(c2, w1, w2, p.rho, area, r1e_sq, p.r2)
+        loss = coupling.loss_power(c2, w1, w2, p.rho, area, r1e_sq, p.r2, p.L)
+        drive = motor.induction_torque(wm, p.motor_voltage, p.motor_frequency, p.motor_pole_pairs,
+                                       p.Rs, p.Rr, p.Ls, p.Lr, p.Lm)
+        return fluid, loss, drive, r1e_sq
+
+    def rhs(t, y, turning):
+        c2, wm, w1, w2, temperature = y[:5]
+        fluid, loss, drive, r1e_sq = forces(y)
+        dw = (drive - fluid) / (p.J_motor + p.J1)
+        brake = LOAD if turning else fluid
+        dw2 = (fluid - brake) / p.J2 if turning else 0.0
+        return [coupling.fluid_acceleration(c2, w1, w2, r1e_sq, p.r2, p.Phi, p.L), dw, dw, dw2,
+                thermal.oil_temperature_rate(temperature, loss, p.heat_capacity, p.cooling_conductance,
+                                             p.ambient_temperature),
+                0.0, drive * wm, brake * w2, loss, 0.0]
+
+    def breakaway(t, y, turning):
+        return LOAD - abs(forces(y)[0])
+
+    breakaway.terminal = True
+    breakaway.direction = -1
+    y0 = np.zeros(10)
+    y0[4], y0[5] = p.ambient_temperature, p.fill
+    held = solve_ivp(rhs, (0.0, DURATION), y0, method="RK45", rtol=RTOL, atol=ATOL, args=(False,),
+                     events=breakaway, dense_output=True)
+    t_break = held.t[-1]
+    turning = solve_ivp(rhs, (t_break, DURATION), held.y[:, -1], method="RK45", rtol=RTOL, atol=ATOL,
+                        args=(True,), dense_output=True)
+    before = TIMES <= t_break
+    return np.concatenate([held.sol(TIMES[before])[3], turning.sol(TIMES[~before])[3]]) * 30 / np.pi
+
+
+def ours(rtol=RTOL):
+    return simulate("runup", duration=DURATION, brake_torque=LOAD, rtol=rtol, atol=ATOL)["turbine_speed_rpm"]
+
+
+def timed(function, *args):
+    start = time.perf_counter()
+    function(*args)
+    return time.perf_counter() - start
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=15)
+    args = parser.parse_args()
+    params = make_parameters(brake_torque=LOAD)
+    reference = simulate("runup", duration=DURATION, brake_torque=LOAD, rtol=1e-12, atol=1e-12)["turbine_speed_rpm"]
+    error_ours = np.max(np.abs(ours() - reference))
+    error_base = np.max(np.abs(baseline(params) - reference))
+    ours_times, base_times = [], []
+    for _ in range(args.repeats):
+        ours_times.append(timed(ours))
+        base_times.append(timed(baseline, params))
+    ours_median, base_median = statistics.median(ours_times), statistics.median(base_times)
+    print(f"simulate('runup', duration=10, brake_torque=26.6), {args.repeats} repeats each, interleaved")
+    print(f"  model (numba DOPRI5)        median {1e3 * ours_median:8.2f} ms   max |error| {error_ours:.2e} rpm")
+    print(f"  plain solve_ivp RK45 Python median {1e3 * base_median:8.2f} ms   max |error| {error_base:.2e} rpm")
+    print(f"  speed-up {base_median / ours_median:.1f}x")
+
+
+if __name__ == "__main__":
+    main()
