@@ -325,7 +325,9 @@ def paper_step(y, h, p, m, y_new):
     The fluid velocity is advanced first from the old state; the speeds,
     temperature, fill and energies are then advanced with the new fluid
     velocity, as Eq. (18) evaluates ``F_{i+1} = x_{i+1} (y - a^2 z)``.  Each
-    update is explicit, so the scheme is first order.
+    update is explicit, so the scheme is first order.  (The x-line of Eq. (18)
+    as printed lacks the ``x_i +`` of its forward difference; see
+    ``dimensionless.paper_scheme``.)
     """
     n = y.size
     dydt = np.empty(n)

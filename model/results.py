@@ -78,7 +78,10 @@ class Result:
         self.to_frame().to_csv(path_or_buffer, index=False, float_format="%.9g")
 
     def energy_residual(self):
-        """Motor work less brake, hydraulic and clutch losses and the kinetic energy gained [J]."""
+        """Motor work less brake, hydraulic and clutch losses and the kinetic energy gained [J].
+
+        Meaningful for a Result that starts at t = 0 (``Simulator.result()``).
+        """
         c = self.columns
         return (c["energy_motor_J"] - c["energy_brake_J"] - c["energy_hydraulic_loss_J"]
                 - c["energy_clutch_loss_J"] - (c["energy_kinetic_J"] - c["energy_kinetic_J"][0]))

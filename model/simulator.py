@@ -24,6 +24,8 @@ from .steady import operating_point
 RPM = 30.0 / math.pi
 METHODS = ("adaptive", "paper")
 MAX_SAMPLE_INTERVAL = 10.0
+MAX_STEP = 0.05
+"""Largest adaptive step [s]: short enough that no stick or slip phase hides inside one step."""
 _EVENT_LABELS = {"clutch": ("clutch locked", "clutch slipping"), "brake": ("turbine held", "turbine turning")}
 
 
@@ -255,7 +257,7 @@ class Simulator:
         samples = np.empty((times.size, k.N_STATE + k.N_OBS))
         if self.method == "adaptive":
             status, t, h, n, event, steps = k.integrate_adaptive(
-                self.time, self._y, t_end, self._h, self.rtol, self.atol, 0.05, self._p, self._m,
+                self.time, self._y, t_end, self._h, self.rtol, self.atol, MAX_STEP, self._p, self._m,
                 self._armed, times, samples)
             self._h = h
         else:
