@@ -278,6 +278,9 @@ class Simulator:
     def advance(self, until):
         """Run to time ``until`` [s], firing scenario events on the way; returns the new rows."""
         until = _check_option("until", until, -math.inf, math.inf)
+        nearest_sample = round(until / self.sample_interval) * self.sample_interval
+        if abs(until - nearest_sample) < 1e-9 * self.sample_interval:
+            until = nearest_sample  # a clock's rounding must not drop the row it has reached
         start = len(self._rows)
         while True:
             while self._queue and self._queue[0].time <= self.time:

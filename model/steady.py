@@ -8,6 +8,7 @@ matches that torque to the motor curve and to the brake.
 """
 
 import math
+from types import SimpleNamespace
 
 import numpy as np
 from scipy.optimize import brentq
@@ -17,10 +18,16 @@ from .errors import ScenarioError
 from .parameters import make_parameters
 
 
+def _plain(params):
+    """The parameter values as plain attributes: param's descriptors are slow in tight loops."""
+    return SimpleNamespace(**params.as_dict()) if hasattr(params, "as_dict") else params
+
+
 def steady_torque(w1, w2, params, fill=None):
     """Steady coupling torque [N m] at pump and turbine speeds ``w1``, ``w2`` [rad/s].
 
-    ``params`` is a BenchParameters; ``fill`` [-] defaults to ``params.fill``.
+    ``params`` is a BenchParameters (or its plain values); ``fill`` [-]
+    defaults to ``params.fill``.
     """
     fill = params.fill if fill is None else fill
     r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, fill)
@@ -43,7 +50,7 @@ def characteristic(params=None, pump_speed_rpm=1436.0, fill=None, slips=None):
     as arrays; ``slips`` [-] default to 0..1 in 201 points, the diameter of
     the capacity factor is ``2 r2``.
     """
-    params = make_parameters() if params is None else params
+    params = _plain(make_parameters() if params is None else params)
     slips = np.linspace(0.0, 1.0, 201) if slips is None else np.asarray(slips, dtype=float)
     w1 = pump_speed_rpm * math.pi / 30.0
     torque = np.array([steady_torque(w1, w1 * (1.0 - s), params, fill) for s in slips])
@@ -79,6 +86,7 @@ def operating_point(params, brake="released"):
     Returns ``{"motor_speed", "turbine_speed", "fluid_velocity", "torque"}``;
     the pump turns with the motor.  Raises ScenarioError when there is none.
     """
+    params = _plain(params)
     drive = _motor_curve(params)
     capacity = params.brake_lock_torque if brake == "locked" else params.brake_torque
     w_top = motor.synchronous_speed(params.motor_frequency, params.motor_pole_pairs)

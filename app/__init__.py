@@ -1,0 +1,1 @@
+"""Panel dashboard of the fluid-coupling test bench; ``python -m app`` serves it."""

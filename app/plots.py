@@ -1,0 +1,159 @@
+"""Bokeh figures of a run, in the model's column schema, with no Panel import.
+
+Every data source carries the model's column names (``time_s``,
+``turbine_speed_rpm``, ...) and values in the schema's units; the unit
+toggles only change how glyphs and axes present them (a ``CustomJSTransform``
+scaling the field), so the data stay what the CSV download holds.
+"""
+
+import math
+
+from bokeh.models import (
+    ColumnDataSource,
+    CustomJSTransform,
+    HoverTool,
+    LabelSet,
+    Legend,
+    LegendItem,
+    Line,
+    Range1d,
+    VSpan,
+)
+from bokeh.plotting import figure
+from bokeh.transform import transform
+
+PLOTTED = ("time_s", "motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm", "fluid_velocity_m_s",
+           "motor_torque_Nm", "pump_torque_Nm", "turbine_torque_Nm", "brake_torque_Nm", "oil_temperature_C",
+           "slip")
+SPEED_UNITS = {"rpm": 1.0, "rad/s": math.pi / 30.0}
+TORQUE_UNITS = {"N m": 1.0, "daN m": 0.1}
+UNIT_LABELS = {"rpm": "rpm", "rad/s": "rad/s", "N m": "N·m", "daN m": "daN·m"}
+
+# (figure key, title, y label, unit kind or None, [(column, legend, colour)])
+PANELS = (
+    ("speeds", "Speeds", "speed", "speed", [("motor_speed_rpm", "motor", "#1f77b4"),
+                                           ("pump_speed_rpm", "pump", "#ff7f0e"),
+                                           ("turbine_speed_rpm", "turbine", "#2ca02c")]),
+    ("fluid", "Fluid velocity c2", "c2 [m/s]", None, [("fluid_velocity_m_s", "c2", "#9467bd")]),
+    ("torques", "Torques", "torque", "torque", [("pump_torque_Nm", "M_P (meter 4)", "#111111"),
+                                               ("turbine_torque_Nm", "M_T (meter 7)", "#d62728"),
+                                               ("motor_torque_Nm", "motor", "#1f77b4"),
+                                               ("brake_torque_Nm", "brake", "#8c564b")]),
+    ("temperature", "Oil temperature", "temperature [°C]", None, [("oil_temperature_C", "oil", "#e377c2")]),
+    ("slip", "Coupling slip", "slip [-]", None, [("slip", "slip", "#17becf")]),
+)
+
+
+def run_data(result=None):
+    """The plotted columns of a model Result (empty without one)."""
+    if result is None:
+        return {column: [] for column in PLOTTED}
+    return {column: result[column] for column in PLOTTED}
+
+
+def scale_transform(factor):
+    """A transform multiplying a field by ``factor`` in the browser."""
+    return CustomJSTransform(args={"k": factor}, func="return x * k", v_func="return xs.map((x) => x * k)")
+
+
+class RunFigures:
+    """Linked figures of a run: live source, ghost of the previous run, event markers."""
+
+    def __init__(self, duration, plug_temperature, height=210):
+        self.source = ColumnDataSource(run_data())
+        self.ghost = ColumnDataSource(run_data())
+        self.events = ColumnDataSource({"time_s": [], "label": []})
+        self.x_range = Range1d(0.0, duration)
+        self.figures = {}
+        self._renderers = []
+        for key, title, label, kind, lines in PANELS:
+            fig = figure(title=title, height=height, sizing_mode="stretch_width", x_range=self.x_range,
+                         tools="xpan,xwheel_zoom,reset", toolbar_location="right", x_axis_label="time [s]",
+                         y_axis_label=label)
+            fig.add_glyph(self.events, VSpan(x="time_s", line_color="#888888", line_dash="dotted"))
+            items = []
+            for column, legend, colour in lines:
+                ghost = fig.add_glyph(self.ghost, Line(x="time_s", y=column, line_color=colour, line_alpha=0.25,
+                                                       line_width=2, line_dash="dashed"))
+                live = fig.add_glyph(self.source, Line(x="time_s", y=column, line_color=colour, line_width=2))
+                live.name = column
+                self._renderers += [(ghost, column, kind), (live, column, kind)]
+                items.append(LegendItem(label=legend, renderers=[live]))
+            fig.add_tools(HoverTool(renderers=[item.renderers[0] for item in items], mode="vline",
+                                    tooltips=[("t", "@time_s{0.000} s"), ("value", "$y{0.000}")]))
+            fig.add_layout(Legend(items=items, location="top_left", click_policy="hide",
+                                  label_text_font_size="9pt"))
+            self.figures[key] = fig
+        self.figures["speeds"].add_layout(LabelSet(x="time_s", y=4, y_units="screen", text="label",
+                                                   source=self.events, angle=math.pi / 2, text_font_size="8pt",
+                                                   x_offset=-3, text_color="#555555"))
+        # A glyph rather than a Span, so that the y range always reaches the limit.
+        self.plug_limit = ColumnDataSource(self._plug_data(plug_temperature))
+        plug = self.figures["temperature"].add_glyph(
+            self.plug_limit, Line(x="time_s", y="oil_temperature_C", line_color="#d62728", line_dash="dashed",
+                                  line_width=2))
+        self.figures["temperature"].legend.items.append(LegendItem(label="fusible plug", renderers=[plug]))
+        self.set_units("rpm", "N m")
+
+    @staticmethod
+    def _plug_data(plug_temperature):
+        return {"time_s": [0.0, 1e6], "oil_temperature_C": [plug_temperature, plug_temperature]}
+
+    def show_plug_temperature(self, plug_temperature):
+        self.plug_limit.data = self._plug_data(plug_temperature)
+
+    def set_units(self, speed_unit, torque_unit):
+        """Show speeds in ``rpm`` or ``rad/s`` and torques in ``N m`` or ``daN m``."""
+        factors = {"speed": SPEED_UNITS[speed_unit], "torque": TORQUE_UNITS[torque_unit]}
+        transforms = {kind: scale_transform(factor) for kind, factor in factors.items()}
+        for renderer, column, kind in self._renderers:
+            if kind is not None:
+                renderer.glyph.y = transform(column, transforms[kind])
+        self.figures["speeds"].yaxis.axis_label = f"speed [{UNIT_LABELS[speed_unit]}]"
+        self.figures["torques"].yaxis.axis_label = f"torque [{UNIT_LABELS[torque_unit]}]"
+
+    def show_run(self, result, duration):
+        """Replace the live data by ``result`` (a whole run, or a run's first row)."""
+        self.source.data = run_data(result)
+        self.x_range.end = duration
+
+    def show_ghost(self, result):
+        self.ghost.data = run_data(result)
+
+    def stream(self, chunk):
+        """Append the rows of ``chunk``, a model Result."""
+        if len(chunk):
+            self.source.stream(run_data(chunk))
+
+    def show_events(self, events):
+        """Mark the bench events (scenario, user and bench switches) on every plot."""
+        self.events.data = {"time_s": [event["time_s"] for event in events],
+                            "label": [event["label"] for event in events]}
+
+
+class CharacteristicFigure:
+    """The steady torque-slip curve at the present fill and pump speed, with the operating point."""
+
+    def __init__(self, height=260):
+        self.curve = ColumnDataSource({"slip": [], "torque_Nm": []})
+        self.point = ColumnDataSource({"slip": [], "torque_Nm": []})
+        self.figure = figure(title="Steady characteristic", height=height, sizing_mode="stretch_width",
+                             x_axis_label="slip [-]", y_axis_label="torque [N·m]", x_range=(0, 1),
+                             tools="pan,wheel_zoom,reset")
+        self.curve_renderer = self.figure.line("slip", "torque_Nm", source=self.curve, line_width=2,
+                                               color="#333333", legend_label="steady torque")
+        self.point_renderer = self.figure.scatter("slip", "torque_Nm", source=self.point, size=11,
+                                                  color="#d62728", legend_label="operating point now")
+        self.figure.legend.location = "top_left"
+        self.set_unit("N m")
+
+    def set_unit(self, torque_unit):
+        scale = scale_transform(TORQUE_UNITS[torque_unit])
+        self.curve_renderer.glyph.y = transform("torque_Nm", scale)
+        self.point_renderer.glyph.y = transform("torque_Nm", scale)
+        self.figure.yaxis.axis_label = f"torque [{UNIT_LABELS[torque_unit]}]"
+
+    def show(self, curve, point, pump_speed_rpm):
+        self.curve.data = {"slip": curve["slip"], "torque_Nm": curve["torque_Nm"]}
+        self.point.data = {"slip": [point["slip"]], "torque_Nm": [point["torque_Nm"]]}
+        self.figure.title.text = f"Steady characteristic at {pump_speed_rpm:.0f} rpm pump speed"

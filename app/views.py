@@ -1,0 +1,231 @@
+"""Thin Panel views over ``BenchSession``: controls, plots, schematic, messages."""
+
+import html
+import io
+import re
+from pathlib import Path
+
+import panel as pn
+import param
+
+from .plots import CharacteristicFigure, RunFigures
+from .state import BENCH_ACTIONS, BenchSession
+
+ASSETS = Path(__file__).resolve().parent.parent / "assets"
+TICK_MS = 50
+"""Streaming period [ms]: 20 batches a second."""
+CHARACTERISTIC_EVERY = 5
+"""Ticks between redraws of the steady characteristic while streaming."""
+URL_FIELDS = {"mode": "mode", "fill_percent": "fill", "J1": "J1", "J2": "J2", "motor_model": "motor",
+              "motor_torque": "motor_torque", "brake_torque": "brake_torque", "playback": "speed",
+              "torque_unit": "torque_unit", "speed_unit": "speed_unit"}
+BENCH_LABELS = {"motor_on": "Motor on", "motor_off": "Motor off", "clutch_engage": "Clutch engage",
+                "clutch_release": "Clutch release", "brake_lock": "Brake lock", "brake_release": "Brake release"}
+
+
+class Schematic(pn.viewable.Viewer):
+    """The bench of Fig. 4 (``assets/bench.svg``), coloured by the live state."""
+
+    state = param.ClassSelector(class_=BenchSession)
+
+    def __init__(self, **params):
+        super().__init__(**params)
+        self._svg = (ASSETS / "bench.svg").read_text(encoding="utf-8")
+        self._pane = pn.pane.HTML(self._render(), sizing_mode="stretch_width", min_height=150)
+        self.state.param.watch(self._update, ["bench", "revision"])
+
+    def _render(self):
+        bench = self.state.bench
+        fill = self.state.simulator.state["fill"]
+        motor, clutch, locked = bench["motor_on"], bench["clutch_engaged"], bench["brake_locked"]
+        melted = bench["plug_melted"]
+        style = f"""<style>
+          #motor rect {{ fill: {'#7bc96f' if motor else '#d9d9d9'}; }}
+          #clutch-open {{ display: {'none' if clutch else 'inline'}; }}
+          #clutch-closed {{ display: {'inline' if clutch else 'none'}; }}
+          #clutch-closed rect {{ fill: #7bc96f; }}
+          #brake-body {{ fill: {'#e06666' if locked else '#f2c46d'}; }}
+          #plug {{ fill: {'#e06666' if melted else '#9e9e9e'}; }}
+          #oil {{ fill-opacity: {0.6 * fill:.3f}; }}
+        </style>"""
+        svg = re.sub(r'(<text id="motor-label"[^>]*>)[^<]*', rf"\g<1>{'on' if motor else 'off'}", self._svg)
+        brake_text = "locked" if locked else f"{self.state.brake_torque:g} N·m"
+        svg = re.sub(r'(<text id="brake-label"[^>]*>)[^<]*', rf"\g<1>{html.escape(brake_text)}", svg)
+        status = (f"Motor {'on' if motor else 'off'} · clutch {'engaged' if clutch else 'released'} · "
+                  f"brake {'locked' if locked else 'released'} · plug {'melted, oil drained' if melted else 'intact'}"
+                  f" · fill {100 * fill:.0f} %")
+        return f'{style}<div class="bench-schematic">{svg}</div><p class="bench-status">{status}</p>'
+
+    def _update(self, *_):
+        self._pane.object = self._render()
+
+    def __panel__(self):
+        return self._pane
+
+
+class Controls(pn.viewable.Viewer):
+    """The sidebar: mode, parameters with units, playback, bench buttons, units, download."""
+
+    state = param.ClassSelector(class_=BenchSession)
+
+    def __init__(self, **params):
+        super().__init__(**params)
+        s = self.state
+        self.mode = pn.widgets.Select.from_param(s.param.mode, name="Mode")
+        self.fill = pn.widgets.FloatInput.from_param(s.param.fill_percent, name="Oil fill [%]", step=5.0)
+        self.j1 = pn.widgets.FloatInput.from_param(s.param.J1, name="J1, pump side [kg·m²]", step=0.01)
+        self.j2 = pn.widgets.FloatInput.from_param(s.param.J2, name="J2, turbine side with flywheel [kg·m²]",
+                                                   step=0.05)
+        self.motor_model = pn.widgets.Select.from_param(
+            s.param.motor_model, name="Motor", options={"Induction curve": "induction", "Constant torque": "constant"})
+        self.motor_torque = pn.widgets.FloatInput.from_param(s.param.motor_torque,
+                                                             name="Motor torque, constant [N·m]", step=1.0)
+        self.brake_torque = pn.widgets.FloatInput.from_param(s.param.brake_torque, name="Brake torque [N·m]",
+                                                             step=1.0)
+        self.playback = pn.widgets.FloatInput.from_param(s.param.playback, name="Playback speed [× real time]",
+                                                         step=0.5)
+        self.play = pn.widgets.Button(name="Play", button_type="success")
+        self.pause = pn.widgets.Button(name="Pause", button_type="warning")
+        self.reset = pn.widgets.Button(name="Reset", button_type="default")
+        self.play.on_click(lambda _: s.play())
+        self.pause.on_click(lambda _: s.pause())
+        self.reset.on_click(lambda _: s.reset())
+        self.bench_buttons = []
+        for action in BENCH_ACTIONS:
+            button = pn.widgets.Button(name=BENCH_LABELS[action], button_type="primary", width=130)
+            button.on_click(lambda _, action=action: s.act(action))
+            self.bench_buttons.append(button)
+        self.torque_unit = pn.widgets.RadioButtonGroup.from_param(s.param.torque_unit, name="Torque unit",
+                                                                  options={"N·m": "N m", "daN·m": "daN m"})
+        self.speed_unit = pn.widgets.RadioButtonGroup.from_param(s.param.speed_unit, name="Speed unit",
+                                                                 options={"rpm": "rpm", "rad/s": "rad/s"})
+        self.download = pn.widgets.FileDownload(callback=lambda: io.StringIO(s.csv()), filename=s.csv_filename(),
+                                                label="Download run (CSV)", button_type="light")
+        s.param.watch(lambda _: setattr(self.download, "filename", s.csv_filename()), "mode")
+
+    def __panel__(self):
+        return pn.Column(
+            self.mode, self.fill, self.j1, self.j2, self.motor_model, self.motor_torque, self.brake_torque,
+            self.playback, pn.Row(self.play, self.pause, self.reset),
+            pn.pane.Markdown("**Bench**", margin=(10, 5, 0, 5)),
+            pn.GridBox(*self.bench_buttons, ncols=2),
+            pn.pane.Markdown("**Units**", margin=(10, 5, 0, 5)), self.torque_unit, self.speed_unit,
+            self.download, width=310)
+
+
+class Dashboard(pn.viewable.Viewer):
+    """The whole page; streams the run while the session plays."""
+
+    state = param.ClassSelector(class_=BenchSession)
+
+    def __init__(self, **params):
+        params.setdefault("state", BenchSession())
+        super().__init__(**params)
+        s = self.state
+        self.controls = Controls(state=s)
+        self.schematic = Schematic(state=s)
+        self.figures = RunFigures(s.end_time, s.simulator.params.plug_temperature)
+        self.characteristic = CharacteristicFigure()
+        self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
+        self.warning = pn.pane.Alert("", alert_type="warning", visible=False, sizing_mode="stretch_width")
+        self.clock = pn.pane.Markdown("", sizing_mode="stretch_width")
+        self._callback = None
+        self._ticks = 0
+        s.param.watch(self._on_revision, "revision")
+        s.param.watch(self._on_status, "status")
+        s.param.watch(self._on_messages, ["error", "warnings"])
+        s.param.watch(self._on_units, ["torque_unit", "speed_unit"])
+        self._on_revision()
+        self._on_messages()
+
+    def _on_revision(self, *_):
+        s = self.state
+        self.figures.show_run(s.run, self._x_end())
+        self.figures.show_ghost(s.ghost)
+        self.figures.show_events(s.simulator.events)
+        self.figures.show_plug_temperature(s.simulator.params.plug_temperature)
+        self._draw_characteristic()
+        self._draw_clock()
+
+    def _x_end(self):
+        s = self.state
+        return max(30.0, s.time + 30.0) if s.is_manual else s.end_time
+
+    def _draw_characteristic(self):
+        self.characteristic.show(*self.state.characteristic())
+
+    def _draw_clock(self):
+        s = self.state
+        total = "" if s.is_manual else f" of {s.end_time:g} s"
+        self.clock.object = f"**{s.status.capitalize()}** · t = {s.time:.2f} s{total} · {s.scenario.title}"
+
+    def _on_messages(self, *_):
+        s = self.state
+        self.error.object = html.escape(s.error)
+        self.error.visible = bool(s.error)
+        self.warning.object = "<br>".join(html.escape(w) for w in s.warnings)
+        self.warning.visible = bool(s.warnings)
+
+    def _on_units(self, *_):
+        self.figures.set_units(self.state.speed_unit, self.state.torque_unit)
+        self.characteristic.set_unit(self.state.torque_unit)
+
+    def _on_status(self, *_):
+        playing = self.state.status == "playing"
+        if playing and self._callback is None:
+            self._callback = pn.state.add_periodic_callback(self._tick, period=TICK_MS)
+        elif not playing:
+            self.stop()
+        self._draw_clock()
+
+    @staticmethod
+    def _connected():
+        """Whether a browser is still attached to this session (it may be gone long before it is destroyed)."""
+        context = pn.state.curdoc.session_context if pn.state.curdoc is not None else None
+        session = getattr(context, "session", None)
+        return session is None or session.connection_count > 0
+
+    def _tick(self):
+        s = self.state
+        if not self._connected():
+            s.pause()
+            return
+        before = len(s.simulator.events)
+        chunk = s.tick()
+        if chunk is not None:
+            self.figures.stream(chunk)
+        if len(s.simulator.events) != before:
+            self.figures.show_events(s.simulator.events)
+        if s.is_manual and s.time > self.figures.x_range.end - 2.0:
+            self.figures.x_range.end = self._x_end()
+        self._ticks += 1
+        if self._ticks % CHARACTERISTIC_EVERY == 0:
+            self._draw_characteristic()
+        self._draw_clock()
+
+    def stop(self):
+        """Stop streaming (pause, finish, or the session closing)."""
+        if self._callback is not None:
+            self._callback.stop()
+            self._callback = None
+
+    def sync_url(self, location):
+        location.sync(self.state, URL_FIELDS, on_error=self.state.reject_url)
+
+    def __panel__(self):
+        plots = [pn.pane.Bokeh(fig, sizing_mode="stretch_width") for fig in self.figures.figures.values()]
+        main = pn.Column(self.clock, self.error, self.warning, self.schematic, *plots,
+                         pn.pane.Bokeh(self.characteristic.figure, sizing_mode="stretch_width"),
+                         sizing_mode="stretch_width")
+        header = pn.pane.Markdown("## Fluid-coupling test bench", margin=(0, 10))
+        return pn.Column(header, pn.Row(self.controls, main, sizing_mode="stretch_width"),
+                         sizing_mode="stretch_width")
+
+
+def create_app():
+    """A new dashboard for one browser session, synced to its URL and cleaned up on close."""
+    dashboard = Dashboard()
+    if pn.state.location is not None:
+        dashboard.sync_url(pn.state.location)
+    pn.state.on_session_destroyed(lambda _context: dashboard.stop())
+    return dashboard

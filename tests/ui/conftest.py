@@ -1,0 +1,113 @@
+"""A dashboard server and a headless Chromium for the browser tests.
+
+The browser is the ``CHROMIUM`` variable, else Debian's /usr/bin/chromium,
+else Playwright's own where one is installed.
+"""
+
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
+                 "--disable-sync", "--no-first-run", "--disable-dev-shm-usage"]
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def chromium_path():
+    for candidate in (os.environ.get("CHROMIUM"), "/usr/bin/chromium", shutil.which("chromium")):
+        if candidate and Path(candidate).exists():
+            return candidate
+    return None
+
+
+@pytest.fixture(scope="session")
+def home(tmp_path_factory):
+    return tmp_path_factory.mktemp("home")
+
+
+@pytest.fixture(scope="session")
+def browser_type_launch_args(browser_type_launch_args, home):
+    args = {**browser_type_launch_args, "args": CHROMIUM_ARGS, "env": {**os.environ, "HOME": str(home)}}
+    path = chromium_path()
+    if path:
+        args["executable_path"] = path
+    return args
+
+
+def free_port():
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+@pytest.fixture(scope="session")
+def server(home, tmp_path_factory):
+    """``python -m app`` on a free port; yields its base URL."""
+    port = free_port()
+    log = tmp_path_factory.mktemp("server") / "server.log"
+    with open(log, "w") as out:
+        process = subprocess.Popen([sys.executable, "-m", "app", "--port", str(port)], cwd=ROOT, stdout=out,
+                                   stderr=subprocess.STDOUT, env={**os.environ, "HOME": str(home)})
+    url = f"http://localhost:{port}/"
+    deadline = time.monotonic() + 90
+    while True:
+        try:
+            with urllib.request.urlopen(url, timeout=5) as response:
+                if response.status == 200:
+                    break
+        except OSError:
+            if process.poll() is not None or time.monotonic() > deadline:
+                process.kill()
+                pytest.fail(f"the dashboard server did not start:\n{log.read_text()}")
+            time.sleep(0.3)
+    yield url
+    process.terminate()
+    try:
+        process.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        process.kill()
+    # Tornado may log a closed-websocket write when a page closes mid-message (bokeh/bokeh#7619);
+    # a traceback through this project's code is a failure.
+    text = log.read_text()
+    assert f'File "{ROOT}' not in text, text
+
+
+@pytest.fixture
+def dashboard(page, server):
+    """The page, loaded, with its run's data in the browser."""
+    page.set_default_timeout(20_000)
+    page.goto(server)
+    wait_for_data(page)
+    yield page
+    page.get_by_role("button", name="Pause", exact=True).click()
+
+
+LIVE = "window.Bokeh.documents[0].get_model_by_name('turbine_speed_rpm').data_source"
+
+
+def wait_for_data(page):
+    page.wait_for_function(f"() => window.Bokeh && window.Bokeh.documents.length > 0 && "
+                           f"window.Bokeh.documents[0].get_model_by_name('turbine_speed_rpm') !== null && "
+                           f"{LIVE}.data.time_s.length > 0")
+
+
+def column(page, name, source=LIVE):
+    """A column of the live data source, as the browser holds it."""
+    return page.evaluate(f"() => Array.from({source}.data['{name}'])")
+
+
+def ghost_column(page, name):
+    return page.evaluate(
+        "() => { const doc = window.Bokeh.documents[0];"
+        " const live = doc.get_model_by_name('turbine_speed_rpm').data_source;"
+        " for (const model of doc.all_models) {"
+        "   if (model.type === 'ColumnDataSource' && model !== live && model.data['pump_torque_Nm'] !== undefined)"
+        f"     return Array.from(model.data['{name}']); }}"
+        " return null; }")

@@ -1,0 +1,114 @@
+"""The dashboard in headless Chromium against a real server."""
+
+import pandas as pd
+from playwright.sync_api import expect
+
+from model import simulate
+from model.schema import REQUIRED_COLUMNS
+from tests.ui.conftest import LIVE, column, ghost_column, wait_for_data
+
+
+def rows(page):
+    return page.evaluate(f"() => {LIVE}.data.time_s.length")
+
+
+def test_page_loads_on_a_ready_default(dashboard):
+    expect(dashboard.get_by_label("Mode")).to_have_value("Braking")
+    options = dashboard.get_by_label("Mode").locator("option").all_inner_texts()
+    assert options == ["Mode 1", "Mode 2", "Mode 3", "Mode 4", "Braking", "Run-up", "Manual bench"]
+    for label in ("Oil fill [%]", "J1, pump side [kg·m²]", "J2, turbine side with flywheel [kg·m²]", "Motor",
+                  "Motor torque, constant [N·m]", "Brake torque [N·m]", "Playback speed [× real time]"):
+        expect(dashboard.get_by_label(label, exact=True)).to_be_visible()
+    for name in ("Play", "Pause", "Reset"):
+        expect(dashboard.get_by_role("button", name=name, exact=True)).to_be_visible()
+    assert rows(dashboard) == 601
+    assert column(dashboard, "turbine_speed_rpm")[-1] == 0.0
+    expect(dashboard.get_by_text("Motor on · clutch engaged · brake locked · plug intact")).to_be_visible()
+
+
+def test_braking_play_streams_until_the_turbine_is_locked(dashboard):
+    dashboard.get_by_label("Mode").select_option("Braking")
+    dashboard.get_by_role("button", name="Play", exact=True).click()
+    dashboard.wait_for_function(f"() => {LIVE}.data.time_s.length > 20 && {LIVE}.data.time_s.length < 300")
+    first = rows(dashboard)
+    dashboard.wait_for_timeout(500)
+    assert rows(dashboard) > first + 20, "the data grows while playing"
+    dashboard.wait_for_function(
+        f"() => {{ const s = {LIVE}.data.turbine_speed_rpm; return s.length > 150 && s[s.length - 1] === 0; }}",
+        timeout=15_000)
+    speeds = column(dashboard, "turbine_speed_rpm")
+    assert speeds[0] > 1300.0 and speeds[-1] == 0.0
+    expect(dashboard.get_by_text("Playing", exact=False).first).to_be_visible()
+
+
+def test_changing_the_fill_recomputes_the_curves(dashboard):
+    before = column(dashboard, "turbine_torque_Nm")
+    fill = dashboard.get_by_label("Oil fill [%]")
+    fill.fill("60")
+    fill.press("Enter")
+    dashboard.wait_for_function(
+        f"() => {LIVE}.data.turbine_torque_Nm[{LIVE}.data.turbine_torque_Nm.length - 1] !== {before[-1]}")
+    after = column(dashboard, "turbine_torque_Nm")
+    expected = simulate("braking", fill=0.6)["turbine_torque_Nm"]
+    assert len(after) == len(expected) and abs(after[-1] - expected[-1]) < 1e-6
+    assert after[-1] < before[-1], "less oil, less stall torque"
+    assert ghost_column(dashboard, "turbine_torque_Nm")[-1] == before[-1], "the previous run stays as a ghost"
+
+
+def test_bench_buttons_act_mid_run(dashboard):
+    dashboard.get_by_label("Mode").select_option("Run-up")
+    dashboard.wait_for_function(f"() => {LIVE}.data.time_s.length === 1001")
+    dashboard.get_by_role("button", name="Play", exact=True).click()
+    dashboard.wait_for_function(f"() => {LIVE}.data.time_s.length > 150 && {LIVE}.data.time_s.length < 400")
+    dashboard.get_by_role("button", name="Brake lock").click()
+    dashboard.wait_for_function(
+        f"() => {{ const s = {LIVE}.data.turbine_speed_rpm; return s.length > 200 && s[s.length - 1] === 0; }}")
+    speeds = column(dashboard, "turbine_speed_rpm")
+    assert max(speeds) > 500.0, "the turbine ran before the brake locked it"
+    labels = dashboard.evaluate("() => { for (const m of window.Bokeh.documents[0].all_models)"
+                                " if (m.type === 'ColumnDataSource' && m.data.label !== undefined)"
+                                " return Array.from(m.data.label); }")
+    assert "brake lock" in labels and "turbine held" in labels
+    expect(dashboard.get_by_text("brake locked", exact=False).first).to_be_visible()
+
+
+def test_csv_download_holds_the_schema(dashboard, tmp_path):
+    with dashboard.expect_download() as download:
+        dashboard.get_by_role("button", name="Download run (CSV)").click()
+    path = tmp_path / "run.csv"
+    download.value.save_as(path)
+    frame = pd.read_csv(path)
+    assert tuple(frame.columns[:len(REQUIRED_COLUMNS)]) == REQUIRED_COLUMNS
+    assert len(frame) == 601 and download.value.suggested_filename == "braking-run.csv"
+
+
+def test_url_with_parameters_opens_that_setup(page, server):
+    page.goto(server + "?mode=Run-up&fill=60.0&brake_torque=20.0")
+    wait_for_data(page)
+    expect(page.get_by_label("Mode")).to_have_value("Run-up")
+    expect(page.get_by_label("Oil fill [%]")).to_have_value("60")
+    expect(page.get_by_label("Brake torque [N·m]")).to_have_value("20")
+    page.wait_for_function(f"() => {LIVE}.data.time_s.length === 1001")
+    assert abs(column(page, "turbine_torque_Nm")[-1] - 20.0) < 0.05
+
+
+def test_changing_a_control_updates_the_url(dashboard):
+    dashboard.get_by_label("Mode").select_option("Mode 2")
+    dashboard.wait_for_function("() => window.location.search.includes('mode=Mode+2') "
+                                "|| window.location.search.includes('mode=Mode%202')")
+
+
+def test_invalid_value_shows_a_message(dashboard):
+    fill = dashboard.get_by_label("Oil fill [%]")
+    fill.fill("150")
+    fill.press("Enter")
+    expect(dashboard.get_by_text("Oil fill = 150")).to_be_visible()
+    expect(dashboard.get_by_text("is outside its valid range [0, 100] %")).to_be_visible()
+    expect(fill).to_have_value("80")
+    assert rows(dashboard) == 601, "the last good run stays"
+
+
+def test_bad_url_value_shows_a_message(page, server):
+    page.goto(server + "?fill=abc")
+    wait_for_data(page)
+    expect(page.get_by_text("could not be used", exact=False)).to_be_visible()
