@@ -9,6 +9,7 @@ gets a message and is put back, and the last good run stays.
 """
 
 import dataclasses
+import functools
 import io
 import time
 
@@ -47,8 +48,9 @@ def manual_scenario():
                     description="Everything at rest; run the bench with its buttons.")
 
 
+@functools.cache
 def scenario_for(mode):
-    """The scenario behind a mode label of ``MODES``."""
+    """The scenario behind a mode label of ``MODES`` (scenarios are immutable, so one serves every session)."""
     name = MODES[mode]
     return manual_scenario() if name == MANUAL else load_scenario(name)
 

@@ -23,6 +23,18 @@ BENCH_LABELS = {"motor_on": "Motor on", "motor_off": "Motor off", "clutch_engage
                 "clutch_release": "Clutch release", "brake_lock": "Brake lock", "brake_release": "Brake release"}
 
 
+class NumberInput(pn.widgets.FloatInput):
+    """A typed number, sent at once: Panel otherwise holds every change back 50 ms to merge bursts."""
+
+    _debounce = 0
+
+
+class Choice(pn.widgets.Select):
+    """A select whose choice is sent at once (see NumberInput)."""
+
+    _debounce = 0
+
+
 class Schematic(pn.viewable.Viewer):
     """The bench of Fig. 4 (``assets/bench.svg``), coloured by the live state."""
 
@@ -31,7 +43,7 @@ class Schematic(pn.viewable.Viewer):
     def __init__(self, **params):
         super().__init__(**params)
         self._svg = (ASSETS / "bench.svg").read_text(encoding="utf-8")
-        self._pane = pn.pane.HTML(self._render(), sizing_mode="stretch_width", min_height=150)
+        self._pane = pn.pane.HTML(self._render(), sizing_mode="stretch_width", height=190)
         self.state.param.watch(self._update, ["bench", "revision"])
 
     def _render(self):
@@ -57,7 +69,9 @@ class Schematic(pn.viewable.Viewer):
         return f'{style}<div class="bench-schematic">{svg}</div><p class="bench-status">{status}</p>'
 
     def _update(self, *_):
-        self._pane.object = self._render()
+        html_text = self._render()
+        if html_text != self._pane.object:
+            self._pane.object = html_text
 
     def __panel__(self):
         return self._pane
@@ -71,18 +85,18 @@ class Controls(pn.viewable.Viewer):
     def __init__(self, **params):
         super().__init__(**params)
         s = self.state
-        self.mode = pn.widgets.Select.from_param(s.param.mode, name="Mode")
-        self.fill = pn.widgets.FloatInput.from_param(s.param.fill_percent, name="Oil fill [%]", step=5.0)
-        self.j1 = pn.widgets.FloatInput.from_param(s.param.J1, name="J1, pump side [kg·m²]", step=0.01)
-        self.j2 = pn.widgets.FloatInput.from_param(s.param.J2, name="J2, turbine side with flywheel [kg·m²]",
+        self.mode = Choice.from_param(s.param.mode, name="Mode")
+        self.fill = NumberInput.from_param(s.param.fill_percent, name="Oil fill [%]", step=5.0)
+        self.j1 = NumberInput.from_param(s.param.J1, name="J1, pump side [kg·m²]", step=0.01)
+        self.j2 = NumberInput.from_param(s.param.J2, name="J2, turbine side with flywheel [kg·m²]",
                                                    step=0.05)
-        self.motor_model = pn.widgets.Select.from_param(
+        self.motor_model = Choice.from_param(
             s.param.motor_model, name="Motor", options={"Induction curve": "induction", "Constant torque": "constant"})
-        self.motor_torque = pn.widgets.FloatInput.from_param(s.param.motor_torque,
+        self.motor_torque = NumberInput.from_param(s.param.motor_torque,
                                                              name="Motor torque, constant [N·m]", step=1.0)
-        self.brake_torque = pn.widgets.FloatInput.from_param(s.param.brake_torque, name="Brake torque [N·m]",
+        self.brake_torque = NumberInput.from_param(s.param.brake_torque, name="Brake torque [N·m]",
                                                              step=1.0)
-        self.playback = pn.widgets.FloatInput.from_param(s.param.playback, name="Playback speed [× real time]",
+        self.playback = NumberInput.from_param(s.param.playback, name="Playback speed [× real time]",
                                                          step=0.5)
         self.play = pn.widgets.Button(name="Play", button_type="success")
         self.pause = pn.widgets.Button(name="Pause", button_type="warning")
@@ -128,7 +142,7 @@ class Dashboard(pn.viewable.Viewer):
         self.characteristic = CharacteristicFigure()
         self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
         self.warning = pn.pane.Alert("", alert_type="warning", visible=False, sizing_mode="stretch_width")
-        self.clock = pn.pane.Markdown("", sizing_mode="stretch_width")
+        self.clock = pn.pane.Markdown("", sizing_mode="stretch_width", height=30)
         self._callback = None
         self._ticks = 0
         s.param.watch(self._on_revision, "revision")

@@ -112,3 +112,14 @@ def test_bad_url_value_shows_a_message(page, server):
     page.goto(server + "?fill=abc")
     wait_for_data(page)
     expect(page.get_by_text("could not be used", exact=False)).to_be_visible()
+
+
+def test_unit_toggles_change_the_axes_not_the_data(dashboard):
+    torques = column(dashboard, "turbine_torque_Nm")
+    dashboard.get_by_role("button", name="daN·m").click()
+    dashboard.get_by_role("button", name="rad/s").click()
+    labels = ("() => [...window.Bokeh.documents[0].all_models]"
+              ".filter((m) => m.type === 'LinearAxis').map((m) => m.axis_label)")
+    dashboard.wait_for_function(f"() => ({labels})().includes('torque [daN·m]')")
+    dashboard.wait_for_function(f"() => ({labels})().includes('speed [rad/s]')")
+    assert column(dashboard, "turbine_torque_Nm") == torques, "the data stay in the schema's N m"
