@@ -1,4 +1,4 @@
-"""Command line: ``python -m model params | modes | run``.
+"""Command line: ``python -m model params | modes | run | import-csv | compare | fit``.
 
 Every error is one line on stderr, exit status 2, never a traceback.
 """
@@ -7,7 +7,10 @@ import argparse
 import json
 import sys
 
+from .compare import align, metrics
 from .errors import ModelInputError
+from .fit import fit
+from .importer import read_recording
 from .parameters import describe, parameter_names
 from .scenario import BUILTIN_NAMES, load_scenario
 from .simulator import METHODS, simulate
@@ -18,10 +21,10 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
-def _parse_assignment(text):
-    name, sep, value = text.partition("=")
+def _parse_assignment(text, option="--set", example="--set fill=0.7"):
+    name, sep, value = text.rpartition("=")
     if not sep or not name.strip():
-        raise ModelInputError(f"--set expects NAME=VALUE, such as --set fill=0.7, not {text!r}")
+        raise ModelInputError(f"{option} expects NAME=VALUE, such as {example}, not {text!r}")
     return name.strip(), value.strip()
 
 
@@ -69,6 +72,80 @@ def _run(args):
         print(f"  t = {event['time_s']:8.4f} s  {event['label']}")
 
 
+def _mapping(args):
+    return dict(_parse_assignment(text, "--map", "--map 'Drehzahl [U/min]=turbine_speed_rpm'") for text in args.map)
+
+
+def _metrics_lines(table):
+    lines = [f"  {'channel':20} {'RMSE':>10} {'max error':>10} {'R^2':>8} {'samples':>8}"]
+    for channel, row in table.items():
+        lines.append(f"  {channel:20} {row['rmse']:10.4g} {row['max_error']:10.4g} {row['r2']:8.4f} "
+                     f"{row['samples']:8d}")
+    return lines
+
+
+def _offset(args, recording, result):
+    if args.align:
+        return align(recording, result)
+    return 0.0 if args.offset is None else _number(args.offset, "--offset")
+
+
+def _import(args):
+    recording = read_recording(args.input, _mapping(args))
+    try:
+        recording.to_csv(args.out)
+    except OSError as error:
+        raise ModelInputError(f"cannot write {args.out!r}: {error.strerror or error}") from None
+    for line in recording.report():
+        print(line)
+    print(f"wrote {args.out}")
+
+
+def _compare(args):
+    recording = read_recording(args.measured, _mapping(args))
+    overrides = dict(_parse_assignment(text) for text in args.set)
+    result = simulate(args.mode or args.scenario, sample_interval=0.005, **overrides)
+    offset = _offset(args, recording, result)
+    table = metrics(recording, result, offset)
+    if not table:
+        raise ModelInputError("the recording and the run share no channel over a common time span")
+    print(f"{recording.name} against {result.scenario}, measured time + {offset:g} s:")
+    print("\n".join(_metrics_lines(table)))
+
+
+def _fit(args):
+    recording = read_recording(args.measured, _mapping(args))
+    overrides = dict(_parse_assignment(text) for text in args.set)
+    names = [name.strip() for name in args.fit.split(",") if name.strip()]
+    scenario = args.mode or args.scenario
+    offset = _offset(args, recording, simulate(scenario, sample_interval=0.005, **overrides))
+    result = fit(recording, scenario, names, offset=offset, **overrides)
+    print("\n".join(result.lines()))
+    print("before:")
+    print("\n".join(_metrics_lines(result.before)))
+    print("after:")
+    print("\n".join(_metrics_lines(result.after)))
+
+
+def _add_source(parser):
+    source = parser.add_mutually_exclusive_group(required=True)
+    source.add_argument("--mode", choices=BUILTIN_NAMES, help="a built-in scenario")
+    source.add_argument("--scenario", metavar="FILE.toml", help="a scenario file")
+    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override a parameter")
+
+
+def _add_recording(parser, name):
+    parser.add_argument(name, metavar="MEASURED.csv", help="a recorder CSV")
+    parser.add_argument("--map", action="append", default=[], metavar="SOURCE_COLUMN=channel",
+                        help="map a column, named exactly as in the file, to a schema channel")
+
+
+def _add_offset(parser):
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument("--offset", metavar="S", help="seconds added to the measured time")
+    group.add_argument("--align", action="store_true", help="find the offset by cross-correlating turbine speed")
+
+
 def build_parser():
     parser = _Parser(prog="python -m model", description="Virtual test bench of a hydrodynamic coupling.")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -77,15 +154,27 @@ def build_parser():
     params.set_defaults(handler=_params)
     commands.add_parser("modes", help="list the built-in scenarios").set_defaults(handler=_modes)
     run = commands.add_parser("run", help="simulate a scenario and write the run as CSV")
-    source = run.add_mutually_exclusive_group(required=True)
-    source.add_argument("--mode", choices=BUILTIN_NAMES, help="a built-in scenario")
-    source.add_argument("--scenario", metavar="FILE.toml", help="a scenario file")
-    run.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override a parameter")
+    _add_source(run)
     run.add_argument("--duration", metavar="S", help="run length [s] instead of the scenario's")
     run.add_argument("--sample-interval", metavar="S", default="0.01", help="output row spacing [s]")
     run.add_argument("--method", choices=METHODS, default="adaptive", help="integration method")
     run.add_argument("--out", required=True, metavar="FILE.csv", help="where to write the CSV")
     run.set_defaults(handler=_run)
+    importer = commands.add_parser("import-csv", help="read a recorder CSV into the project's schema")
+    _add_recording(importer, "input")
+    importer.add_argument("--out", required=True, metavar="OUT.csv", help="where to write the schema CSV")
+    importer.set_defaults(handler=_import)
+    compare = commands.add_parser("compare", help="RMSE, max error and R^2 of a recording against a run")
+    _add_recording(compare, "measured")
+    _add_source(compare)
+    _add_offset(compare)
+    compare.set_defaults(handler=_compare)
+    fitter = commands.add_parser("fit", help="fit parameters to a recording by least squares")
+    _add_recording(fitter, "measured")
+    _add_source(fitter)
+    _add_offset(fitter)
+    fitter.add_argument("--fit", required=True, metavar="NAME,NAME", help="parameters to fit, such as L,Phi,J2")
+    fitter.set_defaults(handler=_fit)
     return parser
 
 

@@ -37,22 +37,24 @@ class Groups:
     torque_scale: float
 
 
-def groups(params, w0, *, pump_inertia=None, fill=None):
+def groups(params, w0, *, pump_inertia=None, turbine_inertia=None, fill=None):
     """Groups of Eq. (17) for BenchParameters ``params`` at reference speed ``w0`` [rad/s].
 
     ``pump_inertia`` [kg m^2] defaults to ``J1``; pass ``J1 + J_motor`` for a
-    pump driven through a locked clutch.  ``fill`` [-] defaults to
-    ``params.fill`` (1 gives the paper's full torus).
+    pump driven through a locked clutch.  ``turbine_inertia`` defaults to
+    ``J2``; pass ``J2 - J_flywheel`` to read ``T2`` as torque meter 7.
+    ``fill`` [-] defaults to ``params.fill`` (1 gives the paper's full torus).
     """
     fill = params.fill if fill is None else fill
     pump_inertia = params.J1 if pump_inertia is None else pump_inertia
+    turbine_inertia = params.J2 if turbine_inertia is None else turbine_inertia
     inertia_scale = params.rho * circulating_area(params.A2, fill) * params.r2 ** 3
     return Groups(
         a_sq=inner_radius_sq(params.r1, params.r2, fill) / params.r2 ** 2,
         p=params.Phi / params.r2,
         L=params.L,
         Q1=pump_inertia / inertia_scale,
-        Q2=params.J2 / inertia_scale,
+        Q2=turbine_inertia / inertia_scale,
         w0=w0,
         velocity_scale=params.r2 * w0,
         torque_scale=inertia_scale * w0 * w0,

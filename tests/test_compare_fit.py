@@ -1,0 +1,136 @@
+"""Metrics, alignment, torques from speeds, and the fit's recovery of known parameters."""
+
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from model import make_parameters, simulate
+from model.compare import align, metrics, torques_from_speeds
+from model.fit import FitCancelledError, fit
+from model.importer import Recording, read_recording
+from tests.test_importer import ROOT
+
+TRUTH = {"L": 2.4, "Phi": 0.26, "J2": 0.42}
+NOISE = {"pump_speed_rpm": 3.0, "turbine_speed_rpm": 3.0, "pump_torque_Nm": 0.5, "turbine_torque_Nm": 0.5}
+
+
+def synthetic(scenario="runup", shift=0.0, seed=7, **parameters):
+    """A noisy recording of ``scenario`` made with ``parameters``, its clock started ``shift`` s late."""
+    result = simulate(scenario, sample_interval=0.01, **parameters)
+    rng = np.random.default_rng(seed)
+    keep = result["time_s"] >= shift
+    columns = {"time_s": result["time_s"][keep] - shift}
+    for channel, sigma in NOISE.items():
+        columns[channel] = result[channel][keep] + rng.normal(0.0, sigma, keep.sum())
+    return Recording(columns, {c: c for c in columns}, [])
+
+
+def test_metrics_match_a_hand_computation():
+    result = simulate("mode2")
+    measured = {"time_s": np.array([1.5, 2.0, 2.5, 3.0]), "turbine_speed_rpm": np.array([900.0, 1200.0, 1300.0,
+                                                                                         1390.0])}
+    table = metrics(Recording(measured, {}, []), result)["turbine_speed_rpm"]
+    simulated = np.interp(measured["time_s"], result["time_s"], result["turbine_speed_rpm"])
+    error = simulated - measured["turbine_speed_rpm"]
+    assert table["rmse"] == pytest.approx(np.sqrt(np.mean(error ** 2)))
+    assert table["max_error"] == pytest.approx(np.max(np.abs(error)))
+    spread = np.sum((measured["turbine_speed_rpm"] - measured["turbine_speed_rpm"].mean()) ** 2)
+    assert table["r2"] == pytest.approx(1 - np.sum(error ** 2) / spread)
+    assert table["samples"] == 4
+
+
+def test_metrics_use_only_the_common_span():
+    recording = Recording({"time_s": np.array([-1.0, 0.0, 5.0, 99.0]), "turbine_speed_rpm": np.zeros(4)}, {}, [])
+    assert metrics(recording, simulate("mode2"))["turbine_speed_rpm"]["samples"] == 2
+
+
+def test_a_perfect_recording_scores_perfectly():
+    result = simulate("mode2")
+    recording = Recording({name: result[name] for name in ("time_s", "turbine_speed_rpm")}, {}, [])
+    row = metrics(recording, result)["turbine_speed_rpm"]
+    assert row["rmse"] == 0.0 and row["r2"] == 1.0
+
+
+@pytest.mark.parametrize("shift", [0.0, 0.37, 0.8])
+def test_alignment_finds_the_event_onset(shift):
+    recording = synthetic("mode2", shift=shift)
+    assert align(recording, simulate("mode2")) == pytest.approx(shift, abs=0.011)
+
+
+def test_torques_from_speeds_follow_the_model():
+    """Eq. (18) backwards on simulated speeds gives back the simulated meter torques."""
+    result = simulate("mode2", sample_interval=0.002)
+    torques = torques_from_speeds(result["time_s"], result["pump_speed_rpm"], result["turbine_speed_rpm"],
+                                  make_parameters())
+    late = result["time_s"] > 1.3
+    for channel in ("pump_torque_Nm", "turbine_torque_Nm"):
+        assert np.max(np.abs(torques[channel][late] - result[channel][late])) < 0.05
+    assert np.max(np.abs(torques["fluid_velocity_m_s"][late] - result["fluid_velocity_m_s"][late])) < 0.01
+
+
+def test_fit_recovers_known_parameters_from_a_noisy_recording():
+    recording = synthetic(**TRUTH)
+    result = fit(recording, "runup", ["L", "Phi", "J2"])
+    for name, value in TRUTH.items():
+        assert result.values[name] == pytest.approx(value, rel=0.05), name
+        assert 0 < result.stderr[name] < 0.05 * value
+    for channel, sigma in NOISE.items():
+        assert result.after[channel]["rmse"] < 1.3 * sigma < result.before[channel]["rmse"]
+    assert result.lines()[0].startswith("L = 2.")
+
+
+def test_fit_with_an_offset_and_the_paper_samples():
+    recording = read_recording(ROOT / "assets" / "synthetic-mode2-ms.csv")
+    result = fit(recording, "mode2", ["L", "J2", "fill"])
+    hidden = {"L": 2.3, "J2": 0.38, "fill": 0.78}
+    for name, value in hidden.items():
+        assert result.values[name] == pytest.approx(value, rel=0.05), name
+
+
+def test_fit_can_be_cancelled_and_reports_progress():
+    seen = []
+    with pytest.raises(FitCancelledError, match="cancelled after 3 simulations"):
+        fit(synthetic(**TRUTH), "runup", ["L"], progress=lambda n, cost: seen.append(n), cancelled=lambda: len(seen) >= 3)
+    assert seen == [1, 2, 3]
+
+
+@pytest.mark.parametrize("names, message", [([], "name at least one parameter"), (["motor_model"], "cannot be fitted"),
+                                            (["L", "L"], "fitted once")])
+def test_fit_rejects_bad_names(names, message):
+    with pytest.raises(ValueError, match=message):
+        fit(synthetic(), "runup", names)
+
+
+def cli(*args):
+    return subprocess.run([sys.executable, "-m", "model", *args], capture_output=True, text=True, timeout=120)
+
+
+def test_cli_import_compare_fit(tmp_path):
+    sample = str(ROOT / "assets" / "synthetic-braking.csv")
+    done = cli("import-csv", sample, "--out", str(tmp_path / "b.csv"))
+    assert done.returncode == 0, done.stderr
+    assert "'M_T' -> turbine_torque_Nm" in done.stdout and "decanewton*meter -> N m (x 10)" in done.stdout
+    done = cli("compare", sample, "--mode", "braking", "--align")
+    assert done.returncode == 0 and "turbine_torque_Nm" in done.stdout
+    assert re.search(r"measured time \+ 0\.(49|5)", done.stdout), "the recorder started 0.5 s into the run"
+    done = cli("fit", str(ROOT / "assets" / "synthetic-mode2-ms.csv"), "--mode", "mode2", "--fit", "L,J2,fill")
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert lines[0].startswith("L = 2.") and " ± " in lines[0]
+    assert lines[1].startswith("J2 = 0.3") and lines[1].endswith("kg m^2")
+    assert "before:" in done.stdout and "after:" in done.stdout
+
+
+@pytest.mark.parametrize("args, message", [
+    (["import-csv", "absent.csv", "--out", "x.csv"], "cannot read 'absent.csv'"),
+    (["compare", "ASSET", "--mode", "braking", "--map", "nothing"], "--map expects NAME=VALUE"),
+    (["fit", "ASSET", "--mode", "braking", "--fit", "colour"], "'colour' cannot be fitted"),
+])
+def test_cli_errors_are_one_line(tmp_path, args, message):
+    args = [str(ROOT / "assets" / "synthetic-braking.csv") if a == "ASSET" else a for a in args]
+    done = cli(*args)
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1 and message in done.stderr, done.stderr
