@@ -93,7 +93,8 @@ def test_fit_with_an_offset_and_the_paper_samples():
 def test_fit_can_be_cancelled_and_reports_progress():
     seen = []
     with pytest.raises(FitCancelledError, match="cancelled after 3 simulations"):
-        fit(synthetic(**TRUTH), "runup", ["L"], progress=lambda n, cost: seen.append(n), cancelled=lambda: len(seen) >= 3)
+        fit(synthetic(**TRUTH), "runup", ["L"], progress=lambda n, cost: seen.append(n),
+            cancelled=lambda: len(seen) >= 3)
     assert seen == [1, 2, 3]
 
 
