@@ -1,4 +1,4 @@
-"""Bokeh figures of a run, in the model's column schema, with no Panel import.
+"""Bokeh figures of a run and of a measured recording, in the model's column schema, with no Panel import.
 
 Every data source carries the model's column names (``time_s``,
 ``turbine_speed_rpm``, ...) and values in the schema's units; the unit
@@ -17,6 +17,7 @@ from bokeh.models import (
     LegendItem,
     Line,
     Range1d,
+    Scatter,
     VSpan,
 )
 from bokeh.plotting import figure
@@ -62,6 +63,7 @@ class RunFigures:
     def __init__(self, duration, plug_temperature, height=210):
         self.source = ColumnDataSource(run_data())
         self.ghost = ColumnDataSource(run_data())
+        self.measured = ColumnDataSource(run_data())
         self.events = ColumnDataSource({"time_s": [], "label": []})
         self.x_range = Range1d(0.0, duration)
         self.figures = {}
@@ -71,16 +73,21 @@ class RunFigures:
                          tools="xpan,xwheel_zoom,reset", toolbar_location="right", x_axis_label="time [s]",
                          y_axis_label=label)
             fig.add_glyph(self.events, VSpan(x="time_s", line_color="#888888", line_dash="dotted"))
-            items = []
+            items, measured_renderers = [], []
             for column, legend, colour in lines:
                 ghost = fig.add_glyph(self.ghost, Line(x="time_s", y=column, line_color=colour, line_alpha=0.25,
                                                        line_width=2, line_dash="dashed"))
                 live = fig.add_glyph(self.source, Line(x="time_s", y=column, line_color=colour, line_width=2))
                 live.name = column
-                self._renderers += [(ghost, column, kind), (live, column, kind)]
+                measured = fig.add_glyph(self.measured, Scatter(x="time_s", y=column, size=3, fill_color=colour,
+                                                                line_color="#000000", line_alpha=0.4,
+                                                                fill_alpha=0.5))
+                self._renderers += [(ghost, column, kind), (live, column, kind), (measured, column, kind)]
                 items.append(LegendItem(label=legend, renderers=[live]))
+                measured_renderers.append(measured)
             fig.add_tools(HoverTool(renderers=[item.renderers[0] for item in items], mode="vline",
                                     tooltips=[("t", "@time_s{0.000} s"), ("value", "$y{0.000}")]))
+            items.append(LegendItem(label="measured", renderers=measured_renderers))
             fig.add_layout(Legend(items=items, location="top_left", click_policy="hide",
                                   label_text_font_size="9pt"))
             self.figures[key] = fig
@@ -119,6 +126,10 @@ class RunFigures:
 
     def show_ghost(self, result):
         self.ghost.data = run_data(result)
+
+    def show_measured(self, columns):
+        """Overlay a measured recording (schema columns, already aligned), or clear it with None."""
+        self.measured.data = run_data() if columns is None else {name: columns[name] for name in PLOTTED}
 
     def stream(self, chunk):
         """Append the rows of ``chunk``, a model Result."""

@@ -35,6 +35,8 @@ FIELDS = {
     "fill_percent": ("fill", 100.0, "Oil fill", "%"),
     "J1": ("J1", 1.0, "J1", "kg m^2"),
     "J2": ("J2", 1.0, "J2", "kg m^2"),
+    "L": ("L", 1.0, "Loss coefficient L", ""),
+    "Phi": ("Phi", 1.0, "Inertance length Phi", "m"),
     "motor_model": ("motor_model", None, "Motor", ""),
     "motor_torque": ("motor_torque", 1.0, "Motor torque", "N m"),
     "brake_torque": ("brake_torque", 1.0, "Brake torque", "N m"),
@@ -81,6 +83,8 @@ class BenchSession(param.Parameterized):
     fill_percent = param.Number(default=_default("fill_percent"), doc="Oil fill [%] of the working space.")
     J1 = param.Number(default=_default("J1"), doc="Pump-side inertia [kg m^2].")
     J2 = param.Number(default=_default("J2"), doc="Turbine-side inertia with flywheel [kg m^2].")
+    L = param.Number(default=_default("L"), doc="Loss coefficient of the circulation, Eq. (9) [-].")
+    Phi = param.Number(default=_default("Phi"), doc="Inertance length of the stream, Eq. (11) [m].")
     motor_model = param.Selector(default="induction", objects=["induction", "constant"], doc="Motor torque model.")
     motor_torque = param.Number(default=_default("motor_torque"), doc="Constant motor torque [N m].")
     brake_torque = param.Number(default=_default("brake_torque"), doc="Brake friction torque [N m].")
@@ -155,7 +159,7 @@ class BenchSession(param.Parameterized):
 
     # --- runs -------------------------------------------------------------
 
-    def _scenario_with_user_events(self):
+    def scenario_with_actions(self):
         """The mode's scenario with this session's bench actions replayed at their times."""
         base = self.scenario
         events = sorted((*base.events, *self._user_events), key=lambda event: event.time)
@@ -163,7 +167,7 @@ class BenchSession(param.Parameterized):
 
     def _new_simulator(self):
         interval = SAMPLE_INTERVAL[MANUAL] if self.is_manual else SAMPLE_INTERVAL["scripted"]
-        return Simulator(self._scenario_with_user_events(), sample_interval=interval, **self.model_parameters())
+        return Simulator(self.scenario_with_actions(), sample_interval=interval, **self.model_parameters())
 
     def _show(self, simulator, status, keep_ghost=True):
         if keep_ghost and self.simulator is not None and len(self.simulator.result()) > 1:

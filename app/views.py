@@ -8,15 +8,21 @@ from pathlib import Path
 import panel as pn
 import param
 
+from model.importer import MAX_BYTES
+
+from .measured import MeasuredSession
 from .plots import CharacteristicFigure, RunFigures
 from .state import BENCH_ACTIONS, BenchSession
 
 ASSETS = Path(__file__).resolve().parent.parent / "assets"
 TICK_MS = 50
 """Streaming period [ms]: 20 batches a second."""
+FIT_POLL_MS = 150
+"""How often a running fit's progress is shown [ms]."""
 CHARACTERISTIC_EVERY = 5
 """Ticks between redraws of the steady characteristic while streaming."""
-URL_FIELDS = {"mode": "mode", "fill_percent": "fill", "J1": "J1", "J2": "J2", "motor_model": "motor",
+URL_FIELDS = {"mode": "mode", "fill_percent": "fill", "J1": "J1", "J2": "J2", "L": "L", "Phi": "Phi",
+              "motor_model": "motor",
               "motor_torque": "motor_torque", "brake_torque": "brake_torque", "playback": "speed",
               "torque_unit": "torque_unit", "speed_unit": "speed_unit"}
 BENCH_LABELS = {"motor_on": "Motor on", "motor_off": "Motor off", "clutch_engage": "Clutch engage",
@@ -43,7 +49,7 @@ class Schematic(pn.viewable.Viewer):
     def __init__(self, **params):
         super().__init__(**params)
         self._svg = (ASSETS / "bench.svg").read_text(encoding="utf-8")
-        self._pane = pn.pane.HTML(self._render(), sizing_mode="stretch_width", height=190)
+        self._pane = pn.pane.HTML(self._render(), sizing_mode="stretch_width", height=215)
         self.state.param.watch(self._update, ["bench", "revision"])
 
     def _render(self):
@@ -90,6 +96,8 @@ class Controls(pn.viewable.Viewer):
         self.j1 = NumberInput.from_param(s.param.J1, name="J1, pump side [kg·m²]", step=0.01)
         self.j2 = NumberInput.from_param(s.param.J2, name="J2, turbine side with flywheel [kg·m²]",
                                                    step=0.05)
+        self.loss = NumberInput.from_param(s.param.L, name="Loss coefficient L [-]", step=0.1)
+        self.phi = NumberInput.from_param(s.param.Phi, name="Inertance length Φ [m]", step=0.01)
         self.motor_model = Choice.from_param(
             s.param.motor_model, name="Motor", options={"Induction curve": "induction", "Constant torque": "constant"})
         self.motor_torque = NumberInput.from_param(s.param.motor_torque,
@@ -119,12 +127,94 @@ class Controls(pn.viewable.Viewer):
 
     def __panel__(self):
         return pn.Column(
-            self.mode, self.fill, self.j1, self.j2, self.motor_model, self.motor_torque, self.brake_torque,
+            self.mode, self.fill, self.j1, self.j2, self.loss, self.phi, self.motor_model, self.motor_torque,
+            self.brake_torque,
             self.playback, pn.Row(self.play, self.pause, self.reset),
             pn.pane.Markdown("**Bench**", margin=(10, 5, 0, 5)),
             pn.GridBox(*self.bench_buttons, ncols=2),
             pn.pane.Markdown("**Units**", margin=(10, 5, 0, 5)), self.torque_unit, self.speed_unit,
             self.download, width=310)
+
+
+class MeasuredPanel(pn.viewable.Viewer):
+    """Upload a recording, map its columns, align it, read the metrics, fit the model to it."""
+
+    measured = param.ClassSelector(class_=MeasuredSession)
+
+    def __init__(self, **params):
+        super().__init__(**params)
+        m = self.measured
+        self.dropper = pn.widgets.FileDropper(name="Measured recording", accepted_filetypes=[".csv", ".txt"],
+                                              max_file_size=f"{MAX_BYTES // 2**20}MB", multiple=False,
+                                              sizing_mode="stretch_width")
+        self.dropper.param.watch(self._on_upload, "value")
+        self.file = pn.pane.Str(f"No recording yet ({m.limit_text}; nothing is stored on the server).",
+                                sizing_mode="stretch_width")
+        self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
+        self.mapping = pn.widgets.TextAreaInput.from_param(
+            m.param.mapping, name="Column mapping, one SOURCE_COLUMN=channel per line", height=70,
+            placeholder="Drehzahl T [U/min]=turbine_speed_rpm", sizing_mode="stretch_width")
+        self.remap = pn.widgets.Button(name="Apply mapping", button_type="default")
+        self.remap.on_click(lambda _: m.remap())
+        self.offset = NumberInput.from_param(m.param.offset, name="Time offset [s]", step=0.05, width=150)
+        self.align = pn.widgets.Button(name="Align automatically", button_type="default")
+        self.align.on_click(lambda _: m.auto_align())
+        self.table = pn.pane.DataFrame(None, sizing_mode="stretch_width", index=True)
+        self.fit_names = pn.widgets.MultiChoice.from_param(m.param.fit_names, name="Parameters to fit")
+        self.fit = pn.widgets.Button(name="Fit", button_type="primary")
+        self.fit.on_click(lambda _: m.start_fit())
+        self.cancel = pn.widgets.Button(name="Cancel fit", button_type="warning")
+        self.cancel.on_click(lambda _: m.cancel_fit())
+        self.apply = pn.widgets.Button(name="Apply fitted values", button_type="success", disabled=True)
+        self.apply.on_click(lambda _: m.apply_fit())
+        self.progress = pn.indicators.Progress(active=False, value=-1, width=200, visible=False)
+        self.fit_text = pn.pane.Str("", sizing_mode="stretch_width")
+        m.param.watch(self._on_recording, ["report", "filename"])
+        m.param.watch(self._on_error, "error")
+        m.param.watch(self._on_table, "table")
+        m.param.watch(self._on_fit, ["fit_status", "fit_evaluations", "fit_message"])
+
+    def _on_upload(self, event):
+        for filename, data in (event.new or {}).items():
+            self.measured.load(filename, data if isinstance(data, bytes) else str(data).encode("utf-8"))
+
+    def _on_recording(self, *_):
+        m = self.measured
+        self.file.object = f"{m.filename}\n" + "\n".join(m.report)
+
+    def _on_error(self, *_):
+        self.error.object = html.escape(self.measured.error)
+        self.error.visible = bool(self.measured.error)
+
+    def _on_table(self, *_):
+        import pandas as pd
+
+        rows = {channel: {"RMSE": row["rmse"], "max error": row["max_error"], "R²": row["r2"],
+                          "samples": row["samples"]} for channel, row in self.measured.table.items()}
+        self.table.object = pd.DataFrame.from_dict(rows, orient="index") if rows else None
+
+    def _on_fit(self, *_):
+        m = self.measured
+        running = m.fit_status == "running"
+        self.progress.visible = self.progress.active = running
+        self.apply.disabled = m.fit_status != "done"
+        if running:
+            self.fit_text.object = f"fitting: {m.fit_evaluations} simulations"
+        elif m.fit_status == "done":
+            before = {c: row["rmse"] for c, row in m.fit_result.before.items()}
+            after = {c: row["rmse"] for c, row in m.fit_result.after.items()}
+            lines = m.fit_result.lines() + ["RMSE before -> after:"]
+            lines += [f"  {c}: {before[c]:.4g} -> {after[c]:.4g}" for c in after]
+            self.fit_text.object = "\n".join(lines)
+        else:
+            self.fit_text.object = m.fit_message
+
+    def __panel__(self):
+        return pn.Card(
+            self.dropper, self.file, self.error, pn.Row(self.mapping, self.remap),
+            pn.Row(self.offset, self.align), self.table,
+            pn.Row(self.fit_names, self.fit, self.cancel, self.apply), self.progress, self.fit_text,
+            title="Measured data", collapsed=False, sizing_mode="stretch_width")
 
 
 class Dashboard(pn.viewable.Viewer):
@@ -137,6 +227,11 @@ class Dashboard(pn.viewable.Viewer):
         super().__init__(**params)
         s = self.state
         self.controls = Controls(state=s)
+        self.measured = MeasuredSession(bench=s)
+        self.measured_panel = MeasuredPanel(measured=self.measured)
+        self.measured.param.watch(self._on_measured, "revision")
+        self.measured.param.watch(self._on_fit_status, "fit_status")
+        self._fit_callback = None
         self.schematic = Schematic(state=s)
         self.figures = RunFigures(s.end_time, s.simulator.params.plug_temperature)
         self.characteristic = CharacteristicFigure()
@@ -160,6 +255,18 @@ class Dashboard(pn.viewable.Viewer):
         self.figures.show_plug_temperature(s.simulator.params.plug_temperature)
         self._draw_characteristic()
         self._draw_clock()
+
+    def _on_measured(self, *_):
+        self.figures.show_measured(self.measured.overlay())
+
+    def _on_fit_status(self, *_):
+        if self.measured.fit_status == "running" and self._fit_callback is None:
+            self._fit_callback = pn.state.add_periodic_callback(self._poll_fit, period=FIT_POLL_MS)
+
+    def _poll_fit(self):
+        if not self.measured.poll() and self._fit_callback is not None:
+            self._fit_callback.stop()
+            self._fit_callback = None
 
     def _x_end(self):
         s = self.state
@@ -223,6 +330,14 @@ class Dashboard(pn.viewable.Viewer):
             self._callback.stop()
             self._callback = None
 
+    def close(self):
+        """The session is closing: stop streaming, cancel a fit, stop following it."""
+        self.stop()
+        self.measured.stop()
+        if self._fit_callback is not None:
+            self._fit_callback.stop()
+            self._fit_callback = None
+
     def sync_url(self, location):
         location.sync(self.state, URL_FIELDS, on_error=self.state.reject_url)
 
@@ -230,7 +345,7 @@ class Dashboard(pn.viewable.Viewer):
         plots = [pn.pane.Bokeh(fig, sizing_mode="stretch_width") for fig in self.figures.figures.values()]
         main = pn.Column(self.clock, self.error, self.warning, self.schematic, *plots,
                          pn.pane.Bokeh(self.characteristic.figure, sizing_mode="stretch_width"),
-                         sizing_mode="stretch_width")
+                         self.measured_panel, sizing_mode="stretch_width")
         header = pn.pane.Markdown("## Fluid-coupling test bench", margin=(0, 10))
         return pn.Column(header, pn.Row(self.controls, main, sizing_mode="stretch_width"),
                          sizing_mode="stretch_width")
@@ -241,5 +356,5 @@ def create_app():
     dashboard = Dashboard()
     if pn.state.location is not None:
         dashboard.sync_url(pn.state.location)
-    pn.state.on_session_destroyed(lambda _context: dashboard.stop())
+    pn.state.on_session_destroyed(lambda _context: dashboard.close())
     return dashboard

@@ -64,7 +64,7 @@ def align(recording, result, channel="turbine_speed_rpm", max_shift=None):
             continue
         error = float(np.mean((simulated[keep] - measured[keep]) ** 2))
         if error < best_error:
-            best, best_error = float(shift), error
+            best, best_error = round(float(shift), 9), error
     return best
 
 

@@ -1,0 +1,106 @@
+"""Measured data in the dashboard's state: upload, mapping, alignment, metrics, fit, isolation."""
+
+import time
+
+import numpy as np
+import pytest
+
+from app.measured import MeasuredSession, parse_mapping
+from app.state import BenchSession
+from model.compare import metrics
+from model.importer import MAX_BYTES, read_recording
+from tests.test_importer import ROOT
+
+SAMPLE = ROOT / "assets" / "synthetic-braking.csv"
+
+
+@pytest.fixture
+def measured():
+    return MeasuredSession(bench=BenchSession())
+
+
+def upload(measured, path=SAMPLE):
+    measured.load(path.name, path.read_bytes())
+
+
+def wait_for_fit(measured, timeout=30.0):
+    deadline = time.monotonic() + timeout
+    while measured.poll():
+        assert time.monotonic() < deadline, "the fit did not finish"
+        time.sleep(0.02)
+
+
+def test_upload_gives_overlay_and_metrics(measured):
+    upload(measured)
+    assert measured.error == "" and measured.filename == "synthetic-braking.csv"
+    expected = metrics(read_recording(SAMPLE), measured.bench.run)
+    assert measured.table.keys() == expected.keys()
+    assert measured.table["turbine_speed_rpm"]["rmse"] == pytest.approx(expected["turbine_speed_rpm"]["rmse"])
+    overlay = measured.overlay()
+    assert np.all(np.isnan(overlay["oil_temperature_C"])) and overlay["turbine_torque_Nm"][0] > 20.0
+
+
+def test_bad_upload_keeps_the_previous_overlay(measured):
+    upload(measured)
+    revision, table = measured.revision, dict(measured.table)
+    measured.load("photo.png", b"\x89PNG\r\n\x1a\n\x00\x00")
+    assert measured.error.startswith("photo.png: the file is binary or undecodable")
+    assert measured.filename == "synthetic-braking.csv" and measured.table == table
+    assert measured.revision == revision
+    measured.load("big.csv", b"x" * (MAX_BYTES + 1))
+    assert "over the CSV up to 20 MiB limit" in measured.error
+
+
+def test_mapping_reads_other_columns(measured):
+    measured.load("de.csv", b"Zeit [s];Drehzahl T [U/min]\n0;1386\n1;1386\n2;0\n")
+    assert "no time column" in measured.error
+    measured.mapping = "Zeit [s]=time_s\nDrehzahl T [U/min]=turbine_speed_rpm"
+    measured.remap()
+    assert measured.error == "" and "turbine_speed_rpm" in measured.table
+
+
+def test_bad_mapping_line():
+    with pytest.raises(ValueError, match="mapping line 2: write SOURCE_COLUMN=channel"):
+        parse_mapping("a=time_s\nnonsense")
+
+
+def test_alignment_and_offset_rescore(measured):
+    upload(measured)
+    before = measured.table["turbine_speed_rpm"]["rmse"]
+    measured.auto_align()
+    assert measured.offset == pytest.approx(0.5, abs=0.011)
+    assert measured.table["turbine_speed_rpm"]["rmse"] < 0.2 * before
+
+
+def test_fit_in_the_background_and_apply(measured):
+    measured.bench.mode = "Mode 2"
+    upload(measured, ROOT / "assets" / "synthetic-mode2-ms.csv")
+    measured.fit_names = ["L", "J2", "fill"]
+    measured.start_fit()
+    assert measured.fit_status == "running"
+    wait_for_fit(measured)
+    assert measured.fit_status == "done" and measured.fit_evaluations > 3
+    values = measured.fit_result.values
+    assert values["J2"] == pytest.approx(0.38, rel=0.05) and values["fill"] == pytest.approx(0.78, rel=0.05)
+    measured.apply_fit()
+    bench = measured.bench
+    assert bench.J2 == pytest.approx(values["J2"]) and bench.fill_percent == pytest.approx(100 * values["fill"])
+    assert bench.L == pytest.approx(values["L"]) and bench.error == ""
+    assert measured.table["turbine_speed_rpm"]["rmse"] < 5.0, "the recomputed run fits the recording"
+
+
+def test_fit_can_be_cancelled(measured):
+    upload(measured)
+    measured.fit_names = ["L", "Phi", "J2", "fill"]
+    measured.start_fit()
+    measured.cancel_fit()
+    wait_for_fit(measured)
+    assert measured.fit_status in ("cancelled", "done")
+    if measured.fit_status == "cancelled":
+        assert "cancelled after" in measured.fit_message
+
+
+def test_sessions_do_not_share_uploads():
+    first, second = MeasuredSession(bench=BenchSession()), MeasuredSession(bench=BenchSession())
+    upload(first)
+    assert second.recording is None and second.table == {} and second.filename == ""

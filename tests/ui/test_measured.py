@@ -1,0 +1,54 @@
+"""Measured data in the browser: upload and overlay, a bad file, a fit that sets the controls."""
+
+import re
+
+import pytest
+from playwright.sync_api import expect
+
+from tests.test_importer import ROOT
+
+OVERLAY_ROWS = ("() => [...window.Bokeh.documents[0].all_models].filter((m) => m.type === 'GlyphRenderer'"
+                " && m.glyph.type === 'Scatter' && m.glyph.y.field === 'turbine_speed_rpm')"
+                ".map((r) => r.data_source.data.time_s.length)[0]")
+
+
+def upload(page, name):
+    page.locator("input[type=file]").first.set_input_files(str(ROOT / "assets" / name))
+
+
+def test_upload_shows_overlay_and_metrics(dashboard):
+    upload(dashboard, "synthetic-braking.csv")
+    dashboard.wait_for_function(f"() => ({OVERLAY_ROWS})() === 551")
+    expect(dashboard.get_by_text("'M_T' -> turbine_torque_Nm")).to_be_visible()
+    expect(dashboard.locator("table").get_by_text("turbine_torque_Nm", exact=True)).to_be_visible()
+    dashboard.get_by_role("button", name="Align automatically").click()
+    expect(dashboard.get_by_label("Time offset [s]")).to_have_value("0.49")
+
+
+def test_bad_file_shows_a_message_and_keeps_the_overlay(dashboard, tmp_path):
+    upload(dashboard, "synthetic-braking.csv")
+    dashboard.wait_for_function(f"() => ({OVERLAY_ROWS})() === 551")
+    bad = tmp_path / "broken.csv"
+    bad.write_text("Time [s];Turbine speed [rpm]\n0;1\n1;fast\n", encoding="utf-8")
+    dashboard.locator("input[type=file]").first.set_input_files(str(bad))
+    expect(dashboard.get_by_text("broken.csv: row 3, column 'Turbine speed [rpm]': 'fast' is not a number")
+           ).to_be_visible()
+    assert dashboard.evaluate(OVERLAY_ROWS) == 551, "the previous overlay stays"
+
+
+def test_fit_sets_the_controls(dashboard):
+    dashboard.get_by_label("Mode").select_option("Mode 2")
+    upload(dashboard, "synthetic-mode2-ms.csv")
+    dashboard.wait_for_function(f"() => ({OVERLAY_ROWS})() === 1201")
+    dashboard.get_by_role("button", name="Fit", exact=True).click()
+    expect(dashboard.get_by_text("RMSE before -> after:")).to_be_visible(timeout=30_000)
+    dashboard.get_by_role("button", name="Apply fitted values").click()
+    j2 = dashboard.get_by_label("J2, turbine side with flywheel [kg·m²]")
+    expect(j2).not_to_have_value("0.35")
+    text = dashboard.get_by_text("RMSE before -> after:").inner_text()
+    fitted = dict(re.findall(r"^(L|Phi|J2) = ([0-9.e+-]+) ±", text, flags=re.MULTILINE))
+    assert set(fitted) == {"L", "Phi", "J2"}
+    assert float(j2.input_value()) == pytest.approx(float(fitted["J2"]), rel=1e-5)
+    assert float(dashboard.get_by_label("Loss coefficient L [-]").input_value()) == pytest.approx(
+        float(fitted["L"]), rel=1e-5)
+    assert float(fitted["J2"]) == pytest.approx(0.38, rel=0.05), "the hidden inertia of the sample"
