@@ -62,8 +62,8 @@ class RunFigures:
 
     def __init__(self, duration, plug_temperature, height=210):
         self.source = ColumnDataSource(run_data())
-        self.ghost = ColumnDataSource(run_data())
-        self.measured = ColumnDataSource(run_data())
+        self.ghost = ColumnDataSource(run_data(), name="ghost")
+        self.measured = ColumnDataSource(run_data(), name="measured")
         self.events = ColumnDataSource({"time_s": [], "label": []})
         self.x_range = Range1d(0.0, duration)
         self.figures = {}

@@ -104,10 +104,4 @@ def column(page, name, source=LIVE):
 
 
 def ghost_column(page, name):
-    return page.evaluate(
-        "() => { const doc = window.Bokeh.documents[0];"
-        " const live = doc.get_model_by_name('turbine_speed_rpm').data_source;"
-        " for (const model of doc.all_models) {"
-        "   if (model.type === 'ColumnDataSource' && model !== live && model.data['pump_torque_Nm'] !== undefined)"
-        f"     return Array.from(model.data['{name}']); }}"
-        " return null; }")
+    return column(page, name, source="window.Bokeh.documents[0].get_model_by_name('ghost')")

@@ -7,9 +7,7 @@ from playwright.sync_api import expect
 
 from tests.test_importer import ROOT
 
-OVERLAY_ROWS = ("() => [...window.Bokeh.documents[0].all_models].filter((m) => m.type === 'GlyphRenderer'"
-                " && m.glyph.type === 'Scatter' && m.glyph.y.field === 'turbine_speed_rpm')"
-                ".map((r) => r.data_source.data.time_s.length)[0]")
+OVERLAY_ROWS = "() => window.Bokeh.documents[0].get_model_by_name('measured').data.time_s.length"
 
 
 def upload(page, name):
