@@ -180,7 +180,8 @@ class MeasuredPanel(pn.viewable.Viewer):
 
     def _on_recording(self, *_):
         m = self.measured
-        self.file.object = f"{m.filename}\n" + "\n".join(m.report)
+        # Panel's Str pane renders its text as HTML, so names from the upload are escaped here.
+        self.file.object = html.escape(f"{m.filename}\n" + "\n".join(m.report))
 
     def _on_error(self, *_):
         self.error.object = html.escape(self.measured.error)
@@ -201,13 +202,14 @@ class MeasuredPanel(pn.viewable.Viewer):
         if running:
             self.fit_text.object = f"fitting: {m.fit_evaluations} simulations"
         elif m.fit_status == "done":
-            before = {c: row["rmse"] for c, row in m.fit_result.before.items()}
-            after = {c: row["rmse"] for c, row in m.fit_result.after.items()}
-            lines = m.fit_result.lines() + ["RMSE before -> after:"]
-            lines += [f"  {c}: {before[c]:.4g} -> {after[c]:.4g}" for c in after]
-            self.fit_text.object = "\n".join(lines)
+            result = m.fit_result
+            lines = [f"{line}   (was {result.initial[name]:.6g})" for name, line in zip(result.values, result.lines(),
+                                                                                       strict=True)]
+            lines += ["RMSE before -> after:"]
+            lines += [f"  {c}: {result.before[c]['rmse']:.4g} -> {row['rmse']:.4g}" for c, row in result.after.items()]
+            self.fit_text.object = html.escape("\n".join(lines))
         else:
-            self.fit_text.object = m.fit_message
+            self.fit_text.object = html.escape(m.fit_message)
 
     def __panel__(self):
         return pn.Card(

@@ -7,11 +7,11 @@ import argparse
 import json
 import sys
 
-from .compare import align, metrics
+from .compare import align, metrics, torques_from_speeds
 from .errors import ModelInputError
 from .fit import fit
 from .importer import read_recording
-from .parameters import describe, parameter_names
+from .parameters import describe, make_parameters, parameter_names
 from .scenario import BUILTIN_NAMES, load_scenario
 from .simulator import METHODS, simulate
 
@@ -111,6 +111,14 @@ def _compare(args):
         raise ModelInputError("the recording and the run share no channel over a common time span")
     print(f"{recording.name} against {result.scenario}, measured time + {offset:g} s:")
     print("\n".join(_metrics_lines(table)))
+    speeds = ("pump_speed_rpm", "turbine_speed_rpm")
+    measured_torques = [c for c in ("pump_torque_Nm", "turbine_torque_Nm") if c in recording.columns]
+    if all(c in recording.columns for c in speeds) and measured_torques:
+        params = make_parameters(load_scenario(args.mode or args.scenario).parameters, **overrides)
+        computed = torques_from_speeds(recording["time_s"], *(recording[c] for c in speeds), params)
+        columns = {"time_s": recording["time_s"], **{c: computed[c] for c in measured_torques}}
+        print("torques computed from the measured speeds by Eq. (18), against the measured torques:")
+        print("\n".join(_metrics_lines(metrics(recording, columns, channels=measured_torques))))
 
 
 def _fit(args):
@@ -187,4 +195,7 @@ def main(argv=None):
         return 2
     except BrokenPipeError:
         sys.stderr.close()
+    except Exception as error:  # noqa: BLE001 - a user never sees a traceback; the message says what broke
+        print(f"python -m model: internal error, please report: {type(error).__name__}: {error}", file=sys.stderr)
+        return 1
     return 0

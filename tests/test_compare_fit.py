@@ -117,6 +117,8 @@ def test_cli_import_compare_fit(tmp_path):
     done = cli("compare", sample, "--mode", "braking", "--align")
     assert done.returncode == 0 and "turbine_torque_Nm" in done.stdout
     assert re.search(r"measured time \+ 0\.(49|5)", done.stdout), "the recorder started 0.5 s into the run"
+    done = cli("compare", str(ROOT / "assets" / "synthetic-mode2-ms.csv"), "--mode", "mode2")
+    assert done.returncode == 0 and "torques computed from the measured speeds by Eq. (18)" in done.stdout
     done = cli("fit", str(ROOT / "assets" / "synthetic-mode2-ms.csv"), "--mode", "mode2", "--fit", "L,J2,fill")
     assert done.returncode == 0, done.stderr
     lines = done.stdout.splitlines()

@@ -50,3 +50,13 @@ def test_fit_sets_the_controls(dashboard):
     assert float(dashboard.get_by_label("Loss coefficient L [-]").input_value()) == pytest.approx(
         float(fitted["L"]), rel=1e-5)
     assert float(fitted["J2"]) == pytest.approx(0.38, rel=0.05), "the hidden inertia of the sample"
+
+
+def test_names_are_shown_as_text_not_html(dashboard, tmp_path):
+    hostile = tmp_path / "<img src=x onerror=alert(1)>.csv"
+    hostile.write_text("Time [s],<b>bold</b>,Turbine speed [rpm]\n0,1,1386\n1,2,1386\n", encoding="utf-8")
+    dashboard.locator("input[type=file]").first.set_input_files(str(hostile))
+    expect(dashboard.get_by_text("ignored columns: '<b>bold</b>'")).to_be_visible()
+    expect(dashboard.get_by_text("<img src=x onerror=alert(1)>.csv").first).to_be_visible()
+    assert dashboard.locator("b", has_text="bold").count() == 0
+    assert dashboard.locator("img[src=x]").count() == 0
