@@ -8,6 +8,7 @@ fit runs in a worker thread; the thread only writes plain attributes and
 
 import threading
 
+import numpy as np
 import param
 
 from model import ModelInputError
@@ -108,8 +109,6 @@ class MeasuredSession(param.Parameterized):
 
     def overlay(self):
         """The recording aligned to the run, in the schema's columns (NaN where a channel is missing)."""
-        import numpy as np
-
         if self.recording is None:
             return None
         size = len(self.recording["time_s"])

@@ -172,7 +172,8 @@ def event_values(y, p, m, g):
 
 
 @jit
-def _record(y, p, m, row):
+def record(y, p, m, row):
+    """Fill ``row`` with the state and the observed torques."""
     dydt = np.empty(N_STATE)
     obs = np.empty(N_OBS)
     evaluate(y, p, m, dydt, obs)
@@ -303,7 +304,7 @@ def integrate_adaptive(t, y, t_end, h, rtol, atol, h_max, p, m, armed, sample_ti
             _dense(r, theta_end, y_new)
         while n_samples < sample_times.size and sample_times[n_samples] <= t_new:
             _dense(r, (sample_times[n_samples] - t) / h, y_mid)
-            _record(y_mid, p, m, samples[n_samples])
+            record(y_mid, p, m, samples[n_samples])
             n_samples += 1
         t = t_new
         y[:] = y_new
@@ -313,7 +314,7 @@ def integrate_adaptive(t, y, t_end, h, rtol, atol, h_max, p, m, armed, sample_ti
         k1[:] = k7
         h *= min(5.0, max(0.2, 0.9 * err ** -0.2)) if err > 0.0 else 5.0
     while n_samples < sample_times.size and sample_times[n_samples] <= t_end:
-        _record(y, p, m, samples[n_samples])
+        record(y, p, m, samples[n_samples])
         n_samples += 1
     return STATUS_DONE, t, h, n_samples, -1, n_steps
 
@@ -365,7 +366,7 @@ def integrate_paper(t, y, t_end, dt, p, m, armed, sample_times, samples):
         while n_samples < sample_times.size and sample_times[n_samples] <= t_new:
             theta = (sample_times[n_samples] - t) / h
             y_mid[:] = y + theta * (y_new - y)
-            _record(y_mid, p, m, samples[n_samples])
+            record(y_mid, p, m, samples[n_samples])
             n_samples += 1
         t = t_new
         y[:] = y_new

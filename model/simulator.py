@@ -246,7 +246,7 @@ class Simulator:
 
     def _sample_now(self):
         row = np.empty(k.N_STATE + k.N_OBS)
-        k._record(self._y, self._p, self._m, row)
+        k.record(self._y, self._p, self._m, row)
         return np.concatenate(([self.time], row))[None, :]
 
     def _integrate(self, t_end):
