@@ -107,7 +107,8 @@ class RunFigures:
         return {"time_s": [0.0, 1e6], "oil_temperature_C": [plug_temperature, plug_temperature]}
 
     def show_plug_temperature(self, plug_temperature):
-        self.plug_limit.data = self._plug_data(plug_temperature)
+        if self.plug_limit.data["oil_temperature_C"][0] != plug_temperature:
+            self.plug_limit.data = self._plug_data(plug_temperature)
 
     def set_units(self, speed_unit, torque_unit):
         """Show speeds in ``rpm`` or ``rad/s`` and torques in ``N m`` or ``daN m``."""
@@ -122,7 +123,8 @@ class RunFigures:
     def show_run(self, result, duration):
         """Replace the live data by ``result`` (a whole run, or a run's first row)."""
         self.source.data = run_data(result)
-        self.x_range.end = duration
+        if self.x_range.end != duration:
+            self.x_range.end = duration
 
     def show_ghost(self, result):
         self.ghost.data = run_data(result)
@@ -138,8 +140,9 @@ class RunFigures:
 
     def show_events(self, events):
         """Mark the bench events (scenario, user and bench switches) on every plot."""
-        self.events.data = {"time_s": [event["time_s"] for event in events],
-                            "label": [event["label"] for event in events]}
+        data = {"time_s": [event["time_s"] for event in events], "label": [event["label"] for event in events]}
+        if data != dict(self.events.data):
+            self.events.data = data
 
 
 class CharacteristicFigure:

@@ -15,6 +15,8 @@ from .plots import CharacteristicFigure, RunFigures
 from .state import BENCH_ACTIONS, BenchSession
 
 ASSETS = Path(__file__).resolve().parent.parent / "assets"
+# The upload widget is built only when a user opens the measured-data card, so its script must be on every page.
+pn.extension("filedropper")
 TICK_MS = 50
 """Streaming period [ms]: 20 batches a second."""
 FIT_POLL_MS = 150
@@ -230,7 +232,10 @@ class Dashboard(pn.viewable.Viewer):
         s = self.state
         self.controls = Controls(state=s)
         self.measured = MeasuredSession(bench=s)
-        self.measured_panel = MeasuredPanel(measured=self.measured)
+        # Built on demand: most sessions never upload, and the card's widgets cost page time and memory.
+        self.open_measured = pn.widgets.Button(name="Measured data: upload, compare, fit", button_type="light")
+        self.open_measured.on_click(self._show_measured_panel)
+        self.measured_slot = pn.Column(self.open_measured, sizing_mode="stretch_width")
         self.measured.param.watch(self._on_measured, "revision")
         self.measured.param.watch(self._on_fit_status, "fit_status")
         self._fit_callback = None
@@ -257,6 +262,9 @@ class Dashboard(pn.viewable.Viewer):
         self.figures.show_plug_temperature(s.simulator.params.plug_temperature)
         self._draw_characteristic()
         self._draw_clock()
+
+    def _show_measured_panel(self, *_):
+        self.measured_slot.objects = [MeasuredPanel(measured=self.measured)]
 
     def _on_measured(self, *_):
         self.figures.show_measured(self.measured.overlay())
@@ -347,7 +355,7 @@ class Dashboard(pn.viewable.Viewer):
         plots = [pn.pane.Bokeh(fig, sizing_mode="stretch_width") for fig in self.figures.figures.values()]
         main = pn.Column(self.clock, self.error, self.warning, self.schematic, *plots,
                          pn.pane.Bokeh(self.characteristic.figure, sizing_mode="stretch_width"),
-                         self.measured_panel, sizing_mode="stretch_width")
+                         self.measured_slot, sizing_mode="stretch_width")
         header = pn.pane.Markdown("## Fluid-coupling test bench", margin=(0, 10))
         return pn.Column(header, pn.Row(self.controls, main, sizing_mode="stretch_width"),
                          sizing_mode="stretch_width")

@@ -10,7 +10,14 @@ from tests.test_importer import ROOT
 OVERLAY_ROWS = "() => window.Bokeh.documents[0].get_model_by_name('measured').data.time_s.length"
 
 
+def open_card(page):
+    page.get_by_role("button", name="Measured data: upload, compare, fit").click()
+    expect(page.locator("input[type=file]")).to_have_count(1)
+
+
 def upload(page, name):
+    if page.locator("input[type=file]").count() == 0:
+        open_card(page)
     page.locator("input[type=file]").first.set_input_files(str(ROOT / "assets" / name))
 
 
@@ -55,6 +62,7 @@ def test_fit_sets_the_controls(dashboard):
 def test_names_are_shown_as_text_not_html(dashboard, tmp_path):
     hostile = tmp_path / "<img src=x onerror=alert(1)>.csv"
     hostile.write_text("Time [s],<b>bold</b>,Turbine speed [rpm]\n0,1,1386\n1,2,1386\n", encoding="utf-8")
+    open_card(dashboard)
     dashboard.locator("input[type=file]").first.set_input_files(str(hostile))
     expect(dashboard.get_by_text("ignored columns: '<b>bold</b>'")).to_be_visible()
     expect(dashboard.get_by_text("<img src=x onerror=alert(1)>.csv").first).to_be_visible()
