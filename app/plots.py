@@ -73,21 +73,16 @@ class RunFigures:
                          tools="xpan,xwheel_zoom,reset", toolbar_location="right", x_axis_label="time [s]",
                          y_axis_label=label)
             fig.add_glyph(self.events, VSpan(x="time_s", line_color="#888888", line_dash="dotted"))
-            items, measured_renderers = [], []
+            items = []
             for column, legend, colour in lines:
                 ghost = fig.add_glyph(self.ghost, Line(x="time_s", y=column, line_color=colour, line_alpha=0.25,
                                                        line_width=2, line_dash="dashed"))
                 live = fig.add_glyph(self.source, Line(x="time_s", y=column, line_color=colour, line_width=2))
                 live.name = column
-                measured = fig.add_glyph(self.measured, Scatter(x="time_s", y=column, size=3, fill_color=colour,
-                                                                line_color="#000000", line_alpha=0.4,
-                                                                fill_alpha=0.5))
-                self._renderers += [(ghost, column, kind), (live, column, kind), (measured, column, kind)]
+                self._renderers += [(ghost, column, kind), (live, column, kind)]
                 items.append(LegendItem(label=legend, renderers=[live]))
-                measured_renderers.append(measured)
             fig.add_tools(HoverTool(renderers=[item.renderers[0] for item in items], mode="vline",
                                     tooltips=[("t", "@time_s{0.000} s"), ("value", "$y{0.000}")]))
-            items.append(LegendItem(label="measured", renderers=measured_renderers))
             fig.add_layout(Legend(items=items, location="top_left", click_policy="hide",
                                   label_text_font_size="9pt"))
             self.figures[key] = fig
@@ -100,7 +95,22 @@ class RunFigures:
             self.plug_limit, Line(x="time_s", y="oil_temperature_C", line_color="#d62728", line_dash="dashed",
                                   line_width=2))
         self.figures["temperature"].legend.items.append(LegendItem(label="fusible plug", renderers=[plug]))
-        self.set_units("rpm", "N m")
+        self._units = ("rpm", "N m")
+        self.set_units(*self._units)
+
+    def _add_measured_renderers(self):
+        """Dots for a recording on every plot, added with the first upload (most sessions never upload)."""
+        for key, _, _, kind, lines in PANELS:
+            fig = self.figures[key]
+            dots = []
+            for column, _, colour in lines:
+                renderer = fig.add_glyph(self.measured, Scatter(x="time_s", y=column, size=3, fill_color=colour,
+                                                                line_color="#000000", line_alpha=0.4,
+                                                                fill_alpha=0.5))
+                self._renderers.append((renderer, column, kind))
+                dots.append(renderer)
+            fig.legend.items.append(LegendItem(label="measured", renderers=dots))
+        self.set_units(*self._units)
 
     @staticmethod
     def _plug_data(plug_temperature):
@@ -112,6 +122,7 @@ class RunFigures:
 
     def set_units(self, speed_unit, torque_unit):
         """Show speeds in ``rpm`` or ``rad/s`` and torques in ``N m`` or ``daN m``."""
+        self._units = (speed_unit, torque_unit)
         factors = {"speed": SPEED_UNITS[speed_unit], "torque": TORQUE_UNITS[torque_unit]}
         transforms = {kind: scale_transform(factor) for kind, factor in factors.items()}
         for renderer, column, kind in self._renderers:
@@ -131,6 +142,8 @@ class RunFigures:
 
     def show_measured(self, columns):
         """Overlay a measured recording (schema columns, already aligned), or clear it with None."""
+        if columns is not None and not any(r.data_source is self.measured for r, _, _ in self._renderers):
+            self._add_measured_renderers()
         self.measured.data = run_data() if columns is None else {name: columns[name] for name in PLOTTED}
 
     def stream(self, chunk):

@@ -7,7 +7,8 @@ from playwright.sync_api import expect
 
 from tests.test_importer import ROOT
 
-OVERLAY_ROWS = "() => window.Bokeh.documents[0].get_model_by_name('measured').data.time_s.length"
+OVERLAY_ROWS = ("() => { const source = window.Bokeh.documents[0].get_model_by_name('measured');"
+                " return source ? source.data.time_s.length : 0; }")
 
 
 def open_card(page):
