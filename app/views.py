@@ -7,6 +7,7 @@ from pathlib import Path
 
 import panel as pn
 import param
+from bokeh.layouts import column as bokeh_column
 
 from model.importer import MAX_BYTES
 
@@ -352,9 +353,10 @@ class Dashboard(pn.viewable.Viewer):
         location.sync(self.state, URL_FIELDS, on_error=self.state.reject_url)
 
     def __panel__(self):
-        plots = [pn.pane.Bokeh(fig, sizing_mode="stretch_width") for fig in self.figures.figures.values()]
-        main = pn.Column(self.clock, self.error, self.warning, self.schematic, *plots,
-                         pn.pane.Bokeh(self.characteristic.figure, sizing_mode="stretch_width"),
+        # One Bokeh layout in one pane: every pane is a DOM component of its own for the browser to lay out.
+        figures = [*self.figures.figures.values(), self.characteristic.figure]
+        plots = pn.pane.Bokeh(bokeh_column(*figures, sizing_mode="stretch_width"), sizing_mode="stretch_width")
+        main = pn.Column(self.clock, self.error, self.warning, self.schematic, plots,
                          self.measured_slot, sizing_mode="stretch_width")
         header = pn.pane.Markdown("## Fluid-coupling test bench", margin=(0, 10))
         return pn.Column(header, pn.Row(self.controls, main, sizing_mode="stretch_width"),
