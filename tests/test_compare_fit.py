@@ -84,8 +84,8 @@ def test_fit_recovers_known_parameters_from_a_noisy_recording():
 
 def test_fit_with_an_offset_and_the_paper_samples():
     recording = read_recording(ROOT / "assets" / "synthetic-mode2-ms.csv")
-    result = fit(recording, "mode2", ["L", "J2", "fill"])
-    hidden = {"L": 2.3, "J2": 0.38, "fill": 0.78}
+    result = fit(recording, "mode2", ["L", "Phi", "J2", "fill"])
+    hidden = {"L": 2.3, "Phi": 0.28, "J2": 0.38, "fill": 0.78}
     for name, value in hidden.items():
         assert result.values[name] == pytest.approx(value, rel=0.05), name
 
