@@ -156,7 +156,7 @@ class MeasuredPanel(pn.viewable.Viewer):
         self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
         self.mapping = pn.widgets.TextAreaInput.from_param(
             m.param.mapping, name="Column mapping, one SOURCE_COLUMN=channel per line", height=70,
-            placeholder="Drehzahl T [U/min]=turbine_speed_rpm", sizing_mode="stretch_width")
+            description="For example: Drehzahl T [U/min]=turbine_speed_rpm", sizing_mode="stretch_width")
         self.remap = pn.widgets.Button(name="Apply mapping", button_type="default")
         self.remap.on_click(lambda _: m.remap())
         self.offset = NumberInput.from_param(m.param.offset, name="Time offset [s]", step=0.05, width=150)
