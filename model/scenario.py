@@ -236,8 +236,3 @@ def load_scenario(source):
         return read_scenario_file(source)
     raise ScenarioError(f"unknown scenario {source!r}: give a built-in ({', '.join(BUILTIN_NAMES)}) "
                         "or a .toml file")
-
-
-def builtin_scenarios():
-    """Every built-in scenario, by name."""
-    return {name: load_scenario(name) for name in BUILTIN_NAMES}
