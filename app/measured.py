@@ -46,7 +46,7 @@ class MeasuredSession(param.Parameterized):
     error = param.String(default="")
     report = param.List(default=[])
     table = param.Dict(default={}, doc="Metrics per channel against the run on show.")
-    revision = param.Integer(default=0, doc="Increments when the overlay changes.")
+    revision = param.Integer(default=0, doc="Increments when the overlay changes (recording or offset).")
     fit_names = param.ListSelector(default=["L", "Phi", "J2"], objects=list(FIT_CHOICES))
     fit_status = param.Selector(default="idle", objects=["idle", "running", "done", "cancelled", "failed"])
     fit_evaluations = param.Integer(default=0)
@@ -88,8 +88,11 @@ class MeasuredSession(param.Parameterized):
             self.error = f"{filename}: {error}"
             return
         self.recording = recording
-        self.param.update(filename=filename, report=recording.report(), error="", offset=0.0)
-        self._rescore()
+        self.param.update(filename=filename, report=recording.report(), error="")
+        if self.offset != 0.0:
+            self.offset = 0.0  # a new recording starts unaligned; _on_offset redraws it
+        else:
+            self._on_offset()
 
     def auto_align(self):
         if self.recording is None:
@@ -99,13 +102,14 @@ class MeasuredSession(param.Parameterized):
 
     @param.depends("offset", watch=True)
     def _on_offset(self):
+        """The overlay moved (a new recording or offset): score it and redraw it."""
         self._rescore()
+        self.revision += 1
 
     def _rescore(self, *_):
-        if self.recording is None:
-            return
-        self.table = metrics(self.recording, self.bench.run, self.offset)
-        self.revision += 1
+        """Metrics against the run on show; the overlay itself is unchanged."""
+        if self.recording is not None:
+            self.table = metrics(self.recording, self.bench.run, self.offset)
 
     def overlay(self):
         """The recording aligned to the run, in the schema's columns (NaN where a channel is missing)."""

@@ -102,7 +102,7 @@ class BenchSession(param.Parameterized):
         super().__init__(**params)
         self._clock = clock
         self._last_tick = None
-        self._good = {field: getattr(self, field) for field in (*FIELDS, "playback", "mode")}
+        self._good = {field: getattr(self, field) for field in (*FIELDS, "playback")}
         self._user_events = []
         self.ghost = None
         self.simulator = None

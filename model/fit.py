@@ -90,7 +90,7 @@ def fit(recording, scenario, names, *, offset=0.0, channels=None, progress=None,
         try:
             result = run(x)
         except ModelInputError:
-            return np.full(sum(len(recording["time_s"]) for _ in channels), cost_of_failure)
+            return np.full(len(recording["time_s"]) * len(channels), cost_of_failure)
         parts = []
         for channel in channels:
             error = (_simulated_at(recording, result, channel, offset) - recording[channel]) / spans[channel]
