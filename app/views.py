@@ -8,6 +8,7 @@ from pathlib import Path
 import panel as pn
 import param
 from bokeh.layouts import column as bokeh_column
+from panel.io import unlocked
 
 from model.importer import MAX_BYTES
 
@@ -53,7 +54,6 @@ class Schematic(pn.viewable.Viewer):
         super().__init__(**params)
         self._svg = (ASSETS / "bench.svg").read_text(encoding="utf-8")
         self._pane = pn.pane.HTML(self._render(), sizing_mode="stretch_width", height=215)
-        self.state.param.watch(self._update, ["bench", "revision"])
 
     def _render(self):
         bench = self.state.bench
@@ -77,7 +77,8 @@ class Schematic(pn.viewable.Viewer):
                   f" · fill {100 * fill:.0f} %")
         return f'{style}<div class="bench-schematic">{svg}</div><p class="bench-status">{status}</p>'
 
-    def _update(self, *_):
+    def refresh(self):
+        """Redraw if the bench or the fill changed (the dashboard calls it with its other updates)."""
         html_text = self._render()
         if html_text != self._pane.object:
             self._pane.object = html_text
@@ -248,19 +249,34 @@ class Dashboard(pn.viewable.Viewer):
         self.clock = pn.pane.Markdown("", sizing_mode="stretch_width", height=30)
         self._callback = None
         self._ticks = 0
-        s.param.watch(self._on_revision, "revision")
-        s.param.watch(self._on_status, "status")
-        s.param.watch(self._on_messages, ["error", "warnings"])
-        s.param.watch(self._on_units, ["torque_unit", "speed_unit"])
+        s.param.watch(self._on_state, ["revision", "bench", "status", "error", "warnings", "torque_unit",
+                                       "speed_unit"])
         self._on_revision()
         self._on_messages()
 
-    def _on_revision(self, *_):
+    def _on_state(self, *events):
+        # One watcher and one unlocked block, so that a change reaches the browser as one message
+        # and is painted once, rather than as a message per model (each may cost a repaint).
+        changed = {event.name for event in events}
+        with unlocked():
+            if changed & {"torque_unit", "speed_unit"}:
+                self._on_units()
+            if "revision" in changed:
+                self._on_revision()
+            elif "bench" in changed:
+                self.schematic.refresh()
+            if "status" in changed:
+                self._on_status()
+            if changed & {"error", "warnings"}:
+                self._on_messages()
+
+    def _on_revision(self):
         s = self.state
         self.figures.show_run(s.run, self._x_end())
         self.figures.show_ghost(s.ghost)
         self.figures.show_events(s.simulator.events)
         self.figures.show_plug_temperature(s.simulator.params.plug_temperature)
+        self.schematic.refresh()
         self._draw_characteristic()
         self._draw_clock()
 
@@ -268,7 +284,8 @@ class Dashboard(pn.viewable.Viewer):
         self.measured_slot.objects = [MeasuredPanel(measured=self.measured)]
 
     def _on_measured(self, *_):
-        self.figures.show_measured(self.measured.overlay())
+        with unlocked():
+            self.figures.show_measured(self.measured.overlay())
 
     def _on_fit_status(self, *_):
         if self.measured.fit_status == "running" and self._fit_callback is None:
@@ -291,18 +308,18 @@ class Dashboard(pn.viewable.Viewer):
         total = "" if s.is_manual else f" of {s.end_time:g} s"
         self.clock.object = f"**{s.status.capitalize()}** · t = {s.time:.2f} s{total} · {s.scenario.title}"
 
-    def _on_messages(self, *_):
+    def _on_messages(self):
         s = self.state
         self.error.object = html.escape(s.error)
         self.error.visible = bool(s.error)
         self.warning.object = "<br>".join(html.escape(w) for w in s.warnings)
         self.warning.visible = bool(s.warnings)
 
-    def _on_units(self, *_):
+    def _on_units(self):
         self.figures.set_units(self.state.speed_unit, self.state.torque_unit)
         self.characteristic.set_unit(self.state.torque_unit)
 
-    def _on_status(self, *_):
+    def _on_status(self):
         playing = self.state.status == "playing"
         if playing and self._callback is None:
             self._callback = pn.state.add_periodic_callback(self._tick, period=TICK_MS)
@@ -322,18 +339,19 @@ class Dashboard(pn.viewable.Viewer):
         if not self._connected():
             s.pause()
             return
-        before = len(s.simulator.events)
-        chunk = s.tick()
-        if chunk is not None:
-            self.figures.stream(chunk)
-        if len(s.simulator.events) != before:
-            self.figures.show_events(s.simulator.events)
-        if s.is_manual and s.time > self.figures.x_range.end - 2.0:
-            self.figures.x_range.end = self._x_end()
-        self._ticks += 1
-        if self._ticks % CHARACTERISTIC_EVERY == 0:
-            self._draw_characteristic()
-        self._draw_clock()
+        with unlocked():
+            before = len(s.simulator.events)
+            chunk = s.tick()
+            if chunk is not None:
+                self.figures.stream(chunk)
+            if len(s.simulator.events) != before:
+                self.figures.show_events(s.simulator.events)
+            if s.is_manual and s.time > self.figures.x_range.end - 2.0:
+                self.figures.x_range.end = self._x_end()
+            self._ticks += 1
+            if self._ticks % CHARACTERISTIC_EVERY == 0:
+                self._draw_characteristic()
+            self._draw_clock()
 
     def stop(self):
         """Stop streaming (pause, finish, or the session closing)."""

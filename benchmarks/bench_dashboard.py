@@ -1,12 +1,13 @@
 """Measure the dashboard's budgets in headless Chromium against a server in this process.
 
-    python benchmarks/bench_dashboard.py [--loads 10] [--changes 30] [--sessions 20]
+    python benchmarks/bench_dashboard.py [--loads 20] [--changes 30] [--sessions 20]
 
 - page load: navigation to every plot drawn with data, fresh browser context each time;
 - interaction: a fill change sent from the browser until the recomputed data are
   painted (the browser's own clock), p50 and p95;
 - streaming: ColumnDataSource.stream batches per second received while playing;
 - memory: server memory per idle open session (process RSS and traced Python heap);
+- garbage collection: the server process's full collections, which stall every session;
 - cleanup: live sessions, periodic callbacks and BenchSession objects left, and traced
   memory, once the pages are closed and Bokeh has destroyed the sessions.
 
@@ -25,10 +26,8 @@ import tracemalloc
 import panel as pn
 from playwright.sync_api import sync_playwright
 
-from app.server import SESSION_CHECK_MS, SESSION_LIFETIME_MS
+from app.server import SESSION_CHECK_MS, SESSION_LIFETIME_MS, serve
 from app.state import BenchSession
-from app.views import create_app
-from model import simulate
 
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
         "--disable-sync", "--no-first-run", "--disable-dev-shm-usage"]
@@ -78,17 +77,52 @@ def live_bench_sessions():
     return sum(isinstance(obj, BenchSession) for obj in gc.get_objects())
 
 
+def page_loads(browser, url, count):
+    """Seconds from navigation to every plot drawn with its data, in fresh browser contexts."""
+    loads = []
+    for _ in range(count):
+        context = browser.new_context(viewport={"width": 1400, "height": 1000})
+        page = context.new_page()
+        page.goto(url)
+        page.wait_for_function(READY, polling=10, timeout=30_000)
+        loads.append(page.evaluate("() => performance.now()") / 1000)
+        context.close()
+    return loads
+
+
+class FullCollections:
+    """Durations of the garbage collector's full (generation 2) collections inside the block [s]."""
+
+    def __init__(self):
+        self.durations = []
+        self._start = None
+
+    def __enter__(self):
+        gc.callbacks.append(self)
+        return self
+
+    def __exit__(self, *_):
+        gc.callbacks.remove(self)
+
+    def __call__(self, phase, info):
+        if info["generation"] != 2:
+            return
+        if phase == "start":
+            self._start = time.perf_counter()
+        elif self._start is not None:
+            self.durations.append(time.perf_counter() - self._start)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--loads", type=int, default=10)
+    parser.add_argument("--loads", type=int, default=20)
     parser.add_argument("--changes", type=int, default=30)
     parser.add_argument("--sessions", type=int, default=20)
     args = parser.parse_args()
-    simulate("runup", duration=0.1)
+    # The figures stretch with whatever else runs on the machine: the load says how quiet it was.
+    load_before = os.getloadavg()[0]
     port = free_port()
-    server = pn.serve({"/": create_app}, port=port, address="127.0.0.1", show=False, threaded=True,
-                      check_unused_sessions_milliseconds=SESSION_CHECK_MS,
-                      unused_session_lifetime_milliseconds=SESSION_LIFETIME_MS)
+    server = serve(port=port, address="127.0.0.1", threaded=True)
     url = f"http://127.0.0.1:{port}/"
     time.sleep(1.0)
     executable = os.environ.get("CHROMIUM", "/usr/bin/chromium")
@@ -100,26 +134,21 @@ def main():
         warm.wait_for_function(READY)
         warm.close()
 
-        loads = []
-        for _ in range(args.loads):
-            context = browser.new_context(viewport={"width": 1400, "height": 1000})
-            page = context.new_page()
+        # The server's full collections while pages load, change, stream and close.
+        with FullCollections() as collections:
+            loads = page_loads(browser, url, args.loads)
+
+            page = browser.new_page(viewport={"width": 1400, "height": 1000})
             page.goto(url)
-            page.wait_for_function(READY, polling=10, timeout=30_000)
-            loads.append(page.evaluate("() => performance.now()") / 1000)
-            context.close()
+            page.wait_for_function(READY)
+            changes = [page.evaluate(CHANGE, 60.0 + (i % 2) * 10.0) for i in range(args.changes)]
 
-        page = browser.new_page(viewport={"width": 1400, "height": 1000})
-        page.goto(url)
-        page.wait_for_function(READY)
-        changes = [page.evaluate(CHANGE, 60.0 + (i % 2) * 10.0) for i in range(args.changes)]
-
-        page.get_by_role("button", name="Play", exact=True).click()
-        page.wait_for_function(f"() => {LIVE}.data.time_s.length < 100")
-        batches, rows = page.evaluate(COUNT_STREAMS, 3.0)
-        page.get_by_role("button", name="Pause", exact=True).click()
-        page.close()
-        time.sleep(2 * (SESSION_CHECK_MS + SESSION_LIFETIME_MS) / 1000)
+            page.get_by_role("button", name="Play", exact=True).click()
+            page.wait_for_function(f"() => {LIVE}.data.time_s.length < 100")
+            batches, rows = page.evaluate(COUNT_STREAMS, 3.0)
+            page.get_by_role("button", name="Pause", exact=True).click()
+            page.close()
+            time.sleep(2 * (SESSION_CHECK_MS + SESSION_LIFETIME_MS) / 1000)
 
         gc.collect()
         tracemalloc.start()
@@ -147,6 +176,7 @@ def main():
     server.stop()
 
     mib = 1024 * 1024
+    print(f"machine: {os.cpu_count()} cores, 1-minute load average {load_before:.2f} before the run")
     print(f"page load, {args.loads} fresh contexts: median {statistics.median(loads):.2f} s, "
           f"p95 {percentile(loads, 0.95):.2f} s   (budget 1.5 s)")
     print(f"interaction, {args.changes} fill changes: p50 {statistics.median(changes):.0f} ms, "
@@ -154,6 +184,9 @@ def main():
     print(f"streaming: {batches / 3.0:.1f} batches/s, {rows / 3.0:.0f} rows/s while playing at 1x   (budget >= 10/s)")
     print(f"memory, {args.sessions} idle sessions: {(open_rss - base_rss) / args.sessions:.2f} MiB RSS and "
           f"{(open_traced - base_traced) / mib / args.sessions:.2f} MiB traced per session   (budget 5 MiB)")
+    pauses = collections.durations or [0.0]
+    print(f"garbage collection: {len(collections.durations)} full collections while serving, longest "
+          f"{1000 * max(pauses):.0f} ms")
     print(f"cleanup after close: {closed_sessions} of {open_sessions} BenchSessions left, {callbacks} periodic "
           f"callbacks, traced heap {(closed_traced - base_traced) / mib:+.1f} MiB "
           f"(RSS {closed_rss - base_rss:+.1f} MiB; the allocator keeps freed pages)")

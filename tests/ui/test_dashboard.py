@@ -123,3 +123,49 @@ def test_unit_toggles_change_the_axes_not_the_data(dashboard):
     dashboard.wait_for_function(f"() => ({labels})().includes('torque [daN·m]')")
     dashboard.wait_for_function(f"() => ({labels})().includes('speed [rad/s]')")
     assert column(dashboard, "turbine_torque_Nm") == torques, "the data stay in the schema's N m"
+
+
+RECORD_PATCHES = """
+window.__patches = [];
+const NativeWebSocket = window.WebSocket;
+window.WebSocket = class extends NativeWebSocket {
+  constructor(...args) {
+    super(...args);
+    this.addEventListener("message", (event) => {
+      if (typeof event.data === "string" && event.data.startsWith('{"events"')) window.__patches.push(event.data);
+    });
+  }
+};
+"""
+
+
+def test_a_change_reaches_the_browser_as_one_message(page, server):
+    # One message, one repaint: a message per model may cost a repaint of every plot each.
+    page.add_init_script(RECORD_PATCHES)
+    page.goto(server)
+    wait_for_data(page)
+    before = column(page, "turbine_torque_Nm")[-1]
+    page.evaluate("() => { window.__patches.length = 0; }")
+    fill = page.get_by_label("Oil fill [%]")
+    fill.fill("60")
+    fill.press("Enter")
+    page.wait_for_function(f"() => {LIVE}.data.turbine_torque_Nm.at(-1) !== {before}")
+    page.wait_for_timeout(500)
+    patches = page.evaluate("() => window.__patches")
+    with_data = [patch for patch in patches if "ColumnDataChanged" in patch]
+    assert len(with_data) == 1, patches
+    live, ghost = page.evaluate(f"() => [{LIVE}.id, window.Bokeh.documents[0].get_model_by_name('ghost').id]")
+    assert f'"id":"{live}"' in with_data[0] and f'"id":"{ghost}"' in with_data[0]
+    expect(page.get_by_text("fill 60 %")).to_be_visible()
+
+
+def test_c2_and_slip_each_scale_their_own_axis(dashboard):
+    ranges = dashboard.evaluate("""() => {
+      const plot = [...window.Bokeh.documents[0].all_models].find((m) => m.title?.text?.startsWith('Fluid velocity'));
+      return [plot.y_range.start, plot.y_range.end, plot.extra_y_ranges.right.start, plot.extra_y_ranges.right.end];
+    }""")
+    c2, slip = column(dashboard, "fluid_velocity_m_s"), column(dashboard, "slip")
+    for (start, end), values in ((ranges[:2], c2), (ranges[2:], slip)):
+        span = max(values) - min(values)
+        assert start <= min(values) and end >= max(values), (ranges, min(values), max(values))
+        assert end - start < 1.5 * span, "the axis follows its own line only"
