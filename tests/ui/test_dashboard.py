@@ -156,6 +156,7 @@ def test_a_change_reaches_the_browser_as_one_message(page, server):
     assert len(with_data) == 1, patches
     live, ghost = page.evaluate(f"() => [{LIVE}.id, window.Bokeh.documents[0].get_model_by_name('ghost').id]")
     assert f'"id":"{live}"' in with_data[0] and f'"id":"{ghost}"' in with_data[0]
+    assert "fill 60 %" in with_data[0], "the schematic comes with the data"
     expect(page.get_by_text("fill 60 %")).to_be_visible()
 
 
