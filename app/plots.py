@@ -33,7 +33,8 @@ SPEED_UNITS = {"rpm": 1.0, "rad/s": math.pi / 30.0}
 TORQUE_UNITS = {"N m": 1.0, "daN m": 0.1}
 UNIT_LABELS = {"rpm": "rpm", "rad/s": "rad/s", "N m": "N·m", "daN m": "daN·m"}
 
-class Panel(NamedTuple):
+
+class RunPlot(NamedTuple):
     """One plot of a run: lines on its left axis and, if it has one, on a right axis."""
 
     key: str
@@ -52,18 +53,18 @@ class Panel(NamedTuple):
 
 
 # c2 and slip share a plot (on two axes): one canvas fewer to lay out and paint, and slip drives c2.
-PANELS = (
-    Panel("speeds", "Speeds", "speed", "speed", (("motor_speed_rpm", "motor", "#1f77b4"),
+RUN_PLOTS = (
+    RunPlot("speeds", "Speeds", "speed", "speed", (("motor_speed_rpm", "motor", "#1f77b4"),
                                                  ("pump_speed_rpm", "pump", "#ff7f0e"),
                                                  ("turbine_speed_rpm", "turbine", "#2ca02c"))),
-    Panel("fluid", "Fluid velocity c2 and coupling slip", "c2 [m/s]", None,
+    RunPlot("fluid", "Fluid velocity c2 and coupling slip", "c2 [m/s]", None,
           (("fluid_velocity_m_s", "c2 (left axis)", "#9467bd"),),
           "slip [-]", (("slip", "slip (right axis)", "#17becf"),)),
-    Panel("torques", "Torques", "torque", "torque", (("pump_torque_Nm", "M_P (meter 4)", "#111111"),
+    RunPlot("torques", "Torques", "torque", "torque", (("pump_torque_Nm", "M_P (meter 4)", "#111111"),
                                                     ("turbine_torque_Nm", "M_T (meter 7)", "#d62728"),
                                                     ("motor_torque_Nm", "motor", "#1f77b4"),
                                                     ("brake_torque_Nm", "brake", "#8c564b"))),
-    Panel("temperature", "Oil temperature", "temperature [°C]", None, (("oil_temperature_C", "oil", "#e377c2"),)),
+    RunPlot("temperature", "Oil temperature", "temperature [°C]", None, (("oil_temperature_C", "oil", "#e377c2"),)),
 )
 
 
@@ -90,31 +91,31 @@ class RunFigures:
         self.x_range = Range1d(0.0, duration)
         self.figures = {}
         self._renderers = []
-        for panel in PANELS:
-            fig = figure(title=panel.title, height=height, sizing_mode="stretch_width", x_range=self.x_range,
+        for plot in RUN_PLOTS:
+            fig = figure(title=plot.title, height=height, sizing_mode="stretch_width", x_range=self.x_range,
                          tools="xpan,xwheel_zoom,reset", toolbar_location="right", x_axis_label="time [s]",
-                         y_axis_label=panel.y_label)
-            self.figures[panel.key] = fig
-            if panel.right_lines:
+                         y_axis_label=plot.y_label)
+            self.figures[plot.key] = fig
+            if plot.right_lines:
                 # Each axis's range follows only its own lines, ghost and measured ones included as they come.
                 fig.y_range = DataRange1d(renderers=[])
                 fig.extra_y_ranges = {"right": DataRange1d(renderers=[])}
-                fig.add_layout(LinearAxis(y_range_name="right", axis_label=panel.right_label,
-                                          axis_label_text_color=panel.right_lines[0][2]), "right")
-                fig.yaxis[0].axis_label_text_color = panel.lines[0][2]
+                fig.add_layout(LinearAxis(y_range_name="right", axis_label=plot.right_label,
+                                          axis_label_text_color=plot.right_lines[0][2]), "right")
+                fig.yaxis[0].axis_label_text_color = plot.lines[0][2]
             fig.add_glyph(self.events, VSpan(x="time_s", line_color="#888888", line_dash="dotted"))
             # The ghost's lines are there from the start: adding renderers to a shown plot costs the browser
             # a new layout, about 0.8 s on the first change here.
-            self._add_lines(panel, self.ghost, lambda column, colour: Line(
+            self._add_lines(plot, self.ghost, lambda column, colour: Line(
                 x="time_s", y=column, line_color=colour, line_alpha=0.25, line_width=2, line_dash="dashed"))
-            live = self._add_lines(panel, self.source, lambda column, colour: Line(
+            live = self._add_lines(plot, self.source, lambda column, colour: Line(
                 x="time_s", y=column, line_color=colour, line_width=2))
-            for renderer, (column, _, _) in zip(live, panel.every_line, strict=True):
+            for renderer, (column, _, _) in zip(live, plot.every_line, strict=True):
                 renderer.name = column
             fig.add_tools(HoverTool(renderers=live, mode="vline",
                                     tooltips=[("t", "@time_s{0.000} s"), ("value", "$y{0.000}")]))
             fig.add_layout(Legend(items=[LegendItem(label=legend, renderers=[renderer])
-                                         for renderer, (_, legend, _) in zip(live, panel.every_line, strict=True)],
+                                         for renderer, (_, legend, _) in zip(live, plot.every_line, strict=True)],
                                   location="top_left", click_policy="hide", label_text_font_size="9pt"))
         self.figures["speeds"].add_layout(LabelSet(x="time_s", y=4, y_units="screen", text="label",
                                                    source=self.events, angle=math.pi / 2, text_font_size="8pt",
@@ -128,14 +129,14 @@ class RunFigures:
         self._units = ("rpm", "N m")
         self.set_units(*self._units)
 
-    def _add_lines(self, panel, source, glyph):
-        """A renderer of ``glyph(column, colour)`` from ``source`` for every line of ``panel``."""
-        fig = self.figures[panel.key]
+    def _add_lines(self, plot, source, glyph):
+        """A renderer of ``glyph(column, colour)`` from ``source`` for every line of ``plot``."""
+        fig = self.figures[plot.key]
         renderers = []
-        for lines, range_name, kind in ((panel.lines, "default", panel.unit_kind), (panel.right_lines, "right", None)):
+        for lines, range_name, kind in ((plot.lines, "default", plot.unit_kind), (plot.right_lines, "right", None)):
             for column, _, colour in lines:
                 renderer = fig.add_glyph(source, glyph(column, colour), y_range_name=range_name)
-                if panel.right_lines:
+                if plot.right_lines:
                     y_range = fig.y_range if range_name == "default" else fig.extra_y_ranges[range_name]
                     y_range.renderers = [*y_range.renderers, renderer]
                 self._renderers.append((renderer, column, kind))
@@ -144,11 +145,11 @@ class RunFigures:
 
     def _add_measured_renderers(self):
         """Dots for a recording on every plot, added with the first upload (most sessions never upload)."""
-        for panel in PANELS:
-            dots = self._add_lines(panel, self.measured, lambda column, colour: Scatter(
+        for plot in RUN_PLOTS:
+            dots = self._add_lines(plot, self.measured, lambda column, colour: Scatter(
                 x="time_s", y=column, size=3, fill_color=colour, line_color="#000000", line_alpha=0.4,
                 fill_alpha=0.5))
-            self.figures[panel.key].legend.items.append(LegendItem(label="measured", renderers=dots))
+            self.figures[plot.key].legend.items.append(LegendItem(label="measured", renderers=dots))
         self.set_units(*self._units)
 
     @staticmethod

@@ -78,7 +78,7 @@ class Schematic(pn.viewable.Viewer):
         return f'{style}<div class="bench-schematic">{svg}</div><p class="bench-status">{status}</p>'
 
     def refresh(self):
-        """Redraw if the bench or the fill changed (the dashboard calls it with its other updates)."""
+        """Redraw if what it shows changed (the dashboard calls it with its other updates)."""
         html_text = self._render()
         if html_text != self._pane.object:
             self._pane.object = html_text
