@@ -1,17 +1,26 @@
 """The dashboard's state and logic, with no Panel import: tests drive it directly.
 
-``BenchSession`` holds what a user has chosen (mode, parameters, playback
-speed, units), the run on show and the previous one (the ghost), and the
-messages.  It owns a ``model.Simulator`` and moves it on in scaled real time
-when ``tick`` is called; bench actions act on it at the present simulated
-time.  Every parameter a user types is checked by the model first: a bad one
-gets a message and is put back, and the last good run stays.
+The server computes, the browser plays.  ``BenchSession`` holds what a user
+has chosen (mode, parameters, playback speed, units), computes the whole run
+(a manual bench a horizon ahead) and the previous one (the ghost), and keeps
+the messages.  The browser reveals the run at the playback speed and reports
+to the session what it does (``play``, ``pause``, ``finish``, ``reset``) with
+its playback time; an action (``act``) comes with the time it was taken at.
+
+A bench action or a live change acts at the browser's present playback time:
+the session resumes from a checkpoint of the run, acts, computes on, and
+publishes the continuation (``keep_until`` is the time up to which the
+browser keeps what it has).  For a live change it first asks the browser for
+that time (``hold``; the browser stops revealing and answers ``held``).
+Every parameter a user types is checked by the model first: a bad one gets a
+message and is put back, and the last good run stays.
 """
 
+import bisect
 import dataclasses
 import functools
 import io
-import time
+import math
 
 import param
 
@@ -25,11 +34,16 @@ MODES = {"Mode 1": "mode1", "Mode 2": "mode2", "Mode 3": "mode3", "Mode 4": "mod
          "Run-up": "runup", "Manual bench": MANUAL}
 MANUAL_DURATION = 600.0
 """Longest manual session [s]."""
+MANUAL_HORIZON = 60.0
+"""How far [s] a manual run is computed ahead of the playback time."""
+CHECKPOINT_INTERVAL = 10.0
+"""Simulated time [s] between the checkpoints of a manual run, so that acting costs at most this much."""
 SAMPLE_INTERVAL = {"scripted": 0.01, MANUAL: 0.05}
+STATUSES = ("ready", "playing", "paused", "finished")
 PLAYBACK_RANGE = (0.1, 10.0)
 BENCH_ACTIONS = ("motor_on", "motor_off", "clutch_engage", "clutch_release", "brake_lock", "brake_release")
-MAX_TICK = 0.5
-"""Longest wall-clock gap [s] one tick catches up; a stalled browser does not trigger a burst."""
+CHARACTERISTIC_SPEED_RPM = 1000.0
+"""Pump speed of the published characteristic; the steady torque scales with the pump speed squared."""
 
 FIELDS = {
     "fill_percent": ("fill", 100.0, "Oil fill", "%"),
@@ -63,6 +77,10 @@ def _default(field):
     return value if scale is None else value * scale
 
 
+def _is_number(value):
+    return not isinstance(value, bool) and isinstance(value, (int, float)) and math.isfinite(value)
+
+
 def _check_input(field, value):
     """A message if ``value`` is not a number inside the input's range, else None."""
     name, scale, label, unit = FIELDS[field]
@@ -70,13 +88,13 @@ def _check_input(field, value):
         return None
     info = describe(name)
     low, high = info["min"] * scale, info["max"] * scale
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not low <= value <= high:
+    if not _is_number(value) or not low <= value <= high:
         return f"{label} = {value!r} is outside its valid range [{low:g}, {high:g}] {unit}".rstrip()
     return None
 
 
 class BenchSession(param.Parameterized):
-    """One user's bench: choices, the run on show, the ghost, the messages."""
+    """One user's bench: choices, the computed run, the ghost, the browser's playback, the messages."""
 
     mode = param.Selector(default="Braking", objects=list(MODES), doc="Operating mode of the paper, or Manual.")
     # Inputs are unbounded on purpose: the model checks them and answers with a message.
@@ -92,21 +110,22 @@ class BenchSession(param.Parameterized):
     torque_unit = param.Selector(default="N m", objects=["N m", "daN m"], doc="Torque unit of the plots.")
     speed_unit = param.Selector(default="rpm", objects=["rpm", "rad/s"], doc="Speed unit of the plots.")
 
-    status = param.Selector(default="ready", objects=["ready", "playing", "paused", "finished"], constant=True)
-    error = param.String(default="", doc="The last rejected input, as a message.")
+    status = param.Selector(default="ready", objects=list(STATUSES), constant=True,
+                            doc="The browser's playback, as it last reported it.")
+    error = param.String(default="", doc="The last rejected input or request, as a message.")
     warnings = param.List(default=[], doc="Warnings of the run on show.")
-    revision = param.Integer(default=0, doc="Increments whenever the run on show is replaced.")
-    bench = param.Dict(default={}, doc="Motor, clutch, brake and plug state now.")
+    revision = param.Integer(default=0, doc="Increments whenever the run is published anew.")
+    hold = param.Integer(default=0, doc="Increments to ask the browser to hold and report its playback time.")
 
-    def __init__(self, clock=time.monotonic, **params):
+    def __init__(self, **params):
         super().__init__(**params)
-        self._clock = clock
-        self._last_tick = None
         self._good = {field: getattr(self, field) for field in (*FIELDS, "playback")}
         self._user_events = []
+        self._pending = set()
+        self.time = 0.0
         self.ghost = None
-        self.simulator = None
-        self._recompute(keep_ghost=False, keep_time=False)
+        self.keep_until = None
+        self._recompute(keep_ghost=False, status="finished", time=None)
 
     # --- what is shown --------------------------------------------------
 
@@ -120,16 +139,25 @@ class BenchSession(param.Parameterized):
 
     @property
     def run(self):
-        """The run on show so far, a model Result."""
-        return self.simulator.result()
+        """The computed run, a model Result: to the end, or a manual bench to its horizon."""
+        return self._simulator.result()
 
     @property
-    def time(self):
-        return self.simulator.time
+    def computed_until(self):
+        return self._simulator.time
 
     @property
     def end_time(self):
         return self.scenario.duration
+
+    @property
+    def user_actions(self):
+        """How many bench actions and live changes of this session the run holds."""
+        return len(self._user_events)
+
+    @property
+    def plug_temperature(self):
+        return self._simulator.params.plug_temperature
 
     def model_parameters(self):
         """The chosen values as model parameters (fill as a fraction)."""
@@ -139,23 +167,26 @@ class BenchSession(param.Parameterized):
             values[name] = value if scale is None else value / scale
         return values
 
+    def shown_run(self):
+        """The run as far as the browser has played it: all of it once finished."""
+        run = self.run
+        if self.status == "finished" and not self.is_manual:
+            return run
+        return run.until(self.time)
+
     def csv(self):
-        """The run on show as CSV text in the model's schema."""
+        """The run as far as it has been played, as CSV text in the model's schema."""
         buffer = io.StringIO()
-        self.run.to_csv(buffer)
+        self.shown_run().to_csv(buffer)
         return buffer.getvalue()
 
     def csv_filename(self):
         return f"{MODES[self.mode]}-run.csv"
 
     def characteristic(self, slips=None):
-        """Torque against slip at the present fill and pump speed, and the operating point now."""
-        state = self.simulator.state
-        pump_rpm = state["pump_speed_rpm"]
-        curve = characteristic(self.simulator.params, pump_speed_rpm=pump_rpm, fill=state["fill"], slips=slips)
-        slip = state["slip"]
-        point = {"slip": slip if slip == slip else 1.0, "torque_Nm": state["fluid_torque_Nm"]}
-        return curve, point, pump_rpm
+        """Torque against slip at the present fill, at ``CHARACTERISTIC_SPEED_RPM`` pump speed."""
+        params = self._simulator.params
+        return characteristic(params, pump_speed_rpm=CHARACTERISTIC_SPEED_RPM, fill=params.fill, slips=slips)
 
     # --- runs -------------------------------------------------------------
 
@@ -165,85 +196,150 @@ class BenchSession(param.Parameterized):
         events = sorted((*base.events, *self._user_events), key=lambda event: event.time)
         return dataclasses.replace(base, events=tuple(events))
 
-    def _new_simulator(self):
+    def _horizon(self, time):
+        return min(time + MANUAL_HORIZON, self.end_time) if self.is_manual else self.end_time
+
+    def _compute_to(self, until):
+        """Advance the run to ``until``, with a checkpoint at every scenario event and manual grid point."""
+        simulator = self._simulator
+        grid = CHECKPOINT_INTERVAL if self.is_manual else math.inf
+        while simulator.time < until:
+            stop = min(until, (math.floor(simulator.time / grid + 1e-9) + 1) * grid)
+            upcoming = [event.time for event in simulator.pending_events if event.time > simulator.time]
+            stop = min(stop, *upcoming) if upcoming else stop
+            simulator.advance(stop)
+            self._checkpoints.append(simulator.checkpoint())
+
+    def _recompute(self, keep_ghost=True, status=None, time=None):
+        """Run the scenario, with this session's actions, anew; publish it whole.
+
+        ``status`` and ``time`` are where the browser is to show it: a scripted
+        run finished (time None), a manual one paused at its present time.
+        """
         interval = SAMPLE_INTERVAL[MANUAL] if self.is_manual else SAMPLE_INTERVAL["scripted"]
-        return Simulator(self.scenario_with_actions(), sample_interval=interval, **self.model_parameters())
-
-    def _show(self, simulator, status, keep_ghost=True):
-        if keep_ghost and self.simulator is not None and len(self.simulator.result()) > 1:
-            self.ghost = self.simulator.result()
-        self.simulator = simulator
-        self.param.update(warnings=list(simulator.warnings), bench=simulator.modes, revision=self.revision + 1)
+        previous = self.shown_run() if keep_ghost else None
+        simulator = Simulator(self.scenario_with_actions(), sample_interval=interval, **self.model_parameters())
+        self._simulator = simulator
+        self.initial_bench = simulator.modes
+        self._checkpoints = [simulator.checkpoint()]
+        if self.is_manual and status == "finished":
+            status, time = "paused", self.time if keep_ghost else 0.0
+        self._compute_to(self._horizon(time or 0.0))
+        if previous is not None and len(previous) > 1:
+            self.ghost = previous
+        self.time = self.end_time if time is None else time
         self._set_status(status)
+        self._publish(keep_until=None)
 
-    def _recompute(self, keep_ghost=True, keep_time=True):
-        """Run the whole scenario at once; a manual run goes up to its present time (or stays at 0)."""
-        until = self.end_time
-        if self.is_manual:
-            until = self.time if keep_time and self.simulator is not None else 0.0
-        simulator = self._new_simulator()
-        simulator.advance(until)
-        self._show(simulator, "paused" if self.is_manual else "finished", keep_ghost)
+    def _publish(self, keep_until):
+        self._pending = set()
+        self.keep_until = keep_until
+        self.param.update(warnings=list(self._simulator.warnings), revision=self.revision + 1)
+
+    def _continue_from(self, time, action, values=None):
+        """Act at ``time`` on the run as computed, and compute on from there.
+
+        A rejected action (a fill set once the plug has melted) leaves the run as it was, with a message.
+        """
+        values = values or {}
+        until = max(self._horizon(time), self.computed_until)
+        index = bisect.bisect_right([checkpoint.time for checkpoint in self._checkpoints], time) - 1
+        self._simulator.restore(self._checkpoints[index])
+        del self._checkpoints[index + 1:]
+        self._simulator.advance(time)
+        try:
+            self._simulator.apply(action, **values)
+        except ModelInputError as error:
+            self.error = str(error)
+        else:
+            self._user_events.append(Event(time, action, dict(values)))
+            self.error = ""
+        self._checkpoints.append(self._simulator.checkpoint())
+        self._compute_to(until)
+        self.time = time
+        self._publish(keep_until=time)
 
     def _set_status(self, status):
         with param.edit_constant(self):
             self.status = status
 
-    # --- playback -------------------------------------------------------
+    def _playback_time(self, time):
+        """A reported playback time, checked: a number inside the run computed so far."""
+        if not _is_number(time) or not 0.0 <= time <= self.computed_until + 1e-9:
+            raise ModelInputError(f"playback time {time!r} s is outside the run [0, {self.computed_until:g}] s")
+        return float(time)
 
-    def play(self):
-        """Stream the run in scaled real time; from the start if it had finished."""
-        if self.status == "playing":
-            return
-        if self.status == "finished":
+    # --- what the browser reports -----------------------------------------
+
+    def play(self, time):
+        """The browser plays from ``time``; from the start, without the actions taken, if it had finished."""
+        time = self._playback_time(time)
+        restart = self.status == "finished"
+        if restart and self._user_events:
             self._user_events = []
-            self._show(self._new_simulator(), "ready", keep_ghost=False)
-        self._last_tick = self._clock()
+            self._recompute(keep_ghost=False, status="playing", time=0.0)
+            return
+        self.time = 0.0 if restart else time
         self._set_status("playing")
 
-    def pause(self):
-        if self.status == "playing":
-            self._set_status("paused")
+    def pause(self, time):
+        self.time = self._playback_time(time)
+        self._set_status("paused")
+
+    def finish(self):
+        """The browser played to the end of the run."""
+        self.time = self.computed_until
+        self._set_status("finished")
 
     def reset(self):
         """Back to t = 0 with the present parameters, forgetting the bench actions."""
-        self._user_events = []
-        self._show(self._new_simulator(), "ready", keep_ghost=False)
+        self.time = 0.0
+        if self._user_events:
+            self._user_events = []
+            self._recompute(keep_ghost=False, status="ready", time=0.0)
+        else:
+            self._set_status("ready")
 
-    def tick(self):
-        """Advance by the wall time since the last tick times the playback speed; returns the new rows."""
-        if self.status != "playing":
-            return None
-        now = self._clock()
-        elapsed = min(now - self._last_tick, MAX_TICK)
-        self._last_tick = now
-        target = min(self.time + elapsed * self.playback, self.end_time)
-        try:
-            chunk = self.simulator.advance(target)
-        except ModelInputError as error:
-            self.error = str(error)
-            self._set_status("paused")
-            return None
-        if self.simulator.modes != self.bench:
-            self.bench = self.simulator.modes
-        if self.simulator.warnings != self.warnings:
-            self.warnings = list(self.simulator.warnings)
-        if self.time >= self.end_time:
-            self._set_status("finished")
-        return chunk
-
-    def act(self, action):
-        """A bench action (motor, clutch, brake) at the present simulated time."""
+    def act(self, action, time):
+        """A bench action (motor, clutch, brake) at playback time ``time``."""
         if action not in BENCH_ACTIONS:
             self.error = f"unknown bench action {action!r}"
             return
         if self.status == "finished":
             self.error = "the run has finished: press Play to run it again, or Reset"
             return
-        self.simulator.apply(action)
-        self._user_events.append(Event(self.time, action))
-        self.bench = self.simulator.modes
-        self.error = ""
+        try:
+            time = self._playback_time(time)
+        except ModelInputError as error:
+            self.error = str(error)
+            return
+        self._continue_from(time, action)
+
+    def extend(self, time):
+        """The browser nears the end of a manual run's horizon: compute on."""
+        time = self._playback_time(time)
+        if not self.is_manual or self.computed_until >= self.end_time:
+            return
+        start = self.computed_until
+        self._compute_to(self._horizon(time))
+        self._publish(keep_until=start)
+
+    def held(self, status, time):
+        """The browser stopped revealing at ``time`` (asked to by ``hold``): apply the changes that wait."""
+        if status not in STATUSES:
+            self.error = f"unknown playback status {status!r}"
+            return
+        time = self._playback_time(time)
+        names, self._pending = self._pending, set()
+        self.time = time
+        self._set_status(status)
+        if not names:
+            self._publish(keep_until=time)
+        elif status == "playing" and all(is_live(name) for name in names):
+            parameters = self.model_parameters()
+            self._continue_from(time, "set", {name: parameters[name] for name in names})
+        else:
+            self._recompute(status="finished", time=None)
 
     # --- parameter changes ------------------------------------------------
 
@@ -264,19 +360,17 @@ class BenchSession(param.Parameterized):
             return
         self._good.update(changed)
         self.error = ""
-        names = {FIELDS[field][0]: field for field in changed}
-        if self.status == "playing" and all(is_live(name) for name in names):
-            values = {name: self.model_parameters()[name] for name in names}
-            self.simulator.apply("set", **values)
-            self._user_events.append(Event(self.time, "set", values))
-            self.warnings = list(self.simulator.warnings)
+        if self.status == "playing":
+            # The browser plays on while this is computed: ask it where it is, act there (``held``).
+            self._pending.update(FIELDS[field][0] for field in changed)
+            self.hold += 1
         else:
-            self._recompute()
+            self._recompute(status="finished", time=None)
 
     @param.depends("playback", watch=True)
     def _on_playback(self):
         low, high = PLAYBACK_RANGE
-        if isinstance(self.playback, (int, float)) and low <= self.playback <= high:
+        if _is_number(self.playback) and low <= self.playback <= high:
             self._good["playback"] = self.playback
             return
         self.error = f"Playback speed = {self.playback!r} is outside its valid range [{low:g}, {high:g}] x"
@@ -286,7 +380,8 @@ class BenchSession(param.Parameterized):
     def _on_mode(self):
         self._user_events = []
         self.error = ""
-        self._recompute(keep_time=False)
+        self.time = 0.0
+        self._recompute(status="finished", time=None)
 
     def reject_url(self, values):
         """Called with URL values that could not be applied."""

@@ -1,36 +1,26 @@
-"""Thin Panel views over ``BenchSession``: controls, plots, schematic, messages."""
+"""Thin Panel views over ``BenchSession``: controls, the bench, messages, measured data."""
 
 import html
 import io
-import re
-from pathlib import Path
 
 import panel as pn
 import param
-from bokeh.layouts import column as bokeh_column
 from panel.io import unlocked
 
 from model.importer import MAX_BYTES
 
+from .bench_view import BenchView
 from .measured import MeasuredSession
-from .plots import CharacteristicFigure, RunFigures
-from .state import BENCH_ACTIONS, BenchSession
+from .state import BenchSession
 
-ASSETS = Path(__file__).resolve().parent.parent / "assets"
 # The upload widget is built only when a user opens the measured-data card, so its script must be on every page.
 pn.extension("filedropper")
-TICK_MS = 50
-"""Streaming period [ms]: 20 batches a second."""
 FIT_POLL_MS = 150
 """How often a running fit's progress is shown [ms]."""
-CHARACTERISTIC_EVERY = 5
-"""Ticks between redraws of the steady characteristic while streaming."""
 URL_FIELDS = {"mode": "mode", "fill_percent": "fill", "J1": "J1", "J2": "J2", "L": "L", "Phi": "Phi",
               "motor_model": "motor",
               "motor_torque": "motor_torque", "brake_torque": "brake_torque", "playback": "speed",
               "torque_unit": "torque_unit", "speed_unit": "speed_unit"}
-BENCH_LABELS = {"motor_on": "Motor on", "motor_off": "Motor off", "clutch_engage": "Clutch engage",
-                "clutch_release": "Clutch release", "brake_lock": "Brake lock", "brake_release": "Brake release"}
 
 
 class NumberInput(pn.widgets.FloatInput):
@@ -45,50 +35,8 @@ class Choice(pn.widgets.Select):
     _debounce = 0
 
 
-class Schematic(pn.viewable.Viewer):
-    """The bench of Fig. 4 (``assets/bench.svg``), coloured by the live state."""
-
-    state = param.ClassSelector(class_=BenchSession)
-
-    def __init__(self, **params):
-        super().__init__(**params)
-        self._svg = (ASSETS / "bench.svg").read_text(encoding="utf-8")
-        self._pane = pn.pane.HTML(self._render(), sizing_mode="stretch_width", height=215)
-
-    def _render(self):
-        bench = self.state.bench
-        fill = self.state.simulator.state["fill"]
-        motor, clutch, locked = bench["motor_on"], bench["clutch_engaged"], bench["brake_locked"]
-        melted = bench["plug_melted"]
-        style = f"""<style>
-          #motor rect {{ fill: {'#7bc96f' if motor else '#d9d9d9'}; }}
-          #clutch-open {{ display: {'none' if clutch else 'inline'}; }}
-          #clutch-closed {{ display: {'inline' if clutch else 'none'}; }}
-          #clutch-closed rect {{ fill: #7bc96f; }}
-          #brake-body {{ fill: {'#e06666' if locked else '#f2c46d'}; }}
-          #plug {{ fill: {'#e06666' if melted else '#9e9e9e'}; }}
-          #oil {{ fill-opacity: {0.6 * fill:.3f}; }}
-        </style>"""
-        svg = re.sub(r'(<text id="motor-label"[^>]*>)[^<]*', rf"\g<1>{'on' if motor else 'off'}", self._svg)
-        brake_text = "locked" if locked else f"{self.state.brake_torque:g} N·m"
-        svg = re.sub(r'(<text id="brake-label"[^>]*>)[^<]*', rf"\g<1>{html.escape(brake_text)}", svg)
-        status = (f"Motor {'on' if motor else 'off'} · clutch {'engaged' if clutch else 'released'} · "
-                  f"brake {'locked' if locked else 'released'} · plug {'melted, oil drained' if melted else 'intact'}"
-                  f" · fill {100 * fill:.0f} %")
-        return f'{style}<div class="bench-schematic">{svg}</div><p class="bench-status">{status}</p>'
-
-    def refresh(self):
-        """Redraw if what it shows changed (the dashboard calls it with its other updates)."""
-        html_text = self._render()
-        if html_text != self._pane.object:
-            self._pane.object = html_text
-
-    def __panel__(self):
-        return self._pane
-
-
 class Controls(pn.viewable.Viewer):
-    """The sidebar: mode, parameters with units, playback, bench buttons, units, download."""
+    """The sidebar: mode, parameters with units, playback speed, units, download."""
 
     state = param.ClassSelector(class_=BenchSession)
 
@@ -98,29 +46,15 @@ class Controls(pn.viewable.Viewer):
         self.mode = Choice.from_param(s.param.mode, name="Mode")
         self.fill = NumberInput.from_param(s.param.fill_percent, name="Oil fill [%]", step=5.0)
         self.j1 = NumberInput.from_param(s.param.J1, name="J1, pump side [kg·m²]", step=0.01)
-        self.j2 = NumberInput.from_param(s.param.J2, name="J2, turbine side with flywheel [kg·m²]",
-                                                   step=0.05)
+        self.j2 = NumberInput.from_param(s.param.J2, name="J2, turbine side with flywheel [kg·m²]", step=0.05)
         self.loss = NumberInput.from_param(s.param.L, name="Loss coefficient L [-]", step=0.1)
         self.phi = NumberInput.from_param(s.param.Phi, name="Inertance length Φ [m]", step=0.01)
         self.motor_model = Choice.from_param(
             s.param.motor_model, name="Motor", options={"Induction curve": "induction", "Constant torque": "constant"})
-        self.motor_torque = NumberInput.from_param(s.param.motor_torque,
-                                                             name="Motor torque, constant [N·m]", step=1.0)
-        self.brake_torque = NumberInput.from_param(s.param.brake_torque, name="Brake torque [N·m]",
-                                                             step=1.0)
-        self.playback = NumberInput.from_param(s.param.playback, name="Playback speed [× real time]",
-                                                         step=0.5)
-        self.play = pn.widgets.Button(name="Play", button_type="success")
-        self.pause = pn.widgets.Button(name="Pause", button_type="warning")
-        self.reset = pn.widgets.Button(name="Reset", button_type="default")
-        self.play.on_click(lambda _: s.play())
-        self.pause.on_click(lambda _: s.pause())
-        self.reset.on_click(lambda _: s.reset())
-        self.bench_buttons = []
-        for action in BENCH_ACTIONS:
-            button = pn.widgets.Button(name=BENCH_LABELS[action], button_type="primary", width=130)
-            button.on_click(lambda _, action=action: s.act(action))
-            self.bench_buttons.append(button)
+        self.motor_torque = NumberInput.from_param(s.param.motor_torque, name="Motor torque, constant [N·m]",
+                                                   step=1.0)
+        self.brake_torque = NumberInput.from_param(s.param.brake_torque, name="Brake torque [N·m]", step=1.0)
+        self.playback = NumberInput.from_param(s.param.playback, name="Playback speed [× real time]", step=0.5)
         self.torque_unit = pn.widgets.RadioButtonGroup.from_param(s.param.torque_unit, name="Torque unit",
                                                                   options={"N·m": "N m", "daN·m": "daN m"})
         self.speed_unit = pn.widgets.RadioButtonGroup.from_param(s.param.speed_unit, name="Speed unit",
@@ -132,10 +66,7 @@ class Controls(pn.viewable.Viewer):
     def __panel__(self):
         return pn.Column(
             self.mode, self.fill, self.j1, self.j2, self.loss, self.phi, self.motor_model, self.motor_torque,
-            self.brake_torque,
-            self.playback, pn.Row(self.play, self.pause, self.reset),
-            pn.pane.Markdown("**Bench**", margin=(10, 5, 0, 5)),
-            pn.GridBox(*self.bench_buttons, ncols=2),
+            self.brake_torque, self.playback,
             pn.pane.Markdown("**Units**", margin=(10, 5, 0, 5)), self.torque_unit, self.speed_unit,
             self.download, width=310)
 
@@ -224,7 +155,7 @@ class MeasuredPanel(pn.viewable.Viewer):
 
 
 class Dashboard(pn.viewable.Viewer):
-    """The whole page; streams the run while the session plays."""
+    """The whole page: the server computes each run once, the browser plays it."""
 
     state = param.ClassSelector(class_=BenchSession)
 
@@ -233,6 +164,7 @@ class Dashboard(pn.viewable.Viewer):
         super().__init__(**params)
         s = self.state
         self.controls = Controls(state=s)
+        self.bench = BenchView(state=s)
         self.measured = MeasuredSession(bench=s)
         # Built on demand: most sessions never upload, and the card's widgets cost page time and memory.
         self.open_measured = pn.widgets.Button(name="Measured data: upload, compare, fit", button_type="light")
@@ -241,51 +173,33 @@ class Dashboard(pn.viewable.Viewer):
         self.measured.param.watch(self._on_measured, "revision")
         self.measured.param.watch(self._on_fit_status, "fit_status")
         self._fit_callback = None
-        self.schematic = Schematic(state=s)
-        self.figures = RunFigures(s.end_time, s.simulator.params.plug_temperature)
-        self.characteristic = CharacteristicFigure()
         self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
         self.warning = pn.pane.Alert("", alert_type="warning", visible=False, sizing_mode="stretch_width")
-        self.clock = pn.pane.Markdown("", sizing_mode="stretch_width", height=30)
-        self._callback = None
-        self._ticks = 0
-        s.param.watch(self._on_state, ["revision", "bench", "status", "error", "warnings", "torque_unit",
+        s.param.watch(self._on_state, ["revision", "hold", "playback", "error", "warnings", "torque_unit",
                                        "speed_unit"])
-        self._on_revision()
         self._on_messages()
 
     def _on_state(self, *events):
-        # One watcher and one unlocked block, so that a change reaches the browser as one message
-        # and is painted once, rather than as a message per model (each may cost a repaint).
+        # One watcher and one unlocked block, so that a change reaches the browser as one message.
         changed = {event.name for event in events}
         with unlocked():
-            if changed & {"torque_unit", "speed_unit"}:
-                self._on_units()
             if "revision" in changed:
-                self._on_revision()
-            elif "bench" in changed:
-                self.schematic.refresh()
-            if "status" in changed:
-                self._on_status()
+                self.bench.publish()
+            if "hold" in changed:
+                self.bench.ask_hold()
+            if "playback" in changed:
+                self.bench.set_speed()
+            if changed & {"torque_unit", "speed_unit"}:
+                self.bench.set_units()
             if changed & {"error", "warnings"}:
                 self._on_messages()
-
-    def _on_revision(self):
-        s = self.state
-        self.figures.show_run(s.run, self._x_end())
-        self.figures.show_ghost(s.ghost)
-        self.figures.show_events(s.simulator.events)
-        self.figures.show_plug_temperature(s.simulator.params.plug_temperature)
-        self.schematic.refresh()
-        self._draw_characteristic()
-        self._draw_clock()
 
     def _show_measured_panel(self, *_):
         self.measured_slot.objects = [MeasuredPanel(measured=self.measured)]
 
     def _on_measured(self, *_):
         with unlocked():
-            self.figures.show_measured(self.measured.overlay())
+            self.bench.show_measured(self.measured.overlay())
 
     def _on_fit_status(self, *_):
         if self.measured.fit_status == "running" and self._fit_callback is None:
@@ -296,18 +210,6 @@ class Dashboard(pn.viewable.Viewer):
             self._fit_callback.stop()
             self._fit_callback = None
 
-    def _x_end(self):
-        s = self.state
-        return max(30.0, s.time + 30.0) if s.is_manual else s.end_time
-
-    def _draw_characteristic(self):
-        self.characteristic.show(*self.state.characteristic())
-
-    def _draw_clock(self):
-        s = self.state
-        total = "" if s.is_manual else f" of {s.end_time:g} s"
-        self.clock.object = f"**{s.status.capitalize()}** · t = {s.time:.2f} s{total} · {s.scenario.title}"
-
     def _on_messages(self):
         s = self.state
         self.error.object = html.escape(s.error)
@@ -315,53 +217,8 @@ class Dashboard(pn.viewable.Viewer):
         self.warning.object = "<br>".join(html.escape(w) for w in s.warnings)
         self.warning.visible = bool(s.warnings)
 
-    def _on_units(self):
-        self.figures.set_units(self.state.speed_unit, self.state.torque_unit)
-        self.characteristic.set_unit(self.state.torque_unit)
-
-    def _on_status(self):
-        playing = self.state.status == "playing"
-        if playing and self._callback is None:
-            self._callback = pn.state.add_periodic_callback(self._tick, period=TICK_MS)
-        elif not playing:
-            self.stop()
-        self._draw_clock()
-
-    @staticmethod
-    def _connected():
-        """Whether a browser is still attached to this session (it may be gone long before it is destroyed)."""
-        context = pn.state.curdoc.session_context if pn.state.curdoc is not None else None
-        session = getattr(context, "session", None)
-        return session is None or session.connection_count > 0
-
-    def _tick(self):
-        s = self.state
-        if not self._connected():
-            s.pause()
-            return
-        with unlocked():
-            before = len(s.simulator.events)
-            chunk = s.tick()
-            if chunk is not None:
-                self.figures.stream(chunk)
-            if len(s.simulator.events) != before:
-                self.figures.show_events(s.simulator.events)
-            if s.is_manual and s.time > self.figures.x_range.end - 2.0:
-                self.figures.x_range.end = self._x_end()
-            self._ticks += 1
-            if self._ticks % CHARACTERISTIC_EVERY == 0:
-                self._draw_characteristic()
-            self._draw_clock()
-
-    def stop(self):
-        """Stop streaming (pause, finish, or the session closing)."""
-        if self._callback is not None:
-            self._callback.stop()
-            self._callback = None
-
     def close(self):
-        """The session is closing: stop streaming, cancel a fit, stop following it."""
-        self.stop()
+        """The session is closing: cancel a fit and stop following it."""
         self.measured.stop()
         if self._fit_callback is not None:
             self._fit_callback.stop()
@@ -371,11 +228,7 @@ class Dashboard(pn.viewable.Viewer):
         location.sync(self.state, URL_FIELDS, on_error=self.state.reject_url)
 
     def __panel__(self):
-        # One Bokeh layout in one pane: every pane is a DOM component of its own for the browser to lay out.
-        figures = [*self.figures.figures.values(), self.characteristic.figure]
-        plots = pn.pane.Bokeh(bokeh_column(*figures, sizing_mode="stretch_width"), sizing_mode="stretch_width")
-        main = pn.Column(self.clock, self.error, self.warning, self.schematic, plots,
-                         self.measured_slot, sizing_mode="stretch_width")
+        main = pn.Column(self.error, self.warning, self.bench, self.measured_slot, sizing_mode="stretch_width")
         header = pn.pane.Markdown("## Fluid-coupling test bench", margin=(0, 10))
         return pn.Column(header, pn.Row(self.controls, main, sizing_mode="stretch_width"),
                          sizing_mode="stretch_width")

@@ -1,5 +1,6 @@
 """A run's output in the project's column schema (``schema.COLUMNS``)."""
 
+import copy
 import math
 
 import numpy as np
@@ -62,6 +63,14 @@ class Result:
 
     def __len__(self):
         return len(self.columns["time_s"])
+
+    def until(self, time):
+        """The rows and events up to ``time`` [s], as a Result."""
+        head = copy.copy(self)
+        count = int(np.searchsorted(self.columns["time_s"], time + 1e-9, side="right"))
+        head.columns = {name: values[:count] for name, values in self.columns.items()}
+        head.events = [event for event in self.events if event["time_s"] <= time + 1e-9]
+        return head
 
     def row(self, index):
         """Row ``index`` as ``{column: float}``."""

@@ -9,6 +9,7 @@ fusible plug and the drain is an event located by the integrator.
 [1] T. Khatir, M. Bouchetara, D. Boutchicha, Mechanika 20(4), 2014.
 """
 
+import dataclasses
 import math
 
 import numpy as np
@@ -27,6 +28,24 @@ MAX_SAMPLE_INTERVAL = 10.0
 MAX_STEP = 0.05
 """Largest adaptive step [s]: short enough that no stick or slip phase hides inside one step."""
 _EVENT_LABELS = {"clutch": ("clutch locked", "clutch slipping"), "brake": ("turbine held", "turbine turning")}
+
+
+@dataclasses.dataclass(frozen=True)
+class Checkpoint:
+    """The whole state of a Simulator at one time, to resume from (``Simulator.restore``)."""
+
+    time: float
+    y: np.ndarray
+    m: np.ndarray
+    armed: np.ndarray
+    h: float
+    next_sample: int
+    queue: tuple
+    params: object
+    warnings: tuple
+    events: int
+    chunks: int
+    steps: int
 
 
 def pack(params):
@@ -146,7 +165,8 @@ class Simulator:
             self._armed[event] = g[event] > 0.0 if slipping.get(event, False) else True
 
     def _log(self, action, label, source):
-        self.events.append({"time_s": self.time, "action": action, "label": label, "source": source})
+        self.events.append({"time_s": self.time, "action": action, "label": label, "source": source,
+                            "modes": self.modes})
 
     def _snap_clutch(self):
         y, jm, j1 = self._y, self.params.J_motor, self.params.J1
@@ -294,6 +314,27 @@ class Simulator:
                 self._on_bench_event(event)
         return self._result(start)
 
+    def checkpoint(self):
+        """The present state, from which ``restore`` resumes exactly as this run goes on."""
+        return Checkpoint(self.time, self._y.copy(), self._m.copy(), self._armed.copy(), self._h,
+                          self._next_sample, tuple(self._queue), self.params, tuple(self.warnings),
+                          len(self.events), len(self._rows), self.steps)
+
+    def restore(self, checkpoint):
+        """Go back to ``checkpoint``, taken earlier on this run; the rows, events and warnings after it go."""
+        if checkpoint.time > self.time:
+            raise ModelInputError(f"cannot restore a checkpoint at t = {checkpoint.time:g} s, "
+                                  f"after the present t = {self.time:g} s")
+        self.time, self._h, self._next_sample, self.steps = (checkpoint.time, checkpoint.h,
+                                                             checkpoint.next_sample, checkpoint.steps)
+        self._y, self._m, self._armed = checkpoint.y.copy(), checkpoint.m.copy(), checkpoint.armed.copy()
+        self._queue = list(checkpoint.queue)
+        self.params = checkpoint.params
+        self._p = pack(self.params)
+        self.warnings = list(checkpoint.warnings)
+        del self.events[checkpoint.events:]
+        del self._rows[checkpoint.chunks:]
+
     def run(self, duration=None):
         """Run to the end of the scenario (or ``duration`` [s]) and return the whole Result."""
         duration = self.scenario.duration if duration is None else duration
@@ -309,6 +350,11 @@ class Simulator:
         rows = np.concatenate(chunks) if chunks else np.empty((0, 1 + k.N_STATE + k.N_OBS))
         return Result(rows, self.params, scenario=self.scenario.name, events=list(self.events),
                       warnings=list(self.warnings))
+
+    @property
+    def pending_events(self):
+        """The scenario's events still to come, in time order."""
+        return tuple(self._queue)
 
     @property
     def state(self):

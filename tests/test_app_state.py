@@ -1,98 +1,121 @@
-"""The dashboard's state driven directly, without a browser."""
+"""The dashboard's state driven directly, without a browser: the session computes, the test plays."""
 
+import dataclasses
 import io
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from app.state import MAX_TICK, BenchSession
-from model import simulate
+from app.state import CHECKPOINT_INTERVAL, MANUAL_HORIZON, BenchSession, scenario_for
+from model import characteristic, simulate
+from model.scenario import Event
 from model.schema import REQUIRED_COLUMNS
 
+RTOL = 1e-6
+"""The integrator's relative tolerance: acting mid-run stops a step at the action, a run from scratch does not."""
 
-class Clock:
-    """A wall clock the test moves by hand."""
 
-    def __init__(self):
-        self.now = 100.0
+def with_events(mode, *events):
+    base = scenario_for(mode)
+    return dataclasses.replace(base, events=tuple(sorted((*base.events, *events), key=lambda e: e.time)))
 
-    def __call__(self):
-        return self.now
+
+def assert_run_matches(run, expected, column="turbine_speed_rpm", scale=None):
+    assert len(run) == len(expected)
+    scale = scale or max(1.0, float(np.max(np.abs(expected[column]))))
+    np.testing.assert_allclose(run[column], expected[column], rtol=0, atol=RTOL * scale * 10)
 
 
 @pytest.fixture
-def clock():
-    return Clock()
+def session():
+    return BenchSession()
 
 
-@pytest.fixture
-def session(clock):
-    return BenchSession(clock=clock)
-
-
-def play_for(session, clock, seconds, step=0.05):
-    rows = 0
-    for _ in range(round(seconds / step)):
-        clock.now += step
-        chunk = session.tick()
-        rows += len(chunk) if chunk is not None else 0
-    return rows
-
-
-def test_opens_on_a_ready_default_run(session):
+def test_opens_on_the_whole_default_run(session):
     expected = simulate("braking", sample_interval=0.01)
-    assert session.mode == "Braking" and session.status == "finished"
-    np.testing.assert_allclose(session.run["turbine_torque_Nm"], expected["turbine_torque_Nm"])
-    assert session.error == "" and session.warnings == []
+    assert session.mode == "Braking" and session.status == "finished" and session.keep_until is None
+    np.testing.assert_array_equal(session.run["turbine_torque_Nm"], expected["turbine_torque_Nm"])
+    assert session.error == "" and session.warnings == [] and session.time == 6.0
 
 
-def test_play_streams_in_scaled_real_time(session, clock):
-    session.play()
+def test_the_browser_reports_its_playback(session):
+    revision = session.revision
+    session.play(0.0)
     assert session.status == "playing" and session.time == 0.0
-    rows = play_for(session, clock, 1.0)
-    assert session.time == pytest.approx(1.0) and rows == 100
-    session.playback = 4.0
-    play_for(session, clock, 0.5)
-    assert session.time == pytest.approx(3.0)
-    clock.now += 60.0
-    session.tick()
-    assert session.time == pytest.approx(3.0 + 4.0 * MAX_TICK), "a stalled browser does not cause a burst"
+    session.pause(2.5)
+    assert session.status == "paused" and session.time == 2.5
+    session.play(2.5)
+    session.finish()
+    assert session.status == "finished" and session.time == 6.0
+    assert session.revision == revision, "playing costs the server no new run"
 
 
-def test_pause_stops_and_play_resumes(session, clock):
-    session.play()
-    play_for(session, clock, 0.5)
-    session.pause()
-    clock.now += 5.0
-    assert session.tick() is None and session.time == pytest.approx(0.5)
-    session.play()
-    play_for(session, clock, 0.5)
-    assert session.time == pytest.approx(1.0)
+def test_acting_mid_run_equals_a_scenario_with_that_event():
+    session = BenchSession(mode="Run-up")
+    before = session.run
+    session.play(0.0)
+    session.act("brake_lock", 3.0)
+    assert session.keep_until == 3.0 and session.status == "playing" and session.error == ""
+    expected = simulate(with_events("Run-up", Event(3.0, "brake_lock")))
+    assert_run_matches(session.run, expected)
+    shown = before["time_s"] <= 3.0
+    np.testing.assert_allclose(session.run["turbine_speed_rpm"][shown], before["turbine_speed_rpm"][shown],
+                               rtol=RTOL, atol=1e-6)
+    user = [e for e in session.run.events if e["source"] == "user"]
+    held = [e for e in session.run.events if e["label"] == "turbine held"]
+    assert [(e["action"], e["time_s"]) for e in user] == [("brake_lock", 3.0)]
+    assert held and held[0]["time_s"] > 3.0 and session.run["turbine_speed_rpm"][-1] == 0.0
 
 
-def test_run_finishes_at_the_scenario_end(session, clock):
-    session.playback = 10.0
-    session.play()
-    play_for(session, clock, 1.0)
-    assert session.status == "finished" and session.time == pytest.approx(6.0)
-    assert len(session.run) == 601
-    assert session.run["turbine_speed_rpm"][-1] == 0.0
+def test_a_live_change_waits_for_the_browsers_time_then_acts_there():
+    session = BenchSession(mode="Run-up")
+    session.play(0.0)
+    hold, revision = session.hold, session.revision
+    session.brake_torque = 15.0
+    assert session.hold == hold + 1 and session.revision == revision, "nothing is computed before the time"
+    session.held("playing", 0.3)
+    assert session.keep_until == 0.3 and session.status == "playing"
+    expected = simulate(with_events("Run-up", Event(0.3, "set", {"brake_torque": 15.0})))
+    assert_run_matches(session.run, expected)
+    assert session.run["turbine_torque_Nm"][-1] == pytest.approx(15.0, rel=1e-3)
+
+
+def test_a_change_held_by_a_paused_browser_recomputes_the_whole_run():
+    session = BenchSession(mode="Run-up")
+    session.play(0.0)
+    session.fill_percent = 60.0
+    session.held("paused", 1.2)
+    assert session.status == "finished" and session.keep_until is None
+    assert_run_matches(session.run, simulate("runup", fill=0.6))
+
+
+def test_an_inertia_change_while_playing_takes_effect(session):
+    session.play(0.0)
+    before = session.run
+    session.J1 = 0.08
+    session.held("playing", 0.5)
+    assert session.status == "finished" and session.run.parameters["J1"] == 0.08
+    expected = simulate("braking", J1=0.08)
+    assert_run_matches(session.run, expected, "pump_speed_rpm")
+    assert not np.allclose(session.run["pump_speed_rpm"], before["pump_speed_rpm"]), "the new J1 changed the run"
+    np.testing.assert_allclose(session.ghost["pump_speed_rpm"], before["pump_speed_rpm"][before["time_s"] <= 0.5])
 
 
 def test_parameter_change_recomputes_and_keeps_a_ghost(session):
     before = session.run
     session.fill_percent = 60.0
-    assert session.status == "finished"
-    expected = simulate("braking", fill=0.6, sample_interval=0.01)
-    np.testing.assert_allclose(session.run["turbine_torque_Nm"], expected["turbine_torque_Nm"])
-    np.testing.assert_allclose(session.ghost["turbine_torque_Nm"], before["turbine_torque_Nm"])
+    assert session.status == "finished" and session.keep_until is None
+    np.testing.assert_array_equal(session.run["turbine_torque_Nm"],
+                                  simulate("braking", fill=0.6)["turbine_torque_Nm"])
+    np.testing.assert_array_equal(session.ghost["turbine_torque_Nm"], before["turbine_torque_Nm"])
     assert session.run["turbine_torque_Nm"][-1] < before["turbine_torque_Nm"][-1]
 
 
 @pytest.mark.parametrize("field, value, message", [
     ("fill_percent", 150.0, "Oil fill = 150.0 is outside its valid range [0, 100] %"),
     ("fill_percent", -5.0, "Oil fill = -5.0 is outside its valid range [0, 100] %"),
+    ("fill_percent", float("nan"), "Oil fill = nan is outside its valid range [0, 100] %"),
     ("J1", -1.0, "J1 = -1.0 is outside its valid range [0.0001, 100] kg m^2"),
     ("J2", 0.1, "J_flywheel = 0.25 kg m^2 must be smaller than J2 = 0.1 kg m^2"),
     ("brake_torque", -3.0, "Brake torque = -3.0 is outside its valid range [0, 10000] N m"),
@@ -109,6 +132,14 @@ def test_bad_input_gets_a_message_and_keeps_the_last_good_run(session, field, va
     np.testing.assert_array_equal(session.run["turbine_torque_Nm"], run)
 
 
+@pytest.mark.parametrize("time", [-1.0, 7.0, float("nan"), "soon", None, True])
+def test_a_bad_playback_time_is_refused_with_a_message(session, time):
+    session.play(0.0)
+    session.act("brake_release", time)
+    assert "playback time" in session.error and "is outside the run [0, 6] s" in session.error
+    assert session.user_actions == 0
+
+
 def test_over_fill_is_a_warning(session):
     session.fill_percent = 90.0
     assert any("fill 90 % is above the 80 % maximum" in warning for warning in session.warnings)
@@ -116,79 +147,92 @@ def test_over_fill_is_a_warning(session):
     assert session.warnings == []
 
 
-def test_bench_actions_act_at_the_present_time(clock):
-    session = BenchSession(clock=clock, mode="Run-up")
-    session.play()
-    play_for(session, clock, 3.0)
-    session.act("brake_lock")
-    play_for(session, clock, 1.5)
-    held = [e for e in session.run.events if e["label"] == "turbine held"]
-    user = [e for e in session.run.events if e["source"] == "user"]
-    assert user[0]["action"] == "brake_lock" and user[0]["time_s"] == pytest.approx(3.0)
-    assert held and held[0]["time_s"] > 3.0
+def test_a_refused_live_change_leaves_the_run_and_says_why():
+    session = BenchSession(mode="Manual bench")
+    session.play(0.0)
+    for action in ("motor_on", "clutch_engage", "brake_lock"):
+        session.act(action, 0.0)
+    while session.computed_until < 300.0:
+        session.extend(session.computed_until)
+    melted = next(e["time_s"] for e in session.run.events if e["label"] == "fusible plug melted")
+    run = session.run
+    session.fill_percent = 70.0
+    session.held("playing", melted + 1.0)
+    assert "fill cannot be set after the fusible plug has melted" in session.error
+    assert session.user_actions == 3 and session.keep_until == melted + 1.0
+    np.testing.assert_allclose(session.run["oil_temperature_C"], run["oil_temperature_C"], rtol=RTOL)
+
+
+def test_manual_bench_is_computed_a_horizon_ahead_and_extended():
+    session = BenchSession(mode="Manual bench")
+    assert session.status == "paused" and session.time == 0.0 and session.computed_until == MANUAL_HORIZON
+    session.play(0.0)
+    session.act("motor_on", 0.0)
+    session.act("clutch_engage", 1.0)
+    assert session.computed_until == 1.0 + MANUAL_HORIZON
+    session.extend(55.0)
+    assert session.keep_until == 1.0 + MANUAL_HORIZON and session.computed_until == 55.0 + MANUAL_HORIZON
+    session.act("brake_lock", 2.5 * CHECKPOINT_INTERVAL + 0.3)
+    expected = simulate(with_events("Manual bench", Event(0.0, "motor_on"), Event(1.0, "clutch_engage"),
+                                    Event(2.5 * CHECKPOINT_INTERVAL + 0.3, "brake_lock")),
+                        duration=session.computed_until, sample_interval=0.05)
+    assert_run_matches(session.run, expected, "pump_speed_rpm")
     assert session.run["turbine_speed_rpm"][-1] == 0.0
-    assert session.bench["brake_locked"] == 1
 
 
-def test_live_brake_torque_change_while_playing(clock):
-    session = BenchSession(clock=clock, mode="Run-up")
-    session.playback = 10.0
-    session.play()
-    play_for(session, clock, 0.3)
-    session.brake_torque = 15.0
-    assert session.status == "playing"
-    play_for(session, clock, 1.0)
-    assert session.status == "finished"
-    assert session.run["turbine_torque_Nm"][-1] == pytest.approx(15.0, rel=1e-3)
-
-
-def test_inertia_change_while_playing_recomputes(session, clock):
-    session.play()
-    play_for(session, clock, 0.5)
-    session.J1 = 0.08
-    assert session.status == "finished" and len(session.run) == 601
-
-
-def test_manual_bench_replays_its_actions_on_recompute(clock):
-    session = BenchSession(clock=clock, mode="Manual bench")
-    assert session.status == "paused" and session.time == 0.0
-    session.play()
-    session.act("motor_on")
-    play_for(session, clock, 1.0)
-    session.act("clutch_engage")
-    play_for(session, clock, 2.0)
-    session.pause()
-    pump_before = session.run["pump_speed_rpm"][-1]
+def test_manual_bench_replays_its_actions_on_recompute():
+    session = BenchSession(mode="Manual bench")
+    session.play(0.0)
+    session.act("motor_on", 0.0)
+    session.act("clutch_engage", 1.0)
+    session.pause(3.0)
+    pump_before = session.run.until(3.0)["pump_speed_rpm"][-1]
     session.fill_percent = 50.0
-    assert session.status == "paused" and session.time == pytest.approx(3.0)
+    assert session.status == "paused" and session.time == 3.0
     assert [e["action"] for e in session.run.events if e["source"] == "scenario"] == ["motor_on", "clutch_engage"]
-    assert session.run["pump_speed_rpm"][-1] > 1000.0 and session.run["pump_speed_rpm"][-1] != pump_before
+    pump_after = session.run.until(3.0)["pump_speed_rpm"][-1]
+    assert pump_after > 1000.0 and pump_after != pump_before
 
 
-def test_csv_download_is_the_schema(session):
+def test_reset_and_replay_forget_the_actions(session):
+    session.play(0.0)
+    session.act("brake_release", 2.0)
+    assert session.user_actions == 1
+    session.finish()
+    revision = session.revision
+    session.play(6.0)
+    assert session.user_actions == 0 and session.revision == revision + 1 and session.status == "playing"
+    assert session.keep_until is None and session.time == 0.0
+    np.testing.assert_array_equal(session.run["turbine_speed_rpm"], simulate("braking")["turbine_speed_rpm"])
+    session.reset()
+    assert session.status == "ready" and session.revision == revision + 1, "nothing to recompute"
+
+
+def test_csv_download_is_the_run_as_far_as_played(session):
     frame = pd.read_csv(io.StringIO(session.csv()))
     assert tuple(frame.columns[:len(REQUIRED_COLUMNS)]) == REQUIRED_COLUMNS
-    assert len(frame) == len(session.run) and session.csv_filename() == "braking-run.csv"
+    assert len(frame) == len(session.run) == 601 and session.csv_filename() == "braking-run.csv"
+    session.play(0.0)
+    session.pause(2.0)
+    assert len(pd.read_csv(io.StringIO(session.csv()))) == 201
 
 
-def test_mode_change_and_reset(session):
+def test_mode_change(session):
     session.mode = "Mode 2"
     assert session.status == "finished" and session.run.scenario == "mode2"
     assert session.ghost.scenario == "braking"
-    session.reset()
-    assert session.status == "ready" and session.time == 0.0 and len(session.run) == 1
 
 
 def test_acting_on_a_finished_run_explains(session):
-    session.act("motor_off")
+    session.act("motor_off", 6.0)
     assert "finished" in session.error
 
 
-def test_characteristic_has_the_operating_point(session):
-    curve, point, pump_rpm = session.characteristic()
-    assert pump_rpm == pytest.approx(1089, abs=1)
-    assert point["slip"] == 1.0
-    assert point["torque_Nm"] == pytest.approx(np.interp(1.0, curve["slip"], curve["torque_Nm"]), rel=1e-6)
+def test_characteristic_scales_with_the_pump_speed_squared(session):
+    slips = np.linspace(0.0, 1.0, 11)
+    curve = session.characteristic(slips)
+    at_stall = characteristic(pump_speed_rpm=1089.0, slips=slips)
+    np.testing.assert_allclose(curve["torque_Nm"] * (1089.0 / 1000.0) ** 2, at_stall["torque_Nm"], rtol=1e-12)
 
 
 def test_rejected_url_values_are_reported(session):

@@ -89,13 +89,18 @@ def dashboard(page, server):
     page.get_by_role("button", name="Pause", exact=True).click()
 
 
-LIVE = "window.Bokeh.documents[0].get_model_by_name('turbine_speed_rpm').data_source"
+def named(name):
+    """JavaScript for the model called ``name`` in any of the page's documents (the page draws its own)."""
+    return f"window.Bokeh.documents.map((d) => d.get_model_by_name('{name}')).find((m) => m)"
+
+
+LIVE = f"{named('turbine_speed_rpm')}.data_source"
+ALL_MODELS = "window.Bokeh.documents.flatMap((d) => [...d.all_models])"
 
 
 def wait_for_data(page):
     page.wait_for_function(f"() => window.Bokeh && window.Bokeh.documents.length > 0 && "
-                           f"window.Bokeh.documents[0].get_model_by_name('turbine_speed_rpm') !== null && "
-                           f"{LIVE}.data.time_s.length > 0")
+                           f"{named('turbine_speed_rpm')} && {LIVE}.data.time_s.length > 0")
 
 
 def column(page, name, source=LIVE):
@@ -104,4 +109,4 @@ def column(page, name, source=LIVE):
 
 
 def ghost_column(page, name):
-    return column(page, name, source="window.Bokeh.documents[0].get_model_by_name('ghost')")
+    return column(page, name, source=named("ghost"))

@@ -5,7 +5,7 @@ from playwright.sync_api import expect
 
 from model import simulate
 from model.schema import REQUIRED_COLUMNS
-from tests.ui.conftest import LIVE, column, ghost_column, wait_for_data
+from tests.ui.conftest import ALL_MODELS, LIVE, column, ghost_column, named, wait_for_data
 
 
 def rows(page):
@@ -31,8 +31,7 @@ def test_braking_play_streams_until_the_turbine_is_locked(dashboard):
     dashboard.get_by_role("button", name="Play", exact=True).click()
     dashboard.wait_for_function(f"() => {LIVE}.data.time_s.length > 20 && {LIVE}.data.time_s.length < 300")
     first = rows(dashboard)
-    dashboard.wait_for_timeout(500)
-    assert rows(dashboard) > first + 20, "the data grows while playing"
+    dashboard.wait_for_function(f"() => {LIVE}.data.time_s.length > {first + 20}")  # the data grow while playing
     dashboard.wait_for_function(
         f"() => {{ const s = {LIVE}.data.turbine_speed_rpm; return s.length > 150 && s[s.length - 1] === 0; }}",
         timeout=15_000)
@@ -65,9 +64,7 @@ def test_bench_buttons_act_mid_run(dashboard):
         f"() => {{ const s = {LIVE}.data.turbine_speed_rpm; return s.length > 200 && s[s.length - 1] === 0; }}")
     speeds = column(dashboard, "turbine_speed_rpm")
     assert max(speeds) > 500.0, "the turbine ran before the brake locked it"
-    labels = dashboard.evaluate("() => { for (const m of window.Bokeh.documents[0].all_models)"
-                                " if (m.type === 'ColumnDataSource' && m.data.label !== undefined)"
-                                " return Array.from(m.data.label); }")
+    labels = dashboard.evaluate(f"() => Array.from({named('events')}.data.label)")
     assert "brake lock" in labels and "turbine held" in labels
     expect(dashboard.get_by_text("brake locked", exact=False).first).to_be_visible()
 
@@ -118,8 +115,7 @@ def test_unit_toggles_change_the_axes_not_the_data(dashboard):
     torques = column(dashboard, "turbine_torque_Nm")
     dashboard.get_by_role("button", name="daN·m").click()
     dashboard.get_by_role("button", name="rad/s").click()
-    labels = ("() => [...window.Bokeh.documents[0].all_models]"
-              ".filter((m) => m.type === 'LinearAxis').map((m) => m.axis_label)")
+    labels = f"() => {ALL_MODELS}.filter((m) => m.type === 'LinearAxis').map((m) => m.axis_label)"
     dashboard.wait_for_function(f"() => ({labels})().includes('torque [daN·m]')")
     dashboard.wait_for_function(f"() => ({labels})().includes('speed [rad/s]')")
     assert column(dashboard, "turbine_torque_Nm") == torques, "the data stay in the schema's N m"
@@ -154,15 +150,16 @@ def test_a_change_reaches_the_browser_as_one_message(page, server):
     patches = page.evaluate("() => window.__patches")
     with_data = [patch for patch in patches if "ColumnDataChanged" in patch]
     assert len(with_data) == 1, patches
-    live, ghost = page.evaluate(f"() => [{LIVE}.id, window.Bokeh.documents[0].get_model_by_name('ghost').id]")
-    assert f'"id":"{live}"' in with_data[0] and f'"id":"{ghost}"' in with_data[0]
-    assert "fill 60 %" in with_data[0], "the schematic comes with the data"
+    run, ghost = page.evaluate(f"() => [{named('run_rows')}.id, {named('ghost_rows')}.id]")
+    assert f'"id":"{run}"' in with_data[0] and f'"id":"{ghost}"' in with_data[0]
+    assert '"directive"' in with_data[0], "how to show the run comes with its data"
     expect(page.get_by_text("fill 60 %")).to_be_visible()
 
 
 def test_c2_and_slip_each_scale_their_own_axis(dashboard):
     ranges = dashboard.evaluate("""() => {
-      const plot = [...window.Bokeh.documents[0].all_models].find((m) => m.title?.text?.startsWith('Fluid velocity'));
+      const plot = window.Bokeh.documents.flatMap((d) => [...d.all_models])
+        .find((m) => m.title?.text?.startsWith('Fluid velocity'));
       return [plot.y_range.start, plot.y_range.end, plot.extra_y_ranges.right.start, plot.extra_y_ranges.right.end];
     }""")
     c2, slip = column(dashboard, "fluid_velocity_m_s"), column(dashboard, "slip")

@@ -6,9 +6,9 @@ import pytest
 from playwright.sync_api import expect
 
 from tests.test_importer import ROOT
+from tests.ui.conftest import named
 
-OVERLAY_ROWS = ("() => { const source = window.Bokeh.documents[0].get_model_by_name('measured');"
-                " return source ? source.data.time_s.length : 0; }")
+OVERLAY_ROWS = f"() => {{ const source = {named('measured')}; return source ? source.data.time_s.length : 0; }}"
 
 
 def open_card(page):

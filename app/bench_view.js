@@ -1,0 +1,448 @@
+// The browser side of the bench (app/bench_view.py): the server computes, the browser plays.
+//
+// The page builds its own figures from the server's JSON (app/plots.py) in a document of its own, which
+// is never synced: revealing the run frame by frame sends the server nothing.  The server sends a run
+// once, as the rows after `directive.keep` (all of them when `keep` is null); this script keeps them,
+// reveals them at the playback speed, and tells the server what it does, with the playback time, through
+// `request` (one at a time, each acknowledged by `ack`).  Acting mid-run holds the reveal at the time of
+// the action until the continuation arrives, so that what has been shown never changes.
+
+const EPS = 1e-9;
+const EXTEND_LEAD_S = 10;  // wall-clock seconds of a manual run left when the next stretch is asked for
+const CHARACTERISTIC_EVERY_MS = 100;
+const STATUS_TEXT = {ready: "Ready", playing: "Playing", paused: "Paused", finished: "Finished"};
+const BENCH_ACTIONS = [["motor_on", "Motor on"], ["motor_off", "Motor off"], ["clutch_engage", "Clutch engage"],
+                       ["clutch_release", "Clutch release"], ["brake_lock", "Brake lock"],
+                       ["brake_release", "Brake release"]];
+const UNIT_LABELS = {"rpm": "rpm", "rad/s": "rad/s", "N m": "N·m", "daN m": "daN·m"};
+const AXIS_LABELS = {"speeds-axis": ["speed", "speed"], "torques-axis": ["torque", "torque"],
+                     "characteristic-axis": ["torque", "torque"]};
+const STYLE = `
+  .bench-bar { display: flex; flex-wrap: wrap; gap: 6px; align-items: center; margin: 4px 0; }
+  .bench-bar button { font: inherit; padding: 4px 12px; border-radius: 4px; border: 1px solid #888;
+                      background: #f4f4f4; cursor: pointer; }
+  .bench-bar button.play { background: #2e7d32; color: #fff; border-color: #2e7d32; }
+  .bench-bar button.pause { background: #f0ad4e; border-color: #d08a2a; }
+  .bench-bar button.bench { background: #1565c0; color: #fff; border-color: #1565c0; }
+  .bench-clock { margin-left: 8px; }
+  .bench-status { margin: 2px 0 6px 0; color: #333; }
+  .bench-schematic svg { width: 100%; height: auto; max-height: 200px; }
+`;
+
+function rowsUpTo(times, time, from = 0) {
+  let index = from;
+  while (index < times.length && times[index] <= time + EPS) index++;
+  return index;
+}
+
+class BenchPlayer {
+  constructor(model, el) {
+    this.model = model;
+    this.el = el;
+    this.buffer = {};
+    this.length = 0;
+    this.shown = 0;
+    this.status = "ready";
+    this.t = 0;
+    this.speed = model.speed;
+    this.held = false;
+    this.holdSeq = null;
+    this.extending = false;
+    this.queue = [];
+    this.seq = model.ack;
+    this.waiting = null;
+    this.frame = null;
+    this.lastCharacteristic = -Infinity;
+    this.drawn = {};
+  }
+
+  // --- page ------------------------------------------------------------------
+
+  async start() {
+    const style = document.createElement("style");
+    style.textContent = STYLE;
+    const bar = this.bar([["Play", "play", () => this.play()], ["Pause", "pause", () => this.pause()],
+                          ["Reset", "", () => this.reset()]]);
+    this.clock = document.createElement("span");
+    this.clock.className = "bench-clock";
+    bar.appendChild(this.clock);
+    const actions = this.bar(BENCH_ACTIONS.map(([action, label]) => [label, "bench", () => this.act(action)]));
+    actions.setAttribute("aria-label", "Bench");
+    this.schematic = document.createElement("div");
+    this.schematic.className = "bench-schematic";
+    this.schematic.innerHTML = this.model.schematic;
+    this.statusLine = document.createElement("p");
+    this.statusLine.className = "bench-status";
+    this.statusLine.setAttribute("aria-live", "polite");
+    const plots = document.createElement("div");
+    this.el.append(style, bar, actions, this.schematic, this.statusLine, plots);
+
+    this.views = await window.Bokeh.embed.embed_item(JSON.parse(this.model.spec), plots);
+    this.doc = [...this.views][0].model.document;
+    const named = (name) => this.doc.get_model_by_name(name);
+    this.live = named("live");
+    this.ghost = named("ghost");
+    this.measured = named("measured");
+    this.events = named("events");
+    this.plug = named("plug_limit");
+    this.curve = named("characteristic_curve");
+    this.point = named("operating_point");
+    this.timeRange = named("time_range");
+    this.characteristicFigure = named("characteristic");
+    this.scaled = [...this.doc.all_models].filter((m) => m.type === "GlyphRenderer" && m.tags.length > 0);
+    this.measuredLegend = [...this.doc.all_models].filter((m) => m.type === "LegendItem" &&
+                                                          (m.name ?? "").endsWith("-measured"));
+
+    const m = this.model;
+    m.on("directive", () => queueMicrotask(() => this.applyDirective()));
+    m.on("ack", () => this.onAck());
+    m.on("hold", () => this.onHold());
+    m.on("speed", () => this.setSpeed(m.speed));
+    m.on("units", () => this.setUnits());
+    m.on("ghost", () => this.copyGhost());
+    m.ghost.change.connect(() => this.copyGhost());
+    m.measured.change.connect(() => this.copyMeasured());
+    m.characteristic.change.connect(() => this.drawCharacteristic(true));
+    m.run_events.change.connect(() => this.revealEvents(true));
+    this.copyGhost();
+    this.copyMeasured();
+    this.applyDirective();
+    this.setUnits();
+  }
+
+  stop() {
+    if (this.frame !== null) cancelAnimationFrame(this.frame);
+    this.frame = null;
+    for (const view of this.views ?? []) view.remove();
+    const documents = window.Bokeh.documents;
+    if (documents.includes(this.doc)) documents.splice(documents.indexOf(this.doc), 1);
+  }
+
+  bar(buttons) {
+    const bar = document.createElement("div");
+    bar.className = "bench-bar";
+    for (const [label, kind, action] of buttons) {
+      const button = document.createElement("button");
+      button.type = "button";
+      button.textContent = label;
+      if (kind) button.className = kind;
+      button.addEventListener("click", action);
+      bar.appendChild(button);
+    }
+    return bar;
+  }
+
+  // --- talking to the server -------------------------------------------------
+
+  send(request) {
+    this.seq += 1;
+    this.queue.push({...request, seq: this.seq});
+    this.pump();
+    return this.seq;
+  }
+
+  pump() {
+    if (this.waiting !== null || this.queue.length === 0) return;
+    const request = this.queue.shift();
+    this.waiting = request.seq;
+    this.model.request = request;
+  }
+
+  onAck() {
+    const ack = this.model.ack;
+    if (this.waiting !== null && ack >= this.waiting) this.waiting = null;
+    // A request that held the reveal and brought no new run (it was refused) lets it go on.
+    queueMicrotask(() => {
+      if (this.held && this.holdSeq !== null && ack >= this.holdSeq) this.release();
+      this.pump();
+    });
+  }
+
+  onHold() {
+    const time = this.now();
+    if (this.status === "playing") this.holdAt(time);
+    const seq = this.send({kind: "held", status: this.status, time});
+    if (this.held) this.holdSeq = seq;
+  }
+
+  holdAt(time) {
+    this.held = true;
+    this.holdTime = time;
+    this.holdSeq = null;
+  }
+
+  release() {
+    this.held = false;
+    this.holdSeq = null;
+  }
+
+  // --- the run ---------------------------------------------------------------
+
+  applyDirective() {
+    const d = this.model.directive;
+    if (!d || d.revision === this.revision) return;
+    this.revision = d.revision;
+    this.end = d.end;
+    this.manual = d.manual;
+    this.initial = d.initial;
+    this.title = d.title;
+    const rows = this.model.run.data;
+    const keep = d.keep === null || d.keep === undefined ? null : d.keep;
+    const cut = keep === null ? 0 : rowsUpTo(this.buffer.time_s ?? [], keep);
+    const buffer = {};
+    for (const [name, values] of Object.entries(rows)) {
+      buffer[name] = (this.buffer[name] ?? []).slice(0, cut).concat(Array.from(values));
+    }
+    this.buffer = buffer;
+    this.length = buffer.time_s.length;
+    this.extending = false;
+    this.release();
+    if (keep === null) {
+      this.status = d.status;
+      this.t = d.status === "finished" ? this.lastTime() : d.time;
+      this.setShown(rowsUpTo(buffer.time_s, this.t));
+      if (this.status === "playing") this.anchor(this.t, performance.now());
+    } else if (this.shown > cut) {
+      this.setShown(cut);
+    }
+    this.plug.data = {time_s: [0, 1e6], oil_temperature_C: [d.plug_temperature, d.plug_temperature]};
+    this.timeRange.end = this.manual ? Math.max(30, this.t + 30) : this.end;
+    this.revealEvents(true);
+    this.draw(performance.now(), true);
+    this.loop();
+  }
+
+  lastTime() {
+    return this.length > 0 ? this.buffer.time_s[this.length - 1] : 0;
+  }
+
+  setShown(count) {
+    const data = {};
+    for (const [name, values] of Object.entries(this.buffer)) data[name] = values.slice(0, count);
+    this.live.data = data;
+    this.shown = count;
+  }
+
+  reveal(time) {
+    const count = rowsUpTo(this.buffer.time_s, time, this.shown);
+    if (count <= this.shown) return;
+    const rows = {};
+    for (const [name, values] of Object.entries(this.buffer)) rows[name] = values.slice(this.shown, count);
+    this.live.stream(rows);
+    this.shown = count;
+  }
+
+  revealEvents(force = false) {
+    const events = this.model.run_events.data;
+    const shownTime = this.shown > 0 ? this.buffer.time_s[this.shown - 1] : 0;
+    const count = rowsUpTo(events.time_s, Math.max(shownTime, this.t));
+    if (!force && count === this.events.data.time_s.length) return;
+    this.events.data = {time_s: Array.from(events.time_s).slice(0, count),
+                        label: Array.from(events.label).slice(0, count)};
+    this.eventCount = count;
+  }
+
+  copyGhost() {
+    this.ghost.data = {...this.model.ghost.data};
+  }
+
+  copyMeasured() {
+    const data = this.model.measured.data;
+    this.measured.data = {...data};
+    const any = (data.time_s?.length ?? 0) > 0;
+    for (const item of this.measuredLegend) item.visible = any;
+  }
+
+  // --- playback --------------------------------------------------------------
+
+  anchor(time, now) {
+    this.anchorTime = time;
+    this.anchorWall = now;
+  }
+
+  now() {
+    if (this.status !== "playing") return this.t;
+    const time = this.anchorTime + (performance.now() - this.anchorWall) / 1000 * this.speed;
+    return Math.min(time, this.manual ? this.lastTime() : this.end);
+  }
+
+  setSpeed(speed) {
+    if (this.status === "playing") {
+      this.t = this.now();
+      this.anchor(this.t, performance.now());
+    }
+    this.speed = speed;
+  }
+
+  loop() {
+    if (this.status === "playing" && this.frame === null) {
+      this.frame = requestAnimationFrame((now) => this.tick(now));
+    }
+  }
+
+  tick(now) {
+    this.frame = null;
+    if (this.status !== "playing") return;
+    let time = this.anchorTime + (now - this.anchorWall) / 1000 * this.speed;
+    const last = this.lastTime();
+    if (time > last) {
+      // A manual run waits here for its next stretch; a scripted run has reached its end.
+      time = Math.min(last, this.end);
+      this.anchor(time, now);
+    }
+    this.t = time;
+    this.reveal(this.held ? Math.min(time, this.holdTime) : time);
+    if (!this.held && time >= this.end - EPS && this.shown === this.length) {
+      this.status = "finished";
+      this.t = this.end;
+      this.send({kind: "finished", time: this.t});
+    } else if (this.manual && !this.extending && last < this.end - EPS &&
+               (last - time) / this.speed < EXTEND_LEAD_S) {
+      this.extending = true;
+      this.send({kind: "extend", time});
+    }
+    if (this.manual && time > this.timeRange.end - 2) this.timeRange.end = time + 30;
+    this.revealEvents();
+    this.draw(now);
+    this.loop();
+  }
+
+  play() {
+    if (this.status === "playing") return;
+    if (this.status === "finished") {
+      // From the start again, without the bench actions: the server sends that run if it differs.
+      this.t = 0;
+      this.setShown(1);
+      this.revealEvents(true);
+      if (this.model.directive.user_actions > 0) this.holdAt(0);
+    }
+    this.status = "playing";
+    this.anchor(this.t, performance.now());
+    const seq = this.send({kind: "play", time: this.t});
+    if (this.held) this.holdSeq = seq;
+    this.draw(performance.now(), true);
+    this.loop();
+  }
+
+  pause() {
+    if (this.status !== "playing") return;
+    this.t = this.held ? Math.min(this.now(), this.holdTime) : this.now();
+    this.reveal(this.t);
+    this.status = "paused";
+    this.send({kind: "pause", time: this.t});
+    this.draw(performance.now(), true);
+  }
+
+  reset() {
+    this.status = "ready";
+    this.t = 0;
+    this.setShown(Math.min(1, this.length));
+    this.revealEvents(true);
+    this.send({kind: "reset"});
+    this.draw(performance.now(), true);
+  }
+
+  act(action) {
+    const time = this.now();
+    if (this.status === "playing") this.holdAt(time);
+    const seq = this.send({kind: "act", action, time});
+    if (this.held) this.holdSeq = seq;
+  }
+
+  // --- drawing ---------------------------------------------------------------
+
+  setUnits() {
+    const units = this.model.units;
+    for (const renderer of this.scaled) {
+      const kind = renderer.tags[0];
+      const transform = this.doc.get_model_by_name(`${kind}:${units[kind]}`);
+      const glyph = renderer.glyph;
+      glyph.y = {field: glyph.y.field, transform};
+    }
+    for (const [name, [label, kind]] of Object.entries(AXIS_LABELS)) {
+      this.doc.get_model_by_name(name).axis_label = `${label} [${UNIT_LABELS[units[kind]]}]`;
+    }
+  }
+
+  benchNow() {
+    const events = this.model.run_events.data;
+    const index = rowsUpTo(events.time_s, this.t) - 1;
+    if (index < 0) return this.initial;
+    const state = {};
+    for (const name of Object.keys(this.initial)) state[name] = events[name][index];
+    return state;
+  }
+
+  draw(now, force = false) {
+    const total = this.manual ? "" : ` of ${+this.end.toFixed(6)} s`;
+    const clock = `${STATUS_TEXT[this.status]}|t = ${this.t.toFixed(2)} s${total} · ${this.title}`;
+    if (clock !== this.drawn.clock) {
+      const [status, rest] = clock.split("|");
+      this.clock.innerHTML = "";
+      const strong = document.createElement("strong");
+      strong.textContent = status;
+      this.clock.append(strong, ` · ${rest}`);
+      this.drawn.clock = clock;
+    }
+    this.drawSchematic();
+    if (force || now - this.lastCharacteristic > CHARACTERISTIC_EVERY_MS) {
+      this.drawCharacteristic();
+      this.lastCharacteristic = now;
+    }
+  }
+
+  drawSchematic() {
+    const bench = this.benchNow();
+    const fill = this.shown > 0 ? this.buffer.fill[this.shown - 1] : 0;
+    const d = this.model.directive;
+    const locked = bench.brake_locked === 1;
+    const brake = locked ? "locked" : `${+d.brake_setting.toFixed(6)} N·m`;
+    const key = [bench.motor_on, bench.clutch_engaged, locked, bench.plug_melted, (100 * fill).toFixed(0),
+                 brake].join("|");
+    if (key === this.drawn.schematic) return;
+    this.drawn.schematic = key;
+    const svg = this.schematic;
+    const motor = bench.motor_on === 1;
+    const clutch = bench.clutch_engaged === 1;
+    const melted = bench.plug_melted === 1;
+    const set = (selector, property, value) => {
+      const node = svg.querySelector(selector);
+      if (node) node.style[property] = value;
+    };
+    set("#motor rect", "fill", motor ? "#7bc96f" : "#d9d9d9");
+    set("#clutch-open", "display", clutch ? "none" : "inline");
+    set("#clutch-closed", "display", clutch ? "inline" : "none");
+    set("#clutch-closed rect", "fill", "#7bc96f");
+    set("#brake-body", "fill", locked ? "#e06666" : "#f2c46d");
+    set("#plug", "fill", melted ? "#e06666" : "#9e9e9e");
+    set("#oil", "fillOpacity", (0.6 * fill).toFixed(3));
+    const text = (selector, value) => {
+      const node = svg.querySelector(selector);
+      if (node) node.textContent = value;
+    };
+    text("#motor-label", motor ? "on" : "off");
+    text("#brake-label", brake);
+    this.statusLine.textContent = `Motor ${motor ? "on" : "off"} · clutch ${clutch ? "engaged" : "released"} · ` +
+      `brake ${locked ? "locked" : "released"} · plug ${melted ? "melted, oil drained" : "intact"} · ` +
+      `fill ${(100 * fill).toFixed(0)} %`;
+  }
+
+  drawCharacteristic() {
+    if (this.shown === 0) return;
+    const row = this.shown - 1;
+    const pump = this.buffer.pump_speed_rpm[row];
+    const reference = this.model.characteristic.data;
+    const scale = (pump / this.model.directive.characteristic_speed) ** 2;
+    this.curve.data = {slip: reference.slip, torque_Nm: Array.from(reference.torque_Nm, (m) => m * scale)};
+    const slip = this.buffer.slip[row];
+    this.point.data = {slip: [Number.isNaN(slip) ? 1 : slip], torque_Nm: [this.buffer.fluid_torque_Nm[row]]};
+    const title = `Steady characteristic at ${pump.toFixed(0)} rpm pump speed`;
+    if (this.characteristicFigure.title.text !== title) this.characteristicFigure.title.text = title;
+  }
+}
+
+export async function render({model, el}) {
+  const player = new BenchPlayer(model, el);
+  model.on("remove", () => player.stop());
+  await player.start();
+}

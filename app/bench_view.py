@@ -1,0 +1,147 @@
+"""The bench on the page: playback, schematic and figures, drawn and played by the browser.
+
+``BenchCanvas`` is the wire: a Panel ``JSComponent`` whose parameters are
+what the server and the browser (``bench_view.js``) tell each other.
+``BenchView`` connects it to a ``BenchSession``: it publishes each run once
+(the rows after ``keep``, the events, the ghost, the characteristic) and
+hands the browser's requests to the session.
+"""
+
+from pathlib import Path
+
+import numpy as np
+import panel as pn
+import param
+from bokeh.models import ColumnDataSource
+from panel.custom import JSComponent
+
+from model import ModelInputError
+
+from .plots import BENCH_STATE, PLOTTED, event_data, figures_spec, run_data
+from .state import CHARACTERISTIC_SPEED_RPM, BenchSession
+
+ASSETS = Path(__file__).resolve().parent.parent / "assets"
+
+
+class BenchCanvas(JSComponent):
+    """What the server and the browser say to each other about the bench on this page."""
+
+    spec = param.String(doc="The figures as Bokeh JSON (app/plots.py), the same for every page.")
+    schematic = param.String(doc="The bench of Fig. 4 as SVG text.")
+    run = param.ClassSelector(class_=ColumnDataSource, doc="The run's rows after directive['keep'].")
+    run_events = param.ClassSelector(class_=ColumnDataSource, doc="The run's bench events, the bench after each.")
+    ghost = param.ClassSelector(class_=ColumnDataSource, doc="The previous run.")
+    measured = param.ClassSelector(class_=ColumnDataSource, doc="A measured recording, aligned.")
+    characteristic = param.ClassSelector(class_=ColumnDataSource, doc="Steady torque against slip.")
+    directive = param.Dict(default={}, doc="How to show the run now published (revision, keep, status, ...).")
+    hold = param.Integer(default=0, doc="Increments to ask the browser to hold and report its time.")
+    ack = param.Integer(default=0, doc="The last request handled.")
+    request = param.Dict(default={}, doc="The browser's request: kind, seq, time, ...")
+    speed = param.Number(default=1.0, doc="Playback speed [x real time].")
+    units = param.Dict(default={"speed": "rpm", "torque": "N m"})
+
+    _esm = Path(__file__).with_name("bench_view.js")
+
+    def sources(self):
+        return (self.run, self.run_events, self.ghost, self.measured, self.characteristic)
+
+    def _get_model(self, doc, root=None, parent=None, comm=None):
+        # The sources travel inside parameters, which Bokeh does not follow: they join the document as roots.
+        for source in self.sources():
+            if source.document is None:
+                doc.add_root(source)
+        return super()._get_model(doc, root, parent, comm)
+
+
+class BenchView(pn.viewable.Viewer):
+    """The bench of one session on its page."""
+
+    state = param.ClassSelector(class_=BenchSession)
+
+    def __init__(self, **params):
+        super().__init__(**params)
+        self.canvas = BenchCanvas(
+            spec=figures_spec(), schematic=(ASSETS / "bench.svg").read_text(encoding="utf-8"),
+            run=ColumnDataSource(run_data(), name="run_rows"),
+            run_events=ColumnDataSource(event_data([]), name="run_events"),
+            ghost=ColumnDataSource(run_data(columns=PLOTTED), name="ghost_rows"),
+            measured=ColumnDataSource(run_data(columns=PLOTTED), name="measured_rows"),
+            characteristic=ColumnDataSource({"slip": [], "torque_Nm": []}, name="characteristic_rows"),
+            sizing_mode="stretch_width")
+        self._ghost = None
+        self._characteristic_key = None
+        self.canvas.param.watch(self._on_request, "request")
+        self.publish()
+        self.set_speed()
+        self.set_units()
+
+    def publish(self):
+        """Send the run the session has just published."""
+        s, canvas = self.state, self.canvas
+        run = s.run
+        keep = s.keep_until
+        first = 0 if keep is None else int(np.searchsorted(run["time_s"], keep + 1e-9, side="right"))
+        canvas.run.data = {name: values[first:] for name, values in run_data(run).items()}
+        canvas.run_events.data = event_data(run.events)
+        if s.ghost is not self._ghost:
+            self._ghost = s.ghost
+            canvas.ghost.data = run_data(s.ghost, columns=PLOTTED)
+        params = run.parameters
+        key = (params["fill"], params["L"])
+        if key != self._characteristic_key:
+            self._characteristic_key = key
+            curve = s.characteristic(slips=np.linspace(0.0, 1.0, 101))
+            canvas.characteristic.data = {"slip": curve["slip"], "torque_Nm": curve["torque_Nm"]}
+        canvas.directive = {
+            "revision": s.revision, "keep": keep, "status": s.status, "time": s.time,
+            "end": s.end_time, "manual": s.is_manual, "title": s.scenario.title,
+            "user_actions": s.user_actions, "plug_temperature": s.plug_temperature,
+            "brake_setting": params["brake_torque"], "characteristic_speed": CHARACTERISTIC_SPEED_RPM,
+            "initial": {name: s.initial_bench[name] for name in BENCH_STATE}}
+
+    def ask_hold(self):
+        self.canvas.hold = self.state.hold
+
+    def set_speed(self):
+        self.canvas.speed = self.state.playback
+
+    def set_units(self):
+        self.canvas.units = {"speed": self.state.speed_unit, "torque": self.state.torque_unit}
+
+    def show_measured(self, columns):
+        """Overlay a measured recording (schema columns, aligned), or clear it with None."""
+        self.canvas.measured.data = run_data(columns, columns=PLOTTED)
+
+    def _on_request(self, event):
+        request = event.new or {}
+        with pn.io.unlocked():
+            try:
+                self._dispatch(request)
+            except ModelInputError as error:
+                self.state.error = str(error)
+            seq = request.get("seq")
+            if isinstance(seq, int) and not isinstance(seq, bool):
+                self.canvas.ack = seq
+
+    def _dispatch(self, request):
+        s = self.state
+        kind, time = request.get("kind"), request.get("time")
+        if kind == "play":
+            s.play(time)
+        elif kind == "pause":
+            s.pause(time)
+        elif kind == "reset":
+            s.reset()
+        elif kind == "finished":
+            s.finish()
+        elif kind == "act":
+            s.act(request.get("action"), time)
+        elif kind == "extend":
+            s.extend(time)
+        elif kind == "held":
+            s.held(request.get("status"), time)
+        else:
+            raise ModelInputError(f"unknown request {kind!r} from the page")
+
+    def __panel__(self):
+        return self.canvas
