@@ -17,10 +17,9 @@ from panel.custom import JSComponent
 
 from model import ModelInputError
 
+from . import asset
 from .plots import BENCH_STATE, PLOTTED, event_data, figures_spec, run_data
 from .state import CHARACTERISTIC_SPEED_RPM, BenchSession
-
-ASSETS = Path(__file__).resolve().parent.parent / "assets"
 
 
 class BenchCanvas(JSComponent):
@@ -61,7 +60,7 @@ class BenchView(pn.viewable.Viewer):
     def __init__(self, **params):
         super().__init__(**params)
         self.canvas = BenchCanvas(
-            spec=figures_spec(), schematic=(ASSETS / "bench.svg").read_text(encoding="utf-8"),
+            spec=figures_spec(), schematic=asset("bench.svg").read_text(encoding="utf-8"),
             run=ColumnDataSource(run_data(), name="run_rows"),
             run_events=ColumnDataSource(event_data([]), name="run_events"),
             ghost=ColumnDataSource(run_data(columns=PLOTTED), name="ghost_rows"),

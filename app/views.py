@@ -2,6 +2,8 @@
 
 import html
 import io
+import logging
+import weakref
 
 import panel as pn
 import param
@@ -17,6 +19,9 @@ from .state import BenchSession
 pn.extension("filedropper")
 FIT_POLL_MS = 150
 """How often a running fit's progress is shown [ms]."""
+LOG = logging.getLogger("app")
+_DASHBOARDS = weakref.WeakKeyDictionary()
+"""Document -> its Dashboard, so that a failure can be told to the session it happened in."""
 URL_FIELDS = {"mode": "mode", "fill_percent": "fill", "J1": "J1", "J2": "J2", "L": "L", "Phi": "Phi",
               "motor_model": "motor",
               "motor_torque": "motor_torque", "brake_torque": "brake_torque", "playback": "speed",
@@ -234,10 +239,28 @@ class Dashboard(pn.viewable.Viewer):
                          sizing_mode="stretch_width")
 
 
-def create_app():
-    """A new dashboard for one browser session, synced to its URL and cleaned up on close."""
+def report_failure(exception):
+    """Panel's exception handler: log the traceback, tell the session's user, let every session go on."""
+    LOG.error("a callback of a session failed", exc_info=exception)
+    dashboard = _DASHBOARDS.get(pn.state.curdoc)
+    if dashboard is not None:
+        dashboard.state.error = (f"Something went wrong on the server ({type(exception).__name__}); it has been "
+                                 "logged. The last good run stays: change a control or reload the page.")
+
+
+def create_app(max_sessions):
+    """A new dashboard for one browser session, synced to its URL and cleaned up on close.
+
+    Past ``max_sessions`` open sessions a page is told that the bench is full.
+    """
+    pn.config.exception_handler = report_failure
+    if len(_DASHBOARDS) >= max_sessions:
+        return pn.pane.Markdown(f"## The bench is full\n\nIts {max_sessions} sessions are all in use. "
+                                "Please try again in a minute.")
     dashboard = Dashboard()
+    document = pn.state.curdoc
+    _DASHBOARDS[document] = dashboard
     if pn.state.location is not None:
         dashboard.sync_url(pn.state.location)
-    pn.state.on_session_destroyed(lambda _context: dashboard.close())
+    pn.state.on_session_destroyed(lambda _context: (dashboard.close(), _DASHBOARDS.pop(document, None)))
     return dashboard
