@@ -99,12 +99,9 @@ class BenchPlayer {
     m.on("hold", () => this.onHold());
     m.on("speed", () => this.setSpeed(m.speed));
     m.on("units", () => this.setUnits());
-    m.on("ghost", () => this.copyGhost());
-    m.ghost.change.connect(() => this.copyGhost());
     m.measured.change.connect(() => this.copyMeasured());
     m.characteristic.change.connect(() => this.drawCharacteristic(true));
     m.run_events.change.connect(() => this.revealEvents(true));
-    this.copyGhost();
     this.copyMeasured();
     this.applyDirective();
     this.setUnits();
@@ -188,6 +185,7 @@ class BenchPlayer {
     this.title = d.title;
     const rows = this.model.run.data;
     const keep = d.keep === null || d.keep === undefined ? null : d.keep;
+    if (keep === null && d.ghost) this.keepAsGhost();
     const cut = keep === null ? 0 : rowsUpTo(this.buffer.time_s ?? [], keep);
     const buffer = {};
     for (const [name, values] of Object.entries(rows)) {
@@ -242,8 +240,11 @@ class BenchPlayer {
     this.eventCount = count;
   }
 
-  copyGhost() {
-    this.ghost.data = {...this.model.ghost.data};
+  keepAsGhost() {
+    // The previous run as it was shown: its rows are here already. Copies, since streaming grows the live ones.
+    const data = {};
+    for (const name of Object.keys(this.ghost.data)) data[name] = Array.from(this.live.data[name] ?? []);
+    this.ghost.data = data;
   }
 
   copyMeasured() {

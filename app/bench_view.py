@@ -3,7 +3,7 @@
 ``BenchCanvas`` is the wire: a Panel ``JSComponent`` whose parameters are
 what the server and the browser (``bench_view.js``) tell each other.
 ``BenchView`` connects it to a ``BenchSession``: it publishes each run once
-(the rows after ``keep``, the events, the ghost, the characteristic) and
+(the rows after ``keep``, the events, the characteristic) and
 hands the browser's requests to the session.
 """
 
@@ -29,7 +29,6 @@ class BenchCanvas(JSComponent):
     schematic = param.String(doc="The bench of Fig. 4 as SVG text.")
     run = param.ClassSelector(class_=ColumnDataSource, doc="The run's rows after directive['keep'].")
     run_events = param.ClassSelector(class_=ColumnDataSource, doc="The run's bench events, the bench after each.")
-    ghost = param.ClassSelector(class_=ColumnDataSource, doc="The previous run.")
     measured = param.ClassSelector(class_=ColumnDataSource, doc="A measured recording, aligned.")
     characteristic = param.ClassSelector(class_=ColumnDataSource, doc="Steady torque against slip.")
     directive = param.Dict(default={}, doc="How to show the run now published (revision, keep, status, ...).")
@@ -40,9 +39,11 @@ class BenchCanvas(JSComponent):
     units = param.Dict(default={"speed": "rpm", "torque": "N m"})
 
     _esm = Path(__file__).with_name("bench_view.js")
+    # Panel holds a browser's change back 50 ms by default to merge bursts; a request waits for its answer anyway.
+    _debounce = 0
 
     def sources(self):
-        return (self.run, self.run_events, self.ghost, self.measured, self.characteristic)
+        return (self.run, self.run_events, self.measured, self.characteristic)
 
     def _get_model(self, doc, root=None, parent=None, comm=None):
         # The sources travel inside parameters, which Bokeh does not follow: they join the document as roots.
@@ -63,11 +64,9 @@ class BenchView(pn.viewable.Viewer):
             spec=figures_spec(), schematic=asset("bench.svg").read_text(encoding="utf-8"),
             run=ColumnDataSource(run_data(), name="run_rows"),
             run_events=ColumnDataSource(event_data([]), name="run_events"),
-            ghost=ColumnDataSource(run_data(columns=PLOTTED), name="ghost_rows"),
             measured=ColumnDataSource(run_data(columns=PLOTTED), name="measured_rows"),
             characteristic=ColumnDataSource({"slip": [], "torque_Nm": []}, name="characteristic_rows"),
             sizing_mode="stretch_width")
-        self._ghost = None
         self._characteristic_key = None
         self.canvas.param.watch(self._on_request, "request")
         self.publish()
@@ -82,9 +81,6 @@ class BenchView(pn.viewable.Viewer):
         first = 0 if keep is None else int(np.searchsorted(run["time_s"], keep + 1e-9, side="right"))
         canvas.run.data = {name: values[first:] for name, values in run_data(run).items()}
         canvas.run_events.data = event_data(run.events)
-        if s.ghost is not self._ghost:
-            self._ghost = s.ghost
-            canvas.ghost.data = run_data(s.ghost, columns=PLOTTED)
         params = run.parameters
         key = (params["fill"], params["L"])
         if key != self._characteristic_key:
@@ -92,7 +88,7 @@ class BenchView(pn.viewable.Viewer):
             curve = s.characteristic(slips=np.linspace(0.0, 1.0, 101))
             canvas.characteristic.data = {"slip": curve["slip"], "torque_Nm": curve["torque_Nm"]}
         canvas.directive = {
-            "revision": s.revision, "keep": keep, "status": s.status, "time": s.time,
+            "revision": s.revision, "keep": keep, "status": s.status, "time": s.time, "ghost": s.ghost,
             "end": s.end_time, "manual": s.is_manual, "title": s.scenario.title,
             "user_actions": s.user_actions, "plug_temperature": s.plug_temperature,
             "brake_setting": params["brake_torque"], "characteristic_speed": CHARACTERISTIC_SPEED_RPM,

@@ -2,22 +2,22 @@
 
 ``MeasuredSession`` has no Panel import.  An upload is read from memory by
 ``model.importer`` and never written to disk; it belongs to one session.  The
-fit runs in a worker thread; the thread only writes plain attributes and
-``poll`` copies them into parameters on the session's own thread.
+parse of an upload and the fit each run in a worker process (``workers.Job``),
+so that a 20 MiB file or a long fit never stalls the other sessions; ``poll``,
+called on the session's own thread while ``busy``, takes in what they send.
 """
-
-import threading
 
 import numpy as np
 import param
 
 from model import ModelInputError
 from model.compare import align, metrics
-from model.fit import FitCancelledError, fit
+from model.fit import fit
 from model.importer import MAX_BYTES, import_csv
 from model.schema import COLUMN_NAMES
 
 from .state import FIELDS, BenchSession
+from .workers import Job
 
 FIT_CHOICES = ("L", "Phi", "J1", "J2", "fill")
 """Parameters a user may fit, each with a control to take the fitted value."""
@@ -47,19 +47,20 @@ class MeasuredSession(param.Parameterized):
     report = param.List(default=[])
     table = param.Dict(default={}, doc="Metrics per channel against the run on show.")
     revision = param.Integer(default=0, doc="Increments when the overlay changes (recording or offset).")
+    reading = param.String(default="", doc="The upload being read in a worker, if any.")
     fit_names = param.ListSelector(default=["L", "Phi", "J2"], objects=list(FIT_CHOICES))
     fit_status = param.Selector(default="idle", objects=["idle", "running", "done", "cancelled", "failed"])
     fit_evaluations = param.Integer(default=0)
     fit_message = param.String(default="")
+    busy = param.Boolean(default=False, doc="A worker reads an upload or fits: poll() until it is False.")
 
     def __init__(self, **params):
         super().__init__(**params)
         self.recording = None
         self.fit_result = None
         self._upload = None
-        self._worker = None
-        self._cancel = threading.Event()
-        self._shared = {}
+        self._reader = None
+        self._fitter = None
         self.bench.param.watch(self._rescore, "revision")
 
     @property
@@ -67,7 +68,7 @@ class MeasuredSession(param.Parameterized):
         return f"CSV up to {MAX_BYTES // 2**20} MiB"
 
     def load(self, filename, data):
-        """Import an uploaded file; a bad one gets a message and the previous overlay stays."""
+        """Read an uploaded file in a worker; a bad one gets a message and the previous overlay stays."""
         if len(data) > MAX_BYTES:
             self.error = f"{filename}: the file is {len(data) / 2**20:.1f} MiB, over the {self.limit_text} limit"
             return
@@ -83,16 +84,30 @@ class MeasuredSession(param.Parameterized):
 
     def _import(self, filename, data):
         try:
-            recording = import_csv(data, parse_mapping(self.mapping), name=filename)
+            mapping = parse_mapping(self.mapping)
+            if self._reader is not None:
+                self._reader.cancel()
+            self._reader = Job(import_csv, data, mapping, name=filename)
         except ModelInputError as error:
             self.error = f"{filename}: {error}"
             return
-        self.recording = recording
-        self.param.update(filename=filename, report=recording.report(), error="")
+        self.param.update(reading=filename, error="", busy=True)
+
+    def _take_recording(self):
+        job, filename = self._reader, self.reading
+        self._reader = None
+        self.reading = ""
+        if job.state != "done":
+            self.error = f"{filename}: " + (job.message if job.state == "refused" else
+                                            "the file could not be read; the failure has been logged")
+            return job.message if job.state == "failed" else None
+        self.recording = job.result
+        self.param.update(filename=filename, report=self.recording.report(), error="")
         if self.offset != 0.0:
             self.offset = 0.0  # a new recording starts unaligned; _on_offset redraws it
         else:
             self._on_offset()
+        return None
 
     def auto_align(self):
         if self.recording is None:
@@ -123,7 +138,7 @@ class MeasuredSession(param.Parameterized):
     # --- fit --------------------------------------------------------------
 
     def start_fit(self):
-        """Fit the chosen parameters in a worker thread; ``poll`` follows it."""
+        """Fit the chosen parameters in a worker; ``poll`` follows it."""
         if self.recording is None:
             self.error = "upload a recording first"
             return
@@ -132,50 +147,56 @@ class MeasuredSession(param.Parameterized):
         if not self.fit_names:
             self.error = "choose at least one parameter to fit"
             return
-        bench = self.bench
-        fixed = bench.model_parameters()
-        scenario = bench.scenario_with_actions()
         names = list(self.fit_names)
-        recording, offset = self.recording, self.offset
-        self._cancel.clear()
-        self._shared = {"evaluations": 0}
+        fixed = {k: v for k, v in self.bench.model_parameters().items() if k not in names}
+        try:
+            self._fitter = Job(fit, self.recording, self.bench.scenario_with_actions(), names, offset=self.offset,
+                               reports_progress=True, **fixed)
+        except ModelInputError as error:
+            self.error = str(error)
+            return
         self.fit_result = None
-        self.param.update(fit_status="running", fit_evaluations=0, fit_message="", error="")
-
-        def progress(evaluations, cost):
-            self._shared["evaluations"] = evaluations
-
-        def work():
-            try:
-                self._shared["result"] = fit(recording, scenario, names, offset=offset, progress=progress,
-                                             cancelled=self._cancel.is_set,
-                                             **{k: v for k, v in fixed.items() if k not in names})
-            except FitCancelledError as error:
-                self._shared["cancelled"] = str(error)
-            except ModelInputError as error:
-                self._shared["failed"] = str(error)
-
-        self._worker = threading.Thread(target=work, daemon=True, name="bench-fit")
-        self._worker.start()
+        self.param.update(fit_status="running", fit_evaluations=0, fit_message="", error="", busy=True)
 
     def cancel_fit(self):
-        self._cancel.set()
+        if self._fitter is not None:
+            self._fitter.cancel()
+            self.poll()
 
     def poll(self):
-        """Copy the worker's progress into the parameters; returns True while it runs."""
-        if self.fit_status != "running":
-            return False
-        self.fit_evaluations = self._shared.get("evaluations", 0)
-        if self._worker.is_alive():
-            return True
-        if "result" in self._shared:
-            self.fit_result = self._shared["result"]
+        """Take in what the workers have sent; returns True while one still works.
+
+        A worker that crashed (not a refused file or fit: a bug) is raised here, after the session has
+        been told, so that the server logs its traceback.
+        """
+        crashes = []
+        if self._reader is not None and not self._reader.poll():
+            crashes.append(self._take_recording())
+        if self._fitter is not None:
+            running = self._fitter.poll()
+            if self._fitter.progress is not None:
+                self.fit_evaluations = self._fitter.progress[0]
+            if not running:
+                crashes.append(self._take_fit())
+        self.busy = self._reader is not None or self._fitter is not None
+        crashes = [crash for crash in crashes if crash]
+        if crashes:
+            raise RuntimeError("a worker of the measured-data card failed:\n" + "\n".join(crashes))
+        return self.busy
+
+    def _take_fit(self):
+        job, self._fitter = self._fitter, None
+        if job.state == "done":
+            self.fit_result = job.result
             self.param.update(fit_status="done", fit_message="; ".join(self.fit_result.lines()))
-        elif "cancelled" in self._shared:
-            self.param.update(fit_status="cancelled", fit_message=self._shared["cancelled"])
+        elif job.state == "cancelled":
+            self.param.update(fit_status="cancelled",
+                              fit_message=f"fit cancelled after {self.fit_evaluations} simulations")
         else:
-            self.param.update(fit_status="failed", fit_message=self._shared.get("failed", "the fit failed"))
-        return False
+            message = job.message if job.state == "refused" else "the fit failed on the server; it has been logged"
+            self.param.update(fit_status="failed", fit_message=message)
+            return job.message if job.state == "failed" else None
+        return None
 
     def apply_fit(self):
         """Put the fitted values into the bench's controls (which recomputes the run)."""
@@ -187,5 +208,9 @@ class MeasuredSession(param.Parameterized):
                                    for name, value in self.fit_result.values.items()})
 
     def stop(self):
-        """Cancel a running fit (the session is closing)."""
-        self._cancel.set()
+        """The session is closing: stop its workers."""
+        for job in (self._reader, self._fitter):
+            if job is not None:
+                job.cancel()
+        self._reader = self._fitter = None
+        self.busy = False

@@ -7,9 +7,11 @@ import sys
 
 import panel as pn
 from bokeh.settings import settings
+from tornado import web
 
 from model import simulate
 
+from . import workers
 from .plots import figures_spec
 from .views import create_app
 
@@ -23,6 +25,17 @@ MAX_SESSIONS = 200
 LIVENESS_PATH = "liveness"
 
 
+class StatusHandler(web.RequestHandler):
+    """``GET /status``: this process's open sessions and their periodic callbacks, as JSON (for monitoring)."""
+
+    def get(self):
+        sessions = self.application.get_sessions("/")
+        self.set_header("Content-Type", "application/json")
+        self.set_header("Cache-Control", "no-store")
+        self.write({"sessions": len(sessions),
+                    "session_callbacks": sum(len(session.document.session_callbacks) for session in sessions)})
+
+
 def allowed_origins(cli_origins, environ=os.environ):
     """The websocket origins: those given on the command line, else the environment's, else None (Bokeh's
     default, the address served).  Never a wildcard unless one is given."""
@@ -34,7 +47,7 @@ def allowed_origins(cli_origins, environ=os.environ):
 
 def serve(port, address="localhost", websocket_origin=None, num_procs=1, show=False, threaded=False,
           max_sessions=MAX_SESSIONS):
-    """Serve the dashboard at ``/`` and a liveness check at ``/liveness``; blocks unless ``threaded``."""
+    """Serve the dashboard at ``/``, a liveness check at ``/liveness`` and ``/status``; blocks unless ``threaded``."""
     # Bokeh checks each new document's integrity, 40-65 ms of server time per page on a 2-core machine;
     # the test suite runs the same checks on the dashboard. BOKEH_VALIDATE_DOC=true turns them back on.
     if "BOKEH_VALIDATE_DOC" not in os.environ:
@@ -42,6 +55,7 @@ def serve(port, address="localhost", websocket_origin=None, num_procs=1, show=Fa
     # Compile (or load from cache) the simulator and build the figures before the first page asks for them.
     simulate("runup", duration=0.1)
     figures_spec()
+    workers.start()
     # The libraries' own objects (about 250 000) live as long as the server: frozen, they leave every later
     # full collection, such as Panel's after a session closes, which spent about 55 ms on them, stalling pages.
     gc.collect()
@@ -49,6 +63,7 @@ def serve(port, address="localhost", websocket_origin=None, num_procs=1, show=Fa
     return pn.serve({"/": lambda: create_app(max_sessions)}, port=port, address=address,
                     websocket_origin=websocket_origin, num_procs=num_procs, show=show, threaded=threaded,
                     title="Fluid-coupling test bench", liveness=LIVENESS_PATH,
+                    extra_patterns=[("/status", StatusHandler)],
                     check_unused_sessions_milliseconds=SESSION_CHECK_MS,
                     unused_session_lifetime_milliseconds=SESSION_LIFETIME_MS)
 

@@ -2,8 +2,9 @@
 
 The server computes, the browser plays.  ``BenchSession`` holds what a user
 has chosen (mode, parameters, playback speed, units), computes the whole run
-(a manual bench a horizon ahead) and the previous one (the ghost), and keeps
-the messages.  The browser reveals the run at the playback speed and reports
+(a manual bench a horizon ahead), and keeps the messages.  When a run replaces
+another, the browser keeps what it showed of the previous one as its ghost
+(``ghost``): it has those rows already.  The browser reveals the run at the playback speed and reports
 to the session what it does (``play``, ``pause``, ``finish``, ``reset``) with
 its playback time; an action (``act``) comes with the time it was taken at.
 
@@ -94,7 +95,7 @@ def _check_input(field, value):
 
 
 class BenchSession(param.Parameterized):
-    """One user's bench: choices, the computed run, the ghost, the browser's playback, the messages."""
+    """One user's bench: choices, the computed run, the browser's playback, the messages."""
 
     mode = param.Selector(default="Braking", objects=list(MODES), doc="Operating mode of the paper, or Manual.")
     # Inputs are unbounded on purpose: the model checks them and answers with a message.
@@ -123,7 +124,7 @@ class BenchSession(param.Parameterized):
         self._user_events = []
         self._pending = set()
         self.time = 0.0
-        self.ghost = None
+        self.ghost = False
         self.keep_until = None
         self._recompute(keep_ghost=False, status="finished", time=None)
 
@@ -217,7 +218,7 @@ class BenchSession(param.Parameterized):
         run finished (time None), a manual one paused at its present time.
         """
         interval = SAMPLE_INTERVAL[MANUAL] if self.is_manual else SAMPLE_INTERVAL["scripted"]
-        previous = self.shown_run() if keep_ghost else None
+        self.ghost = keep_ghost and len(self.shown_run()) > 1
         simulator = Simulator(self.scenario_with_actions(), sample_interval=interval, **self.model_parameters())
         self._simulator = simulator
         self.initial_bench = simulator.modes
@@ -225,8 +226,6 @@ class BenchSession(param.Parameterized):
         if self.is_manual and status == "finished":
             status, time = "paused", self.time if keep_ghost else 0.0
         self._compute_to(self._horizon(time or 0.0))
-        if previous is not None and len(previous) > 1:
-            self.ghost = previous
         self.time = self.end_time if time is None else time
         self._set_status(status)
         self._publish(keep_until=None)

@@ -17,8 +17,8 @@ from .state import BenchSession
 
 # The upload widget is built only when a user opens the measured-data card, so its script must be on every page.
 pn.extension("filedropper")
-FIT_POLL_MS = 150
-"""How often a running fit's progress is shown [ms]."""
+POLL_MS = 150
+"""How often the workers of an upload or a fit are asked how they do [ms]."""
 LOG = logging.getLogger("app")
 _DASHBOARDS = weakref.WeakKeyDictionary()
 """Document -> its Dashboard, so that a failure can be told to the session it happened in."""
@@ -109,7 +109,7 @@ class MeasuredPanel(pn.viewable.Viewer):
         self.apply.on_click(lambda _: m.apply_fit())
         self.progress = pn.indicators.Progress(active=False, value=-1, width=200, visible=False)
         self.fit_text = pn.pane.Str("", sizing_mode="stretch_width")
-        m.param.watch(self._on_recording, ["report", "filename"])
+        m.param.watch(self._on_recording, ["report", "filename", "reading"])
         m.param.watch(self._on_error, "error")
         m.param.watch(self._on_table, "table")
         m.param.watch(self._on_fit, ["fit_status", "fit_evaluations", "fit_message"])
@@ -120,8 +120,9 @@ class MeasuredPanel(pn.viewable.Viewer):
 
     def _on_recording(self, *_):
         m = self.measured
+        text = f"Reading {m.reading} ..." if m.reading else f"{m.filename}\n" + "\n".join(m.report)
         # Panel's Str pane renders its text as HTML, so names from the upload are escaped here.
-        self.file.object = html.escape(f"{m.filename}\n" + "\n".join(m.report))
+        self.file.object = html.escape(text)
 
     def _on_error(self, *_):
         self.error.object = html.escape(self.measured.error)
@@ -176,8 +177,8 @@ class Dashboard(pn.viewable.Viewer):
         self.open_measured.on_click(self._show_measured_panel)
         self.measured_slot = pn.Column(self.open_measured, sizing_mode="stretch_width")
         self.measured.param.watch(self._on_measured, "revision")
-        self.measured.param.watch(self._on_fit_status, "fit_status")
-        self._fit_callback = None
+        self.measured.param.watch(self._on_busy, "busy")
+        self._poll_callback = None
         self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
         self.warning = pn.pane.Alert("", alert_type="warning", visible=False, sizing_mode="stretch_width")
         s.param.watch(self._on_state, ["revision", "hold", "playback", "error", "warnings", "torque_unit",
@@ -206,14 +207,20 @@ class Dashboard(pn.viewable.Viewer):
         with unlocked():
             self.bench.show_measured(self.measured.overlay())
 
-    def _on_fit_status(self, *_):
-        if self.measured.fit_status == "running" and self._fit_callback is None:
-            self._fit_callback = pn.state.add_periodic_callback(self._poll_fit, period=FIT_POLL_MS)
+    def _on_busy(self, *_):
+        if self.measured.busy and self._poll_callback is None:
+            self._poll_callback = pn.state.add_periodic_callback(self._poll_workers, period=POLL_MS)
+        elif not self.measured.busy:
+            self._stop_polling()
 
-    def _poll_fit(self):
-        if not self.measured.poll() and self._fit_callback is not None:
-            self._fit_callback.stop()
-            self._fit_callback = None
+    def _poll_workers(self):
+        with unlocked():
+            self.measured.poll()
+
+    def _stop_polling(self):
+        if self._poll_callback is not None:
+            self._poll_callback.stop()
+            self._poll_callback = None
 
     def _on_messages(self):
         s = self.state
@@ -223,11 +230,9 @@ class Dashboard(pn.viewable.Viewer):
         self.warning.visible = bool(s.warnings)
 
     def close(self):
-        """The session is closing: cancel a fit and stop following it."""
+        """The session is closing: stop its workers and stop following them."""
         self.measured.stop()
-        if self._fit_callback is not None:
-            self._fit_callback.stop()
-            self._fit_callback = None
+        self._stop_polling()
 
     def sync_url(self, location):
         location.sync(self.state, URL_FIELDS, on_error=self.state.reject_url)

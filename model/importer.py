@@ -71,7 +71,13 @@ _SPELLINGS = {
     "ratio": {"-": "dimensionless", "": "dimensionless", "%": "percent", "1": "dimensionless"},
 }
 _UNIT_IN_HEADER = re.compile(r"^(?P<name>.*?)\s*[\[(](?P<unit>[^\])]*)[\])]\s*$")
-_NUMBER = re.compile(r"^[+-]?(\d+([.,]\d*)?|[.,]\d+)([eE][+-]?\d+)?$")
+_NUMBER_TEXT = r"[+-]?(\d+([.,]\d*)?|[.,]\d+)([eE][+-]?\d+)?"
+_NUMBER = re.compile(rf"^{_NUMBER_TEXT}$")
+_NUMBERS_OR_EMPTY = re.compile(rf"(?>{_NUMBER_TEXT})?(?:\n(?>{_NUMBER_TEXT})?)*+")
+"""A column of cells joined by newlines, each a number or empty: checked in one pass."""
+_CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f]")
+_SNIFF_LINES = 2000
+"""Lines read to find the table; a file whose first data row lies further down is read whole for it."""
 _UNITS = pint.UnitRegistry()
 
 
@@ -143,7 +149,7 @@ def decode(data):
             text = data.decode("utf-8")
         except UnicodeDecodeError:
             text = data.decode("latin-1")
-    controls = sum(1 for ch in text if ord(ch) < 32 and ch not in "\r\n\t")
+    controls = len(_CONTROL.findall(text))
     if controls > max(2, len(text) // 100):
         raise RecordingError("the file is binary or undecodable (it holds control characters), not a CSV text")
     return text
@@ -164,6 +170,16 @@ def _is_data(cells, separator):
 
 
 def _find_table(lines):
+    """Separator and header line index of the table with the most numeric cells, from the file's head."""
+    try:
+        return _find_table_in(lines[:_SNIFF_LINES])
+    except RecordingError:
+        if len(lines) <= _SNIFF_LINES:
+            raise
+    return _find_table_in(lines)
+
+
+def _find_table_in(lines):
     """Separator and header line index of the table with the most numeric cells.
 
     The table's width is the commonest field count; its header is the row of
@@ -233,6 +249,16 @@ def _timestamps(cells, rows, header):
                                    "timestamp") from None
         raise RecordingError(f"column {header!r}: the timestamps cannot be read") from None
     return (stamps - stamps.iloc[0]).dt.total_seconds().to_numpy()
+
+
+def _numbers(cells, rows, header, separator, allow_empty):
+    """The cells of a column as floats (NaN for empty ones where allowed), and how many were empty."""
+    empty = sum(1 for text in cells if not text)
+    if not (_NUMBERS_OR_EMPTY.fullmatch("\n".join(cells)) and (allow_empty or not empty)):
+        for position, text in enumerate(cells):  # the slow way, to name the cell at fault
+            if (text or not allow_empty) and not _is_number(text, separator):
+                raise RecordingError(f"row {rows[position]}, column {header!r}: {text!r} is not a number")
+    return np.array([text.replace(",", ".") if text else "nan" for text in cells], dtype=float), empty
 
 
 def import_csv(data, mapping=None, max_bytes=MAX_BYTES, name=""):
@@ -318,15 +344,8 @@ def import_csv(data, mapping=None, max_bytes=MAX_BYTES, name=""):
             values = _timestamps(cells, rows, cell)
             conversions.append(f"time: timestamps -> s from {cells[0]}")
         else:
-            values = np.empty(len(cells))
-            for position, text in enumerate(cells):
-                if not text and channel != "time_s":
-                    values[position] = np.nan
-                    missing += 1
-                    continue
-                if not _is_number(text, separator):
-                    raise RecordingError(f"row {rows[position]}, column {cell!r}: {text!r} is not a number")
-                values[position] = float(text.replace(",", "."))
+            values, empty = _numbers(cells, rows, cell, separator, allow_empty=channel != "time_s")
+            missing += empty
             kind = KINDS[UNITS[channel]]
             try:
                 parsed = _parse_unit(kind, unit if unit is not None else UNITS[channel])

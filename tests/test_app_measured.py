@@ -19,15 +19,21 @@ def measured():
     return MeasuredSession(bench=BenchSession())
 
 
-def upload(measured, path=SAMPLE):
-    measured.load(path.name, path.read_bytes())
-
-
-def wait_for_fit(measured, timeout=30.0):
+def finish(measured, timeout=30.0):
+    """Poll the session's workers until they are done, as the dashboard's callback does."""
     deadline = time.monotonic() + timeout
     while measured.poll():
-        assert time.monotonic() < deadline, "the fit did not finish"
+        assert time.monotonic() < deadline, "the worker did not finish"
         time.sleep(0.02)
+
+
+def load(measured, name, data):
+    measured.load(name, data)
+    finish(measured)
+
+
+def upload(measured, path=SAMPLE):
+    load(measured, path.name, path.read_bytes())
 
 
 def test_upload_gives_overlay_and_metrics(measured):
@@ -43,19 +49,20 @@ def test_upload_gives_overlay_and_metrics(measured):
 def test_bad_upload_keeps_the_previous_overlay(measured):
     upload(measured)
     revision, table = measured.revision, dict(measured.table)
-    measured.load("photo.png", b"\x89PNG\r\n\x1a\n\x00\x00")
+    load(measured, "photo.png", b"\x89PNG\r\n\x1a\n\x00\x00")
     assert measured.error.startswith("photo.png: the file is binary or undecodable")
     assert measured.filename == "synthetic-braking.csv" and measured.table == table
     assert measured.revision == revision
-    measured.load("big.csv", b"x" * (MAX_BYTES + 1))
+    load(measured, "big.csv", b"x" * (MAX_BYTES + 1))
     assert "over the CSV up to 20 MiB limit" in measured.error
 
 
 def test_mapping_reads_other_columns(measured):
-    measured.load("de.csv", b"Zeit [s];Drehzahl T [U/min]\n0;1386\n1;1386\n2;0\n")
+    load(measured, "de.csv", b"Zeit [s];Drehzahl T [U/min]\n0;1386\n1;1386\n2;0\n")
     assert "no time column" in measured.error
     measured.mapping = "Zeit [s]=time_s\nDrehzahl T [U/min]=turbine_speed_rpm"
     measured.remap()
+    finish(measured)
     assert measured.error == "" and "turbine_speed_rpm" in measured.table
 
 
@@ -78,7 +85,7 @@ def test_fit_in_the_background_and_apply(measured):
     measured.fit_names = ["L", "J2", "fill"]
     measured.start_fit()
     assert measured.fit_status == "running"
-    wait_for_fit(measured)
+    finish(measured)
     assert measured.fit_status == "done" and measured.fit_evaluations > 3
     values = measured.fit_result.values
     assert values["J2"] == pytest.approx(0.38, rel=0.05) and values["fill"] == pytest.approx(0.78, rel=0.05)
@@ -93,11 +100,11 @@ def test_fit_can_be_cancelled(measured):
     upload(measured)
     measured.fit_names = ["L", "Phi", "J2", "fill"]
     measured.start_fit()
+    worker = measured._fitter
     measured.cancel_fit()
-    wait_for_fit(measured)
-    assert measured.fit_status in ("cancelled", "done")
-    if measured.fit_status == "cancelled":
-        assert "cancelled after" in measured.fit_message
+    assert measured.fit_status == "cancelled" and "cancelled after" in measured.fit_message
+    assert measured.fit_result is None and not measured.busy
+    assert worker._process is None or not worker._process.is_alive(), "the worker is gone"
 
 
 def test_sessions_do_not_share_uploads():

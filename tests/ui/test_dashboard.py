@@ -150,8 +150,8 @@ def test_a_change_reaches_the_browser_as_one_message(page, server):
     patches = page.evaluate("() => window.__patches")
     with_data = [patch for patch in patches if "ColumnDataChanged" in patch]
     assert len(with_data) == 1, patches
-    run, ghost = page.evaluate(f"() => [{named('run_rows')}.id, {named('ghost_rows')}.id]")
-    assert f'"id":"{run}"' in with_data[0] and f'"id":"{ghost}"' in with_data[0]
+    run = page.evaluate(f"() => {named('run_rows')}.id")
+    assert f'"id":"{run}"' in with_data[0]
     assert '"directive"' in with_data[0], "how to show the run comes with its data"
     expect(page.get_by_text("fill 60 %")).to_be_visible()
 

@@ -1,0 +1,555 @@
+"""Load test: a class of concurrent sessions against a real dashboard server, through the real protocol.
+
+    python benchmarks/load.py [--sessions 100] [--seconds 60] [--browsers 3] [--url URL] [--budgets]
+
+It starts ``python -m app`` on a free port (or uses ``--url``; give ``--pids`` for the
+server's CPU and memory, and ``--status-urls`` for each backend's ``/status`` behind a
+balancer) and drives ``--sessions`` concurrent sessions for ``--seconds``:
+
+- the bulk as ``bokeh.client`` sessions, each a student who plays, presses a bench
+  button mid-run, changes the fill while playing and once the run has finished, and
+  starts again, over the websocket exactly as the page does (the requests of
+  ``app/bench_view.js``, with their playback times);
+- ``--browsers`` of them as headless Chromium pages that upload the sample recording,
+  play, and measure in the browser how long a change takes to be redrawn and how
+  evenly the frames come while playing.
+
+Then it closes every session and waits for the server to destroy them.  It ends with
+one line of ``key=value`` pairs and exits 1 on any error or leak.  ``--budgets`` first
+measures the budgets of the classroom issue against a one-figure Panel app
+(``benchmarks/baseline_app.py``) served beside it in the same run: server CPU per page
+open, per change and while playing, and memory per idle session.
+
+The browser is the CHROMIUM variable or /usr/bin/chromium.  Every figure is printed
+with the load average it was taken at.
+"""
+
+import argparse
+import asyncio
+import json
+import os
+import random
+import re
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import urllib.request
+from pathlib import Path
+
+from bokeh.client import pull_session
+from bokeh.events import DocumentReady
+from playwright.async_api import async_playwright
+from playwright.sync_api import sync_playwright
+from tornado.ioloop import IOLoop
+
+import app.views  # noqa: F401  (registers the dashboard's Bokeh models, so that bokeh.client can read its pages)
+
+ROOT = Path(__file__).resolve().parents[1]
+ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
+        "--disable-sync", "--no-first-run", "--disable-dev-shm-usage"]
+CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
+SAMPLE = ROOT / "assets" / "synthetic-braking.csv"
+TIMEOUT = 15.0
+"""Longest wait [s] for an answer of the server before it counts as an error."""
+FILLS = (60.0, 70.0, 80.0)
+RUN_END = 6.0
+"""End [s] of the default (braking) run the students play."""
+CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
+
+LIVE = "window.Bokeh.documents.map((d) => d.get_model_by_name('turbine_speed_rpm')).find((m) => m)?.data_source"
+READY = f"() => {{ const live = {LIVE}; return live !== undefined && live.data.time_s.length > 0; }}"
+FIND_FILL = "[...window.Bokeh.documents[0].all_models].find((m) => m.title === 'Oil fill [%]')"
+CHANGE = f"""async (value) => {{
+  const rows = window.Bokeh.documents[0].get_model_by_name('run_rows');
+  const input = {FIND_FILL};
+  return await new Promise((resolve) => {{
+    const start = performance.now();
+    const done = () => {{ rows.change.disconnect(done);
+      setTimeout(() => requestAnimationFrame(() => resolve(performance.now() - start)), 0); }};
+    rows.change.connect(done);
+    input.value = value;
+  }});
+}}"""
+FRAMES = f"""async (ms) => {{
+  const times = [], rows = [];
+  const start = performance.now();
+  await new Promise((resolve) => {{
+    const step = (now) => {{ times.push(now); rows.push({LIVE}.data.time_s.length);
+      if (now - start < ms) requestAnimationFrame(step); else resolve(); }};
+    requestAnimationFrame(step);
+  }});
+  return [times.slice(1).map((t, i) => t - times[i]), rows.at(-1) - rows[0]];
+}}"""
+
+
+def free_port():
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+def load_average():
+    return os.getloadavg()[0]
+
+
+def percentile(values, q):
+    if not values:
+        return float("nan")
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
+
+
+def cpu_seconds(pids):
+    total = 0.0
+    for pid in pids:
+        with open(f"/proc/{pid}/stat") as stat:
+            fields = stat.read().rsplit(")", 1)[1].split()
+        total += (int(fields[11]) + int(fields[12])) / CLOCK_TICKS
+    return total
+
+
+def rss_mib(pids):
+    total = 0.0
+    for pid in pids:
+        with open(f"/proc/{pid}/status") as status:
+            total += next(int(line.split()[1]) for line in status if line.startswith("VmRSS:")) / 1024
+    return total
+
+
+def get_json(url):
+    with urllib.request.urlopen(url, timeout=10) as response:
+        return json.loads(response.read())
+
+
+def wait_for(url, process=None, seconds=120):
+    deadline = time.monotonic() + seconds
+    while True:
+        try:
+            with urllib.request.urlopen(url, timeout=5) as response:
+                if response.status == 200:
+                    return
+        except OSError:
+            if (process is not None and process.poll() is not None) or time.monotonic() > deadline:
+                raise SystemExit(f"load.py: {url} did not answer") from None
+            time.sleep(0.3)
+
+
+class Server:
+    """A server process of ours (``python -m app`` or the baseline app), its CPU, memory and log."""
+
+    def __init__(self, command, port, log_dir):
+        self.url = f"http://localhost:{port}/"
+        self.log = Path(log_dir) / f"server-{port}.log"
+        with open(self.log, "w") as out:
+            self.process = subprocess.Popen(command, cwd=ROOT, stdout=out, stderr=subprocess.STDOUT)
+        wait_for(self.url + "liveness", self.process)
+        self.pids = [self.process.pid]
+
+    def tracebacks(self):
+        return self.log.read_text().count("Traceback")
+
+    def stop(self):
+        self.process.terminate()
+        try:
+            self.process.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+
+
+class Record:
+    """What the sessions measured; lists are appended from many threads (atomic in CPython)."""
+
+    def __init__(self):
+        self.opens, self.changes, self.browser_opens, self.browser_changes, self.frames = [], [], [], [], []
+        self.errors = []
+        self.open_now = 0
+        self.peak = 0
+        self._lock = threading.Lock()
+
+    def error(self, where, what):
+        self.errors.append(f"{where}: {what}")
+
+    def opened(self):
+        with self._lock:
+            self.open_now += 1
+            self.peak = max(self.peak, self.open_now)
+
+    def closed(self):
+        with self._lock:
+            self.open_now -= 1
+
+
+class Student:
+    """One bokeh.client session that does what a student's page does, on its own thread and IOLoop."""
+
+    def __init__(self, url, name, stop_at, record, seed):
+        self.url, self.name, self.stop_at, self.record = url, name, stop_at, record
+        self.random = random.Random(seed)
+        self.seq = 0
+        self.session = None
+
+    def run(self):
+        loop = IOLoop()
+        start = time.perf_counter()
+        try:
+            self.session = pull_session(url=self.url, io_loop=loop)
+        except Exception as error:  # noqa: BLE001  (any failure to open is an error of the run)
+            self.record.error(self.name, f"open failed: {error!r}")
+            return
+        if not self.session.connected:
+            self.record.error(self.name, f"open failed: {self.session.error_reason} {self.session.error_detail}")
+            return
+        self.record.opens.append(time.perf_counter() - start)
+        self.record.opened()
+        loop.add_callback(self.script)
+        self.session._connection.loop_until_closed()  # bokeh.client's loop: runs until the socket closes
+        self.record.closed()
+
+    async def script(self):
+        try:
+            await self._script()
+        except TimeoutError:
+            self.record.error(self.name, f"no answer within {TIMEOUT:g} s")
+        except Exception as error:  # noqa: BLE001
+            self.record.error(self.name, repr(error))
+        finally:
+            self.session.close()
+
+    async def _script(self):
+        document = self.session.document
+        # What a page sends once it has rendered: until then Panel holds back its components' changes.
+        document.callbacks.send_event(DocumentReady())
+        self.canvas = next(m for m in document.models if type(m).__name__.startswith("BenchCanvas"))
+        self.fill = next(m for m in document.models if getattr(m, "title", None) == "Oil fill [%]")
+        self.events = {name: asyncio.Event() for name in ("ack", "directive")}
+        for name, event in self.events.items():
+            self.canvas.on_change(name, lambda _attr, _old, _new, event=event: event.set())
+        self.canvas.on_change("hold", lambda _attr, _old, _new: asyncio.ensure_future(self.on_hold()))
+        self.playing_since = None
+        while time.monotonic() < self.stop_at:
+            await self.request("play", time=0.0)
+            self.playing_since = time.monotonic()
+            await asyncio.sleep(self.random.uniform(0.5, 1.5))
+            await self.timed(self.request("act", action=self.random.choice(["brake_release", "brake_lock"]),
+                                          time=self.playback_time()))
+            await asyncio.sleep(self.random.uniform(0.5, 1.5))
+            await self.timed(self.set_fill())
+            await asyncio.sleep(self.random.uniform(0.5, 1.5))
+            self.playing_since = None
+            await self.request("finished")
+            await asyncio.sleep(self.random.uniform(1.0, 3.0))
+            await self.timed(self.set_fill())
+
+    def playback_time(self):
+        return min(time.monotonic() - self.playing_since, RUN_END - 0.1)
+
+    async def until(self, predicate, name):
+        deadline = time.monotonic() + TIMEOUT
+        while not predicate():
+            self.events[name].clear()
+            await asyncio.wait_for(self.events[name].wait(), max(0.0, deadline - time.monotonic()))
+
+    async def request(self, kind, **fields):
+        self.seq += 1
+        seq = self.seq
+        self.canvas.request = {"seq": seq, "kind": kind, **fields}
+        await self.until(lambda: self.canvas.ack >= seq, "ack")
+
+    async def on_hold(self):
+        status = "playing" if self.playing_since is not None else "finished"
+        time_now = self.playback_time() if self.playing_since is not None else RUN_END
+        self.seq += 1
+        self.canvas.request = {"seq": self.seq, "kind": "held", "status": status, "time": time_now}
+
+    async def set_fill(self):
+        self.fill.value = self.random.choice([fill for fill in FILLS if fill != self.fill.value])
+
+    async def timed(self, action):
+        """Do ``action`` and wait for the new run it brings; its latency is a change's."""
+        revision = self.canvas.directive["revision"]
+        start = time.perf_counter()
+        await action
+        await self.until(lambda: self.canvas.directive["revision"] > revision, "directive")
+        self.record.changes.append(time.perf_counter() - start)
+
+
+async def browser_student(browser, url, name, stop_at, record):
+    """A real page: upload the sample, play, change the fill, measure redraws and frames."""
+    context = await browser.new_context(viewport={"width": 1400, "height": 1000})
+    page = await context.new_page()
+    page.on("pageerror", lambda error: record.error(name, f"page error: {error}"))
+    try:
+        await page.goto(url)
+        await page.wait_for_function(READY, timeout=TIMEOUT * 1000)
+        record.browser_opens.append(await page.evaluate("() => performance.now()") / 1000)
+        record.opened()
+        await page.get_by_role("button", name="Measured data: upload, compare, fit").click()
+        await page.locator("input[type=file]").first.set_input_files(str(SAMPLE))
+        await page.wait_for_function(
+            "() => window.Bokeh.documents.map((d) => d.get_model_by_name('measured')).find((m) => m)"
+            "?.data.time_s.length > 0", timeout=TIMEOUT * 1000)
+        fills = iter(FILLS * 1000)
+        while time.monotonic() < stop_at:
+            await page.get_by_role("button", name="Play", exact=True).click()
+            intervals, grown = await page.evaluate(FRAMES, 1500)
+            record.frames.extend(intervals)
+            if grown <= 0:
+                record.error(name, "the curves did not grow while playing")
+            record.browser_changes.append(await page.evaluate(CHANGE, next(fills)) / 1000)
+            await page.wait_for_timeout(random.uniform(500, 1500))
+            await page.get_by_role("button", name="Pause", exact=True).click()
+            record.browser_changes.append(await page.evaluate(CHANGE, next(fills)) / 1000)
+            await page.wait_for_timeout(random.uniform(500, 1500))
+    except Exception as error:  # noqa: BLE001
+        record.error(name, repr(error))
+    finally:
+        await context.close()
+        record.closed()
+
+
+async def browsers(url, count, stop_at, record, ramp):
+    async with async_playwright() as playwright:
+        browser = await playwright.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+        tasks = []
+        for index in range(count):
+            tasks.append(asyncio.ensure_future(browser_student(browser, url, f"browser {index}", stop_at, record)))
+            await asyncio.sleep(ramp / max(1, count))
+        await asyncio.gather(*tasks)
+        await browser.close()
+
+
+def status(urls):
+    totals = {"sessions": 0, "session_callbacks": 0}
+    for url in urls:
+        for key, value in get_json(url + "status").items():
+            totals[key] += value
+    return totals
+
+
+def wait_until_destroyed(urls, seconds=60):
+    """Wait for the server to destroy the closed sessions; returns what is left."""
+    deadline = time.monotonic() + seconds
+    while True:
+        left = status(urls)
+        if left["sessions"] == 0 or time.monotonic() > deadline:
+            return left
+        time.sleep(1.0)
+
+
+def load(args, url, pids, status_urls):
+    """The load phase; returns the summary line's values."""
+    record = Record()
+    figures = {}
+    left = wait_until_destroyed(status_urls)
+    if pids:
+        figures["rss_baseline_mib"] = rss_mib(pids)
+    bulk = args.sessions - args.browsers
+    stop_at = time.monotonic() + args.ramp + args.seconds
+    threads = [threading.Thread(target=Student(url, f"session {i}", stop_at, record, seed=i).run, daemon=True)
+               for i in range(bulk)]
+    browser_thread = threading.Thread(
+        target=lambda: asyncio.run(browsers(url, args.browsers, stop_at, record, args.ramp)), daemon=True)
+    browser_thread.start()
+    for thread in threads:
+        thread.start()
+        time.sleep(args.ramp / max(1, bulk))
+    # The steady phase: everyone is in.
+    time.sleep(min(3.0, args.seconds / 4))
+    steady_start, cpu_start = time.monotonic(), cpu_seconds(pids) if pids else None
+    load_during = []
+    while time.monotonic() < stop_at:
+        load_during.append(load_average())
+        time.sleep(1.0)
+    steady = time.monotonic() - steady_start
+    if pids:
+        figures["server_cpu_pct"] = 100 * (cpu_seconds(pids) - cpu_start) / steady
+        figures["rss_peak_mib"] = rss_mib(pids)
+    for thread in (*threads, browser_thread):
+        thread.join(timeout=TIMEOUT * 4)
+    left = wait_until_destroyed(status_urls)
+    sessions = record.peak
+    summary = {
+        "sessions": sessions, "errors": len(record.errors),
+        "change_p50_ms": 1000 * percentile(record.changes, 0.5),
+        "change_p95_ms": 1000 * percentile(record.changes, 0.95),
+        "browser_change_p50_ms": 1000 * percentile(record.browser_changes, 0.5),
+        "browser_change_p95_ms": 1000 * percentile(record.browser_changes, 0.95),
+        "open_p50_ms": 1000 * percentile(record.opens, 0.5), "open_p95_ms": 1000 * percentile(record.opens, 0.95),
+        "browser_open_p95_ms": 1000 * percentile(record.browser_opens, 0.95),
+        "frame_p50_ms": percentile(record.frames, 0.5), "frame_p95_ms": percentile(record.frames, 0.95),
+        "changes": len(record.changes) + len(record.browser_changes),
+        "leaked_sessions": left["sessions"], "leaked_callbacks": left["session_callbacks"],
+        "load_average": statistics.mean(load_during) if load_during else load_average(),
+    }
+    if pids:
+        summary["server_cpu_pct"] = figures["server_cpu_pct"]
+        summary["server_cpu_per_session_pct"] = figures["server_cpu_pct"] / max(1, sessions)
+        summary["rss_baseline_mib"] = figures["rss_baseline_mib"]
+        summary["rss_per_session_mib"] = (figures["rss_peak_mib"] - figures["rss_baseline_mib"]) / max(1, sessions)
+        summary["rss_after_close_mib"] = rss_mib(pids)
+    return summary, record.errors
+
+
+# --- budgets of part 1 --------------------------------------------------------------------------
+
+
+def page_open_cpu(page_factory, url, pids, ready, count):
+    """Server CPU [s] per page open, from navigation to the plots drawn with data (and 0.5 s of settling)."""
+    costs = []
+    for _ in range(count):
+        context, page = page_factory()
+        before = cpu_seconds(pids)
+        page.goto(url)
+        page.wait_for_function(ready, timeout=30_000)
+        time.sleep(0.5)
+        costs.append(cpu_seconds(pids) - before)
+        context.close()
+    return costs
+
+
+def change_cpu(url, pids, set_value, count):
+    """Server CPU [s] of each of ``count`` changes made by a bokeh.client session, each answered before the next.
+
+    The clock ticks in 10 ms, so the mean of many is the figure, not their median.
+    """
+    session = pull_session(url=url, io_loop=IOLoop())
+    document = session.document
+    document.callbacks.send_event(DocumentReady())
+    costs = []
+    for index in range(count):
+        before = cpu_seconds(pids)
+        set_value(document, index)
+        session.force_roundtrip()
+        time.sleep(0.2)
+        costs.append(cpu_seconds(pids) - before)
+    session.close()
+    return costs
+
+
+def set_fill(document, index):
+    next(m for m in document.models if getattr(m, "title", None) == "Oil fill [%]").value = FILLS[index % 3]
+
+
+def set_baseline_input(document, index):
+    next(m for m in document.models if getattr(m, "title", None) == "a").value = 1.0 + 0.1 * (index + 1)
+
+
+def idle_memory(url, pids, count):
+    """Server memory [MiB] per idle open session (bokeh.client sessions that only open)."""
+    before = rss_mib(pids)
+    sessions = [pull_session(url=url, io_loop=IOLoop()) for _ in range(count)]
+    time.sleep(1.0)
+    per_session = (rss_mib(pids) - before) / count
+    for session in sessions:
+        session.close()
+    return per_session
+
+
+def budgets(dashboard, log_dir, loads):
+    port = free_port()
+    baseline = Server([sys.executable, str(ROOT / "benchmarks" / "baseline_app.py"), str(port)], port, log_dir)
+    rows = []
+    try:
+        with sync_playwright() as playwright:
+            browser = playwright.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+
+            def new_page():
+                context = browser.new_context(viewport={"width": 1400, "height": 1000})
+                return context, context.new_page()
+
+            baseline_ready = ("() => window.Bokeh?.documents[0]?.get_model_by_name('line')?.data.x.length > 0")
+            opens = {"baseline": [], "dashboard": []}
+            for _ in range(2):  # warm both
+                page_open_cpu(new_page, baseline.url, baseline.pids, baseline_ready, 1)
+                page_open_cpu(new_page, dashboard.url, dashboard.pids, READY, 1)
+            for _ in range(loads):  # interleaved, so that both see the same machine
+                opens["baseline"] += page_open_cpu(new_page, baseline.url, baseline.pids, baseline_ready, 1)
+                opens["dashboard"] += page_open_cpu(new_page, dashboard.url, dashboard.pids, READY, 1)
+            base_open, dash_open = statistics.median(opens["baseline"]), statistics.median(opens["dashboard"])
+            rows.append(("server CPU per page open", f"{1000 * dash_open:.0f} ms",
+                         f"{1000 * base_open:.0f} ms", f"{dash_open / base_open:.2f}x", "<= 2.5x"))
+
+            context, page = new_page()
+            page.goto(dashboard.url)
+            page.wait_for_function(READY)
+            page.get_by_label("Mode").select_option("Run-up")
+            page.wait_for_function(f"() => {LIVE}.data.time_s.length === 1001")
+            time.sleep(1.0)
+            page.get_by_role("button", name="Play", exact=True).click()
+            time.sleep(0.5)
+            before, start = cpu_seconds(dashboard.pids), time.monotonic()
+            time.sleep(8.0)
+            playing = 100 * (cpu_seconds(dashboard.pids) - before) / (time.monotonic() - start)
+            context.close()
+            rows.append(("server CPU of a playing session", f"{playing:.2f} % of a core", "-", "-", "<= 1 %"))
+
+        dash_change = statistics.mean(change_cpu(dashboard.url, dashboard.pids, set_fill, 60))
+        base_change = statistics.mean(change_cpu(baseline.url, baseline.pids, set_baseline_input, 60))
+        rows.append(("server CPU per change", f"{1000 * dash_change:.1f} ms", f"{1000 * base_change:.1f} ms",
+                     f"{dash_change / base_change:.2f}x" if base_change else "-", "<= 20 ms"))
+        dash_memory = idle_memory(dashboard.url, dashboard.pids, 20)
+        base_memory = idle_memory(baseline.url, baseline.pids, 20)
+        rows.append(("memory per idle session", f"{dash_memory:.2f} MiB", f"{base_memory:.2f} MiB",
+                     f"{dash_memory / base_memory:.2f}x" if base_memory > 0 else "-", "<= 2 MiB"))
+    finally:
+        baseline.stop()
+    print(f"\nBudgets (load average {load_average():.2f}; baseline: the one-figure app, same run)")
+    print(f"{'figure':34} {'dashboard':>20} {'baseline':>10} {'ratio':>7}  budget")
+    for name, value, base, ratio, budget in rows:
+        print(f"{name:34} {value:>20} {base:>10} {ratio:>7}  {budget}")
+    print()
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sessions", type=int, default=100, help="concurrent sessions, browsers included")
+    parser.add_argument("--seconds", type=float, default=60.0, help="how long they work once all are in")
+    parser.add_argument("--browsers", type=int, default=3, help="how many of them are Chromium pages")
+    parser.add_argument("--ramp", type=float, default=5.0, help="seconds over which the sessions arrive")
+    parser.add_argument("--url", help="a running server (default: start python -m app)")
+    parser.add_argument("--pids", default="", help="with --url: the server's process ids, for CPU and memory")
+    parser.add_argument("--status-urls", default="", help="with --url: each backend's base URL, for /status")
+    parser.add_argument("--budgets", action="store_true", help="first measure the budgets against the baseline app")
+    args = parser.parse_args()
+    if not 0 <= args.browsers <= args.sessions:
+        parser.error("--browsers must be between 0 and --sessions")
+    with tempfile.TemporaryDirectory() as log_dir:
+        server = None
+        if args.url:
+            url = args.url.rstrip("/") + "/"
+            pids = [int(pid) for pid in re.split(r"[,\s]+", args.pids) if pid]
+            status_urls = [u.rstrip("/") + "/" for u in args.status_urls.split(",") if u] or [url]
+        else:
+            port = free_port()
+            server = Server([sys.executable, "-m", "app", "--port", str(port),
+                             "--max-sessions", str(args.sessions + 50)], port, log_dir)
+            url, pids, status_urls = server.url, server.pids, [server.url]
+        print(f"load.py: {args.sessions} sessions ({args.browsers} in Chromium) for {args.seconds:g} s against "
+              f"{url} (load average {load_average():.2f})", flush=True)
+        try:
+            if args.budgets:
+                if server is None:
+                    parser.error("--budgets needs the server started by load.py (no --url)")
+                budgets(server, log_dir, loads=10)
+            summary, errors = load(args, url, pids, status_urls)
+            if server is not None and server.tracebacks():
+                errors.append(f"the server logged {server.tracebacks()} tracebacks:\n{server.log.read_text()[-3000:]}")
+                summary["errors"] = len(errors)
+        finally:
+            if server is not None:
+                server.stop()
+    for error in errors[:20]:
+        print("error:", error)
+    print(" ".join(f"{key}={value:.3g}" if isinstance(value, float) else f"{key}={value}"
+                   for key, value in summary.items()))
+    failed = summary["errors"] or summary["leaked_sessions"] or summary["leaked_callbacks"] or (
+        summary["sessions"] < args.sessions)
+    sys.exit(1 if failed else 0)
+
+
+if __name__ == "__main__":
+    main()
