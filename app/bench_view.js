@@ -89,9 +89,12 @@ class BenchPlayer {
     this.point = named("operating_point");
     this.timeRange = named("time_range");
     this.characteristicFigure = named("characteristic");
+    this.runFigures = [...this.doc.all_models].filter((m) => m.type === "Figure" && m.name !== "characteristic");
     this.scaled = [...this.doc.all_models].filter((m) => m.type === "GlyphRenderer" && m.tags.length > 0);
     this.measuredLegend = [...this.doc.all_models].filter((m) => m.type === "LegendItem" &&
                                                           (m.name ?? "").endsWith("-measured"));
+    this.measuredRenderers = [...this.doc.all_models].filter((m) => m.type === "GlyphRenderer" &&
+                                                             m.data_source === this.measured);
 
     const m = this.model;
     m.on("directive", () => queueMicrotask(() => this.applyDirective()));
@@ -206,6 +209,7 @@ class BenchPlayer {
     this.plug.data = {time_s: [0, 1e6], oil_temperature_C: [d.plug_temperature, d.plug_temperature]};
     this.timeRange.end = this.manual ? Math.max(30, this.t + 30) : this.end;
     this.revealEvents(true);
+    this.fitRanges();
     this.draw(performance.now(), true);
     this.loop();
   }
@@ -252,6 +256,39 @@ class BenchPlayer {
     this.measured.data = {...data};
     const any = (data.time_s?.length ?? 0) > 0;
     for (const item of this.measuredLegend) item.visible = any;
+    for (const renderer of this.measuredRenderers) renderer.visible = any;
+    this.fitRanges();
+  }
+
+  fitRanges() {
+    // Each y axis spans every line it shows, the whole run's (shown or still to come), the ghost's and the
+    // recording's, in the units shown.
+    for (const figure of this.runFigures) {
+      const bounds = new Map();
+      for (const renderer of figure.renderers) {
+        const field = renderer.glyph?.y?.field;
+        if (field === undefined || !renderer.visible) continue;
+        const source = renderer.data_source;
+        const values = source === this.live ? this.buffer[field] : source.data[field];
+        const factor = renderer.glyph.y.transform ? renderer.glyph.y.transform.compute(1) : 1;
+        const [low, high] = bounds.get(renderer.y_range_name) ?? [Infinity, -Infinity];
+        let [min, max] = [low, high];
+        for (const value of values ?? []) {
+          if (Number.isFinite(value)) {
+            min = Math.min(min, value * factor);
+            max = Math.max(max, value * factor);
+          }
+        }
+        bounds.set(renderer.y_range_name, [min, max]);
+      }
+      for (const [name, [min, max]] of bounds) {
+        if (!(min <= max)) continue;
+        const pad = max > min ? 0.05 * (max - min) : Math.max(1, Math.abs(max)) * 0.05;
+        const range = name === "default" ? figure.y_range : figure.extra_y_ranges.get?.(name) ??
+          figure.extra_y_ranges[name];
+        range.setv({start: min - pad, end: max + pad});
+      }
+    }
   }
 
   // --- playback --------------------------------------------------------------
@@ -363,6 +400,7 @@ class BenchPlayer {
     for (const [name, [label, kind]] of Object.entries(AXIS_LABELS)) {
       this.doc.get_model_by_name(name).axis_label = `${label} [${UNIT_LABELS[units[kind]]}]`;
     }
+    this.fitRanges();
   }
 
   benchNow() {

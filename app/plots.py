@@ -24,7 +24,6 @@ from bokeh.layouts import column
 from bokeh.models import (
     ColumnDataSource,
     CustomJSTransform,
-    DataRange1d,
     HoverTool,
     LabelSet,
     Legend,
@@ -125,21 +124,18 @@ class _Builder:
             for column_name, _, colour in lines:
                 renderer = fig.add_glyph(source, glyph(self._glyph_y(column_name, kind), colour),
                                          y_range_name=range_name, tags=[kind] if kind else [])
-                if plot.right_lines:
-                    y_range = fig.y_range if range_name == "default" else fig.extra_y_ranges[range_name]
-                    y_range.renderers = [*y_range.renderers, renderer]
                 renderers.append(renderer)
         return renderers
 
     def run_figure(self, plot):
+        # Fixed y ranges, which the browser sets from each whole run (bench_view.js, fitRanges): the curves grow
+        # into a still frame, and no frame of the playback pays for auto-ranging and new tick labels.
         fig = figure(title=plot.title, height=self.height, sizing_mode="stretch_width", x_range=self.x_range,
-                     tools="xpan,xwheel_zoom,reset", toolbar_location="right", x_axis_label="time [s]",
-                     y_axis_label=plot.y_label, name=plot.key)
+                     y_range=Range1d(0.0, 1.0), tools="xpan,xwheel_zoom,reset", toolbar_location="right",
+                     x_axis_label="time [s]", y_axis_label=plot.y_label, name=plot.key)
         fig.yaxis[0].name = f"{plot.key}-axis"
         if plot.right_lines:
-            # Each axis's range follows only its own lines, ghost and measured ones included.
-            fig.y_range = DataRange1d(renderers=[])
-            fig.extra_y_ranges = {"right": DataRange1d(renderers=[])}
+            fig.extra_y_ranges = {"right": Range1d(0.0, 1.0)}
             fig.add_layout(LinearAxis(y_range_name="right", axis_label=plot.right_label,
                                       axis_label_text_color=plot.right_lines[0][2]), "right")
             fig.yaxis[0].axis_label_text_color = plot.lines[0][2]
@@ -148,6 +144,8 @@ class _Builder:
             x="time_s", y=y, line_color=colour, line_alpha=0.25, line_width=2, line_dash="dashed"))
         dots = self._lines(fig, plot, self.sources["measured"], lambda y, colour: Scatter(
             x="time_s", y=y, size=3, fill_color=colour, line_color="#000000", line_alpha=0.4, fill_alpha=0.5))
+        for renderer in dots:
+            renderer.visible = False  # until a recording comes: a hidden renderer costs no frame
         live = self._lines(fig, plot, self.sources["live"], lambda y, colour: Line(
             x="time_s", y=y, line_color=colour, line_width=2))
         for renderer, (column_name, _, _) in zip(live, plot.every_line, strict=True):

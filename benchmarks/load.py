@@ -42,11 +42,16 @@ from pathlib import Path
 
 from bokeh.client import pull_session
 from bokeh.events import DocumentReady
+from bokeh.protocol.message import Message
 from playwright.async_api import async_playwright
 from playwright.sync_api import sync_playwright
 from tornado.ioloop import IOLoop
 
 import app.views  # noqa: F401  (registers the dashboard's Bokeh models, so that bokeh.client can read its pages)
+
+# bokeh.client formats every message it receives for a debug log whether or not the log is on (an f-string),
+# which prints every array of a run: about 10 ms a message, a browser's cost it is not.
+Message.__repr__ = lambda self: f"Message {self.msgtype!r}"
 
 ROOT = Path(__file__).resolve().parents[1]
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
@@ -58,6 +63,8 @@ TIMEOUT = 15.0
 FILLS = (60.0, 70.0, 80.0)
 RUN_END = 6.0
 """End [s] of the default (braking) run the students play."""
+PAUSE = (2.0, 5.0)
+"""A student's pause [s] between two actions: every few seconds a change or a bench button."""
 CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
 
 LIVE = "window.Bokeh.documents.map((d) => d.get_model_by_name('turbine_speed_rpm')).find((m) => m)?.data_source"
@@ -112,6 +119,29 @@ def cpu_seconds(pids):
     return total
 
 
+def chromium_pids():
+    pids = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                if "chrom" in (entry / "comm").read_text():
+                    pids.append(int(entry.name))
+            except OSError:
+                continue
+    return pids
+
+
+def browser_cpu_seconds():
+    """CPU [s] of the Chromium processes now alive (those that ended are not counted)."""
+    total = 0.0
+    for pid in chromium_pids():
+        try:
+            total += cpu_seconds([pid])
+        except OSError:
+            continue
+    return total
+
+
 def rss_mib(pids):
     total = 0.0
     for pid in pids:
@@ -160,18 +190,44 @@ class Server:
             self.process.kill()
 
 
+class Phase:
+    """The class's timetable: everyone comes in (``all_in``), then works until ``stop_at``."""
+
+    def __init__(self, seconds):
+        self.seconds = seconds
+        self.all_in = threading.Event()
+        self.stop_at = float("inf")
+
+    def start(self):
+        self.stop_at = time.monotonic() + self.seconds
+        self.all_in.set()
+
+    async def wait_for_all(self):
+        while not self.all_in.is_set():
+            await asyncio.sleep(0.1)
+
+    def working(self):
+        return time.monotonic() < self.stop_at
+
+
 class Record:
     """What the sessions measured; lists are appended from many threads (atomic in CPython)."""
 
     def __init__(self):
         self.opens, self.changes, self.browser_opens, self.browser_changes, self.frames = [], [], [], [], []
         self.errors = []
+        self.arrived = 0
         self.open_now = 0
         self.peak = 0
         self._lock = threading.Lock()
 
     def error(self, where, what):
         self.errors.append(f"{where}: {what}")
+
+    def arrive(self):
+        """A session has opened, or failed to."""
+        with self._lock:
+            self.arrived += 1
 
     def opened(self):
         with self._lock:
@@ -186,8 +242,8 @@ class Record:
 class Student:
     """One bokeh.client session that does what a student's page does, on its own thread and IOLoop."""
 
-    def __init__(self, url, name, stop_at, record, seed):
-        self.url, self.name, self.stop_at, self.record = url, name, stop_at, record
+    def __init__(self, url, name, phase, record, seed):
+        self.url, self.name, self.phase, self.record = url, name, phase, record
         self.random = random.Random(seed)
         self.seq = 0
         self.session = None
@@ -199,12 +255,17 @@ class Student:
             self.session = pull_session(url=self.url, io_loop=loop)
         except Exception as error:  # noqa: BLE001  (any failure to open is an error of the run)
             self.record.error(self.name, f"open failed: {error!r}")
+            self.record.arrive()
             return
         if not self.session.connected:
             self.record.error(self.name, f"open failed: {self.session.error_reason} {self.session.error_detail}")
+            self.record.arrive()
             return
         self.record.opens.append(time.perf_counter() - start)
+        # A browser sends at once; bokeh.client's socket would hold small messages back for Nagle's algorithm.
+        self.session._connection._socket._socket.stream.set_nodelay(True)
         self.record.opened()
+        self.record.arrive()
         loop.add_callback(self.script)
         self.session._connection.loop_until_closed()  # bokeh.client's loop: runs until the socket closes
         self.record.closed()
@@ -230,19 +291,27 @@ class Student:
             self.canvas.on_change(name, lambda _attr, _old, _new, event=event: event.set())
         self.canvas.on_change("hold", lambda _attr, _old, _new: asyncio.ensure_future(self.on_hold()))
         self.playing_since = None
-        while time.monotonic() < self.stop_at:
+        await self.phase.wait_for_all()
+        await asyncio.sleep(self.random.uniform(0.0, PAUSE[1]))
+        while self.phase.working():
             await self.request("play", time=0.0)
             self.playing_since = time.monotonic()
-            await asyncio.sleep(self.random.uniform(0.5, 1.5))
+            await self.pause(1.0)
             await self.timed(self.request("act", action=self.random.choice(["brake_release", "brake_lock"]),
                                           time=self.playback_time()))
-            await asyncio.sleep(self.random.uniform(0.5, 1.5))
+            await self.pause(1.0)
             await self.timed(self.set_fill())
-            await asyncio.sleep(self.random.uniform(0.5, 1.5))
+            await self.pause(1.0)
             self.playing_since = None
             await self.request("finished")
-            await asyncio.sleep(self.random.uniform(1.0, 3.0))
+            await self.pause()
             await self.timed(self.set_fill())
+            await self.pause()
+
+    async def pause(self, longest=None):
+        """A student's pause between two actions; shorter while the 6-s run plays."""
+        low, high = PAUSE
+        await asyncio.sleep(self.random.uniform(low, min(high, longest or high)))
 
     def playback_time(self):
         return min(time.monotonic() - self.playing_since, RUN_END - 0.1)
@@ -277,23 +346,27 @@ class Student:
         self.record.changes.append(time.perf_counter() - start)
 
 
-async def browser_student(browser, url, name, stop_at, record):
+async def browser_student(browser, url, name, phase, record):
     """A real page: upload the sample, play, change the fill, measure redraws and frames."""
     context = await browser.new_context(viewport={"width": 1400, "height": 1000})
     page = await context.new_page()
     page.on("pageerror", lambda error: record.error(name, f"page error: {error}"))
+    arrived = False
     try:
         await page.goto(url)
         await page.wait_for_function(READY, timeout=TIMEOUT * 1000)
         record.browser_opens.append(await page.evaluate("() => performance.now()") / 1000)
         record.opened()
+        record.arrive()
+        arrived = True
         await page.get_by_role("button", name="Measured data: upload, compare, fit").click()
         await page.locator("input[type=file]").first.set_input_files(str(SAMPLE))
         await page.wait_for_function(
             "() => window.Bokeh.documents.map((d) => d.get_model_by_name('measured')).find((m) => m)"
             "?.data.time_s.length > 0", timeout=TIMEOUT * 1000)
         fills = iter(FILLS * 1000)
-        while time.monotonic() < stop_at:
+        await phase.wait_for_all()
+        while phase.working():
             await page.get_by_role("button", name="Play", exact=True).click()
             intervals, grown = await page.evaluate(FRAMES, 1500)
             record.frames.extend(intervals)
@@ -303,20 +376,22 @@ async def browser_student(browser, url, name, stop_at, record):
             await page.wait_for_timeout(random.uniform(500, 1500))
             await page.get_by_role("button", name="Pause", exact=True).click()
             record.browser_changes.append(await page.evaluate(CHANGE, next(fills)) / 1000)
-            await page.wait_for_timeout(random.uniform(500, 1500))
+            await page.wait_for_timeout(1000 * random.uniform(*PAUSE))
     except Exception as error:  # noqa: BLE001
         record.error(name, repr(error))
+        if not arrived:
+            record.arrive()
     finally:
         await context.close()
         record.closed()
 
 
-async def browsers(url, count, stop_at, record, ramp):
+async def browsers(url, count, phase, record, ramp):
     async with async_playwright() as playwright:
         browser = await playwright.chromium.launch(executable_path=CHROMIUM, args=ARGS)
         tasks = []
         for index in range(count):
-            tasks.append(asyncio.ensure_future(browser_student(browser, url, f"browser {index}", stop_at, record)))
+            tasks.append(asyncio.ensure_future(browser_student(browser, url, f"browser {index}", phase, record)))
             await asyncio.sleep(ramp / max(1, count))
         await asyncio.gather(*tasks)
         await browser.close()
@@ -348,23 +423,29 @@ def load(args, url, pids, status_urls):
     if pids:
         figures["rss_baseline_mib"] = rss_mib(pids)
     bulk = args.sessions - args.browsers
-    stop_at = time.monotonic() + args.ramp + args.seconds
-    threads = [threading.Thread(target=Student(url, f"session {i}", stop_at, record, seed=i).run, daemon=True)
+    phase = Phase(args.seconds)
+    threads = [threading.Thread(target=Student(url, f"session {i}", phase, record, seed=i).run, daemon=True)
                for i in range(bulk)]
     browser_thread = threading.Thread(
-        target=lambda: asyncio.run(browsers(url, args.browsers, stop_at, record, args.ramp)), daemon=True)
+        target=lambda: asyncio.run(browsers(url, args.browsers, phase, record, args.ramp)), daemon=True)
+    arrival = time.monotonic()
     browser_thread.start()
     for thread in threads:
         thread.start()
         time.sleep(args.ramp / max(1, bulk))
-    # The steady phase: everyone is in.
-    time.sleep(min(3.0, args.seconds / 4))
+    while record.arrived < args.sessions and time.monotonic() < arrival + 600:
+        time.sleep(0.2)
+    figures["all_in_s"] = time.monotonic() - arrival
+    phase.start()
     steady_start, cpu_start = time.monotonic(), cpu_seconds(pids) if pids else None
+    driver_start, browser_start = time.process_time(), browser_cpu_seconds()
     load_during = []
-    while time.monotonic() < stop_at:
+    while phase.working():
         load_during.append(load_average())
         time.sleep(1.0)
     steady = time.monotonic() - steady_start
+    figures["driver_cpu_pct"] = 100 * (time.process_time() - driver_start) / steady
+    figures["browser_cpu_pct"] = 100 * (browser_cpu_seconds() - browser_start) / steady
     if pids:
         figures["server_cpu_pct"] = 100 * (cpu_seconds(pids) - cpu_start) / steady
         figures["rss_peak_mib"] = rss_mib(pids)
@@ -381,7 +462,8 @@ def load(args, url, pids, status_urls):
         "open_p50_ms": 1000 * percentile(record.opens, 0.5), "open_p95_ms": 1000 * percentile(record.opens, 0.95),
         "browser_open_p95_ms": 1000 * percentile(record.browser_opens, 0.95),
         "frame_p50_ms": percentile(record.frames, 0.5), "frame_p95_ms": percentile(record.frames, 0.95),
-        "changes": len(record.changes) + len(record.browser_changes),
+        "changes": len(record.changes) + len(record.browser_changes), "all_in_s": figures["all_in_s"],
+        "driver_cpu_pct": figures["driver_cpu_pct"], "browser_cpu_pct": figures["browser_cpu_pct"],
         "leaked_sessions": left["sessions"], "leaked_callbacks": left["session_callbacks"],
         "load_average": statistics.mean(load_during) if load_during else load_average(),
     }
@@ -417,6 +499,7 @@ def change_cpu(url, pids, set_value, count):
     The clock ticks in 10 ms, so the mean of many is the figure, not their median.
     """
     session = pull_session(url=url, io_loop=IOLoop())
+    session._connection._socket._socket.stream.set_nodelay(True)
     document = session.document
     document.callbacks.send_event(DocumentReady())
     costs = []
@@ -508,7 +591,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sessions", type=int, default=100, help="concurrent sessions, browsers included")
     parser.add_argument("--seconds", type=float, default=60.0, help="how long they work once all are in")
-    parser.add_argument("--browsers", type=int, default=3, help="how many of them are Chromium pages")
+    parser.add_argument("--browsers", type=int, default=2, help="how many of them are Chromium pages")
     parser.add_argument("--ramp", type=float, default=5.0, help="seconds over which the sessions arrive")
     parser.add_argument("--url", help="a running server (default: start python -m app)")
     parser.add_argument("--pids", default="", help="with --url: the server's process ids, for CPU and memory")
