@@ -25,8 +25,8 @@ import math
 
 import param
 
-from model import ModelInputError, Simulator, make_parameters
-from model.parameters import describe, is_live
+from model import ModelInputError, Simulator
+from model.parameters import check_parameters, describe, is_live
 from model.scenario import Event, InitialState, Scenario, load_scenario
 from model.steady import characteristic
 
@@ -123,6 +123,7 @@ class BenchSession(param.Parameterized):
         self._good = {field: getattr(self, field) for field in (*FIELDS, "playback")}
         self._user_events = []
         self._pending = set()
+        self._result = (None, None)
         self.time = 0.0
         self.ghost = False
         self.keep_until = None
@@ -141,7 +142,10 @@ class BenchSession(param.Parameterized):
     @property
     def run(self):
         """The computed run, a model Result: to the end, or a manual bench to its horizon."""
-        return self._simulator.result()
+        # Built once per published run: the run changes only with a new revision.
+        if self._result[0] != self.revision:
+            self._result = (self.revision, self._simulator.result())
+        return self._result[1]
 
     @property
     def computed_until(self):
@@ -218,7 +222,7 @@ class BenchSession(param.Parameterized):
         run finished (time None), a manual one paused at its present time.
         """
         interval = SAMPLE_INTERVAL[MANUAL] if self.is_manual else SAMPLE_INTERVAL["scripted"]
-        self.ghost = keep_ghost and len(self.shown_run()) > 1
+        self.ghost = keep_ghost and (self.status == "finished" or self.time > 0.0)
         simulator = Simulator(self.scenario_with_actions(), sample_interval=interval, **self.model_parameters())
         self._simulator = simulator
         self.initial_bench = simulator.modes
@@ -350,7 +354,7 @@ class BenchSession(param.Parameterized):
         problems = [message for field, value in changed.items() if (message := _check_input(field, value))]
         if not problems:
             try:
-                make_parameters(**self.model_parameters())
+                check_parameters(**self.model_parameters())
             except ModelInputError as error:
                 problems = [str(error)]
         if problems:

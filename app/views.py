@@ -40,6 +40,12 @@ class Choice(pn.widgets.Select):
     _debounce = 0
 
 
+def number_input(parameter, label, step, **options):
+    """A number box for ``parameter``. Its label says what it is: the param's doc as a hover tooltip would
+    add two models to every page."""
+    return NumberInput.from_param(parameter, name=label, step=step, description=None, **options)
+
+
 class Controls(pn.viewable.Viewer):
     """The sidebar: mode, parameters with units, playback speed, units, download."""
 
@@ -48,18 +54,17 @@ class Controls(pn.viewable.Viewer):
     def __init__(self, **params):
         super().__init__(**params)
         s = self.state
-        self.mode = Choice.from_param(s.param.mode, name="Mode")
-        self.fill = NumberInput.from_param(s.param.fill_percent, name="Oil fill [%]", step=5.0)
-        self.j1 = NumberInput.from_param(s.param.J1, name="J1, pump side [kg·m²]", step=0.01)
-        self.j2 = NumberInput.from_param(s.param.J2, name="J2, turbine side with flywheel [kg·m²]", step=0.05)
-        self.loss = NumberInput.from_param(s.param.L, name="Loss coefficient L [-]", step=0.1)
-        self.phi = NumberInput.from_param(s.param.Phi, name="Inertance length Φ [m]", step=0.01)
-        self.motor_model = Choice.from_param(
-            s.param.motor_model, name="Motor", options={"Induction curve": "induction", "Constant torque": "constant"})
-        self.motor_torque = NumberInput.from_param(s.param.motor_torque, name="Motor torque, constant [N·m]",
-                                                   step=1.0)
-        self.brake_torque = NumberInput.from_param(s.param.brake_torque, name="Brake torque [N·m]", step=1.0)
-        self.playback = NumberInput.from_param(s.param.playback, name="Playback speed [× real time]", step=0.5)
+        self.mode = Choice.from_param(s.param.mode, name="Mode", description=None)
+        self.fill = number_input(s.param.fill_percent, "Oil fill [%]", 5.0)
+        self.j1 = number_input(s.param.J1, "J1, pump side [kg·m²]", 0.01)
+        self.j2 = number_input(s.param.J2, "J2, turbine side with flywheel [kg·m²]", 0.05)
+        self.loss = number_input(s.param.L, "Loss coefficient L [-]", 0.1)
+        self.phi = number_input(s.param.Phi, "Inertance length Φ [m]", 0.01)
+        self.motor_model = Choice.from_param(s.param.motor_model, name="Motor", description=None,
+                                             options={"Induction curve": "induction", "Constant torque": "constant"})
+        self.motor_torque = number_input(s.param.motor_torque, "Motor torque, constant [N·m]", 1.0)
+        self.brake_torque = number_input(s.param.brake_torque, "Brake torque [N·m]", 1.0)
+        self.playback = number_input(s.param.playback, "Playback speed [× real time]", 0.5)
         self.torque_unit = pn.widgets.RadioButtonGroup.from_param(s.param.torque_unit, name="Torque unit",
                                                                   options={"N·m": "N m", "daN·m": "daN m"})
         self.speed_unit = pn.widgets.RadioButtonGroup.from_param(s.param.speed_unit, name="Speed unit",
@@ -96,7 +101,7 @@ class MeasuredPanel(pn.viewable.Viewer):
             description="For example: Drehzahl T [U/min]=turbine_speed_rpm", sizing_mode="stretch_width")
         self.remap = pn.widgets.Button(name="Apply mapping", button_type="default")
         self.remap.on_click(lambda _: m.remap())
-        self.offset = NumberInput.from_param(m.param.offset, name="Time offset [s]", step=0.05, width=150)
+        self.offset = number_input(m.param.offset, "Time offset [s]", 0.05, width=150)
         self.align = pn.widgets.Button(name="Align automatically", button_type="default")
         self.align.on_click(lambda _: m.auto_align())
         self.table = pn.pane.DataFrame(None, sizing_mode="stretch_width", index=True)

@@ -40,6 +40,7 @@ import time
 import urllib.request
 from pathlib import Path
 
+import numpy as np
 from bokeh.client import pull_session
 from bokeh.events import DocumentReady
 from bokeh.protocol.message import Message
@@ -49,9 +50,12 @@ from tornado.ioloop import IOLoop
 
 import app.views  # noqa: F401  (registers the dashboard's Bokeh models, so that bokeh.client can read its pages)
 
-# bokeh.client formats every message it receives for a debug log whether or not the log is on (an f-string),
-# which prints every array of a run: about 10 ms a message, a browser's cost it is not.
+# bokeh.client formats every message it receives, and every value it applies, for a debug log whether or not
+# the log is on (f-strings in bokeh.client.connection and HasProps.set_from_json): printing every array of a
+# run costs about 10 ms a message, a cost no browser has. Short reprs keep the driver from starving the server.
 Message.__repr__ = lambda self: f"Message {self.msgtype!r}"
+SHORT_REPRS = {"threshold": 8, "edgeitems": 2}
+"""NumPy's print options, which are per thread: each student's thread sets them."""
 
 ROOT = Path(__file__).resolve().parents[1]
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
@@ -249,6 +253,7 @@ class Student:
         self.session = None
 
     def run(self):
+        np.set_printoptions(**SHORT_REPRS)
         loop = IOLoop()
         start = time.perf_counter()
         try:

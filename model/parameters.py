@@ -14,6 +14,7 @@ others (geometry, density, inertias) fix stored energy and are set once.
 [1] T. Khatir, M. Bouchetara, D. Boutchicha, Mechanika 20(4), 2014.
 """
 
+import functools
 import math
 
 import param
@@ -159,16 +160,22 @@ def coerce(name, value):
     return number
 
 
-def make_parameters(base=None, **overrides):
-    """Validated BenchParameters: ``base`` (a BenchParameters or dict) with ``overrides``.
+@functools.cache
+def _defaults():
+    return BenchParameters().as_dict()
+
+
+def check_parameters(base=None, **overrides):
+    """The values of ``base`` (a BenchParameters or dict) with ``overrides``, each checked, as a dict.
 
     Raises ParameterError for an unknown name, a non-numeric value, a value
-    outside its range, ``r1 >= r2`` or ``J_flywheel >= J2``.
+    outside its range, ``r1 >= r2``, ``J_flywheel >= J2`` or ``Lm`` not below
+    ``Ls`` and ``Lr``.
     """
     values = dict(base.as_dict() if isinstance(base, BenchParameters) else base or {})
     values.update(overrides)
     checked = {name: coerce(name, value) for name, value in values.items()}
-    merged = {**BenchParameters().as_dict(), **checked}
+    merged = {**_defaults(), **checked}
     if merged["r1"] >= merged["r2"]:
         raise ParameterError(f"r1 = {merged['r1']:g} m must be smaller than r2 = {merged['r2']:g} m")
     if merged["J_flywheel"] >= merged["J2"]:
@@ -177,7 +184,12 @@ def make_parameters(base=None, **overrides):
             "(J2 includes the flywheel and the turbine wheel)")
     if merged["Lm"] >= min(merged["Ls"], merged["Lr"]):
         raise ParameterError(f"Lm = {merged['Lm']:g} H must be smaller than Ls and Lr (leakage must be positive)")
-    return BenchParameters(**checked)
+    return checked
+
+
+def make_parameters(base=None, **overrides):
+    """Validated BenchParameters: ``base`` (a BenchParameters or dict) with ``overrides`` (``check_parameters``)."""
+    return BenchParameters(**check_parameters(base, **overrides))
 
 
 def fill_warning(fill):

@@ -7,6 +7,7 @@ matches that torque to the motor curve and to the brake.
 [1] T. Khatir, M. Bouchetara, D. Boutchicha, Mechanika 20(4), 2014.
 """
 
+import functools
 import math
 from types import SimpleNamespace
 
@@ -86,7 +87,14 @@ def operating_point(params, brake="released"):
     Returns ``{"motor_speed", "turbine_speed", "fluid_velocity", "torque"}``;
     the pump turns with the motor.  Raises ScenarioError when there is none.
     """
-    params = _plain(params)
+    values = params.as_dict() if hasattr(params, "as_dict") else vars(params)
+    # The search costs milliseconds and a class starts the same scenarios again and again.
+    return dict(_operating_point(tuple(values.items()), brake))
+
+
+@functools.lru_cache(maxsize=1024)
+def _operating_point(items, brake):
+    params = SimpleNamespace(**dict(items))
     drive = _motor_curve(params)
     capacity = params.brake_lock_torque if brake == "locked" else params.brake_torque
     w_top = motor.synchronous_speed(params.motor_frequency, params.motor_pole_pairs)
