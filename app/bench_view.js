@@ -28,6 +28,14 @@ const STYLE = `
   .bench-status { margin: 2px 0 6px 0; color: #333; }
   .bench-schematic svg { width: 100%; height: auto; max-height: 200px; }
 `;
+const LEGEND_STYLE = `<style>
+  .legend { display: flex; flex-wrap: wrap; gap: 2px 12px; font: 12px sans-serif; }
+  .legend button { border: none; background: none; padding: 1px 2px; cursor: pointer; font: inherit; color: #222; }
+  .legend button[aria-pressed="false"] { opacity: 0.4; text-decoration: line-through; }
+  .legend .swatch { display: inline-block; width: 18px; height: 0; margin: 0 4px 3px 0; vertical-align: middle;
+                    border-top: 3px solid; }
+  .legend .dot { display: inline-block; width: 7px; height: 7px; margin: 0 5px 1px 0; border-radius: 50%; }
+</style>`;
 
 function rowsUpTo(times, time, from = 0) {
   let index = from;
@@ -104,6 +112,11 @@ class BenchPlayer {
     m.on("units", () => this.setUnits());
     m.measured.change.connect(() => this.copyMeasured());
     m.characteristic.change.connect(() => this.drawCharacteristic(true));
+    this.legends = [...this.doc.all_models].filter((m) => m.type === "Legend");
+    for (const legend of this.legends) {
+      const view = this.views.find_one(this.doc.get_model_by_name(`${legend.name}-html`));
+      view?.el.addEventListener("click", (event) => this.toggleLegendItem(legend, event));
+    }
     m.run_events.change.connect(() => this.revealEvents(true));
     this.copyMeasured();
     this.applyDirective();
@@ -258,6 +271,34 @@ class BenchPlayer {
     for (const item of this.measuredLegend) item.visible = any;
     for (const renderer of this.measuredRenderers) renderer.visible = any;
     this.fitRanges();
+    this.drawLegends();
+  }
+
+  drawLegends() {
+    for (const legend of this.legends) {
+      const items = legend.items.map((item, index) => {
+        if (!item.visible) return "";
+        const glyph = item.renderers[0].glyph;
+        const colour = (glyph.line_color?.value ?? glyph.line_color) || "#000";
+        const dot = glyph.type === "Scatter";
+        const fill = (glyph.fill_color?.value ?? glyph.fill_color) || colour;
+        const dash = (glyph.line_dash?.value ?? glyph.line_dash)?.length ? "dashed" : "solid";
+        const swatch = dot ? `<span class="dot" style="background:${fill}"></span>` :
+          `<span class="swatch" style="border-top-color:${colour};border-top-style:${dash}"></span>`;
+        const shown = item.renderers.some((renderer) => renderer.visible);
+        return `<button type="button" data-item="${index}" aria-pressed="${shown}">${swatch}${item.label.value}</button>`;
+      }).join("");
+      this.doc.get_model_by_name(`${legend.name}-html`).text = `${LEGEND_STYLE}<div class="legend">${items}</div>`;
+    }
+  }
+
+  toggleLegendItem(legend, event) {
+    const button = event.composedPath().find((node) => node.dataset?.item !== undefined);
+    if (button === undefined) return;
+    const item = legend.items[Number(button.dataset.item)];
+    const shown = button.getAttribute("aria-pressed") !== "true";
+    for (const renderer of item.renderers) renderer.visible = shown;
+    button.setAttribute("aria-pressed", String(shown));
   }
 
   fitRanges() {

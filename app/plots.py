@@ -8,6 +8,11 @@ run into it.  Every data source carries the model's column names
 the unit toggles only swap the transform that scales a glyph's field and
 the axis labels, so the data stay what the CSV download holds.
 
+Legends: drawn on a canvas, a legend is drawn again with every frame of the
+playback, about a tenth of the frame's cost.  Each figure's legend is
+therefore hidden, and the browser shows its items as HTML buttons in the Div
+above the figure; a click hides or shows their lines.
+
 Names are the browser's handles: sources ``live``, ``ghost``, ``measured``,
 ``events``, ``plug_limit``, ``characteristic_curve``, ``operating_point``;
 the live renderers carry their column's name; scaled renderers carry the
@@ -24,6 +29,7 @@ from bokeh.layouts import column
 from bokeh.models import (
     ColumnDataSource,
     CustomJSTransform,
+    Div,
     HoverTool,
     LabelSet,
     Legend,
@@ -155,7 +161,8 @@ class _Builder:
         items = [LegendItem(label=legend, renderers=[renderer])
                  for renderer, (_, legend, _) in zip(live, plot.every_line, strict=True)]
         items.append(LegendItem(label="measured", renderers=dots, visible=False, name=f"{plot.key}-measured"))
-        fig.add_layout(Legend(items=items, location="top_left", click_policy="hide", label_text_font_size="9pt"))
+        # Hidden: the browser shows it as HTML above the plot (module docstring, "Legends").
+        fig.add_layout(Legend(items=items, visible=False, name=f"{plot.key}-legend"))
         return fig
 
     def characteristic_figure(self):
@@ -170,7 +177,8 @@ class _Builder:
                  legend_label="steady torque", tags=["torque"])
         fig.scatter("slip", transform("torque_Nm", scale), source=point, size=11, color="#d62728",
                     legend_label="operating point now", tags=["torque"])
-        fig.legend.location = "top_left"
+        fig.legend.visible = False
+        fig.legend.name = "characteristic-legend"
         return fig
 
     def layout(self):
@@ -186,7 +194,11 @@ class _Builder:
         temperature.legend.items.insert(-1, LegendItem(label="fusible plug", renderers=[limit]))
         # Every transform is in the document, so that the browser can swap them.
         figures["speeds"].tags = [transform for units in self.transforms.values() for transform in units.values()]
-        return column(*figures.values(), self.characteristic_figure(), sizing_mode="stretch_width")
+        figures["characteristic"] = self.characteristic_figure()
+        rows = []
+        for key, fig in figures.items():
+            rows += [Div(name=f"{key}-legend-html", sizing_mode="stretch_width", margin=(4, 5, 0, 50)), fig]
+        return column(*rows, sizing_mode="stretch_width")
 
 
 @functools.cache
