@@ -1,13 +1,16 @@
 """Serve the dashboard: ``python -m app [--port PORT] [--address HOST] ...``."""
 
 import argparse
+import collections
 import gc
 import os
 import sys
+import time
 
 import panel as pn
 from bokeh.settings import settings
 from tornado import web
+from tornado.ioloop import IOLoop, PeriodicCallback
 
 from model import simulate
 
@@ -25,15 +28,47 @@ MAX_SESSIONS = 200
 LIVENESS_PATH = "liveness"
 
 
+LAG_PROBE_MS = 100
+LAG_WINDOW = 600
+"""Probes kept: the last minute."""
+
+
+class LoopLag:
+    """How late a 100-ms timer on the event loop runs: how long every session waits for another's work."""
+
+    def __init__(self):
+        self.lags = collections.deque(maxlen=LAG_WINDOW)
+        self._due = None
+
+    def start(self):
+        self._due = time.monotonic() + LAG_PROBE_MS / 1000
+        PeriodicCallback(self._probe, LAG_PROBE_MS).start()
+
+    def _probe(self):
+        now = time.monotonic()
+        self.lags.append(max(0.0, now - self._due))
+        self._due = now + LAG_PROBE_MS / 1000
+
+    def summary(self):
+        ordered = sorted(self.lags) or [0.0]
+        return {"loop_lag_p95_ms": round(1000 * ordered[int(0.95 * (len(ordered) - 1))], 1),
+                "loop_lag_max_ms": round(1000 * ordered[-1], 1)}
+
+
+LOOP_LAG = LoopLag()
+
+
 class StatusHandler(web.RequestHandler):
-    """``GET /status``: this process's open sessions and their periodic callbacks, as JSON (for monitoring)."""
+    """``GET /status``: this process's open sessions, their periodic callbacks and the event loop's lag over
+    the last minute, as JSON (for monitoring)."""
 
     def get(self):
         sessions = self.application.get_sessions("/")
         self.set_header("Content-Type", "application/json")
         self.set_header("Cache-Control", "no-store")
         self.write({"sessions": len(sessions),
-                    "session_callbacks": sum(len(session.document.session_callbacks) for session in sessions)})
+                    "session_callbacks": sum(len(session.document.session_callbacks) for session in sessions),
+                    **LOOP_LAG.summary()})
 
 
 def allowed_origins(cli_origins, environ=os.environ):
@@ -60,6 +95,7 @@ def serve(port, address="localhost", websocket_origin=None, num_procs=1, show=Fa
     # full collection, such as Panel's after a session closes, which spent about 55 ms on them, stalling pages.
     gc.collect()
     gc.freeze()
+    IOLoop.current().add_callback(LOOP_LAG.start)
     return pn.serve({"/": lambda: create_app(max_sessions)}, port=port, address=address,
                     websocket_origin=websocket_origin, num_procs=num_procs, show=show, threaded=threaded,
                     title="Fluid-coupling test bench", liveness=LIVENESS_PATH,

@@ -12,6 +12,7 @@ from panel.io import unlocked
 from model.importer import MAX_BYTES
 
 from .bench_view import BenchView
+from .collector import COLLECTOR
 from .measured import MeasuredSession
 from .state import BenchSession
 
@@ -272,5 +273,8 @@ def create_app(max_sessions):
     _DASHBOARDS[document] = dashboard
     if pn.state.location is not None:
         dashboard.sync_url(pn.state.location)
-    pn.state.on_session_destroyed(lambda _context: (dashboard.close(), _DASHBOARDS.pop(document, None)))
+    COLLECTOR.session_opened()
+    pn.state.onload(COLLECTOR.session_ready)
+    pn.state.on_session_destroyed(lambda _context: (dashboard.close(), _DASHBOARDS.pop(document, None),
+                                                    COLLECTOR.session_closed()))
     return dashboard

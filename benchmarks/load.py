@@ -67,6 +67,8 @@ TIMEOUT = 15.0
 FILLS = (60.0, 70.0, 80.0)
 RUN_END = 6.0
 """End [s] of the default (braking) run the students play."""
+MEMORY_MARGIN_PCT = 10.0
+"""After the class has left, the server's memory is back within this of the baseline, or the run fails."""
 PAUSE = (2.0, 5.0)
 """A student's pause [s] between two actions: every few seconds a change or a bench button."""
 CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
@@ -79,12 +81,13 @@ CHANGE = f"""async (value) => {{
   const input = {FIND_FILL};
   return await new Promise((resolve) => {{
     const start = performance.now();
-    const done = () => {{ rows.change.disconnect(done);
-      setTimeout(() => requestAnimationFrame(() => resolve(performance.now() - start)), 0); }};
+    const done = () => {{ rows.change.disconnect(done); const arrived = performance.now() - start;
+      setTimeout(() => requestAnimationFrame(() => resolve([arrived, performance.now() - start])), 0); }};
     rows.change.connect(done);
     input.value = value;
   }});
 }}"""
+"""Set the fill in the page; resolves with when the new run arrived and when it was painted [ms]."""
 FRAMES = f"""async (ms) => {{
   const times = [], rows = [];
   const start = performance.now();
@@ -219,6 +222,7 @@ class Record:
 
     def __init__(self):
         self.opens, self.changes, self.browser_opens, self.browser_changes, self.frames = [], [], [], [], []
+        self.browser_arrivals = []
         self.errors = []
         self.arrived = 0
         self.open_now = 0
@@ -351,6 +355,12 @@ class Student:
         self.record.changes.append(time.perf_counter() - start)
 
 
+async def browser_change(page, fill, record):
+    arrived, painted = await page.evaluate(CHANGE, fill)
+    record.browser_arrivals.append(arrived / 1000)
+    record.browser_changes.append(painted / 1000)
+
+
 async def browser_student(browser, url, name, phase, record):
     """A real page: upload the sample, play, change the fill, measure redraws and frames."""
     context = await browser.new_context(viewport={"width": 1400, "height": 1000})
@@ -372,15 +382,18 @@ async def browser_student(browser, url, name, phase, record):
         fills = iter(FILLS * 1000)
         await phase.wait_for_all()
         while phase.working():
+            # A burst of playback with a change in it (the page holds, the server continues the run), then a
+            # pause and a change of the paused run: a page that played all the time would take a core of the
+            # two that the server and the other students share, as no student's own laptop would.
             await page.get_by_role("button", name="Play", exact=True).click()
             intervals, grown = await page.evaluate(FRAMES, 1500)
             record.frames.extend(intervals)
             if grown <= 0:
                 record.error(name, "the curves did not grow while playing")
-            record.browser_changes.append(await page.evaluate(CHANGE, next(fills)) / 1000)
-            await page.wait_for_timeout(random.uniform(500, 1500))
+            await browser_change(page, next(fills), record)
             await page.get_by_role("button", name="Pause", exact=True).click()
-            record.browser_changes.append(await page.evaluate(CHANGE, next(fills)) / 1000)
+            await page.wait_for_timeout(1000 * random.uniform(*PAUSE))
+            await browser_change(page, next(fills), record)
             await page.wait_for_timeout(1000 * random.uniform(*PAUSE))
     except Exception as error:  # noqa: BLE001
         record.error(name, repr(error))
@@ -391,9 +404,16 @@ async def browser_student(browser, url, name, phase, record):
         record.closed()
 
 
+BROWSER_NICENESS = 10
+"""The pages' browser runs at a lower priority: a student's browser draws on the student's own machine, so
+here it takes only the CPU that the server and the other students leave."""
+
+
 async def browsers(url, count, phase, record, ramp):
     async with async_playwright() as playwright:
         browser = await playwright.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+        for pid in chromium_pids():  # its page processes, started later, inherit the priority
+            os.setpriority(os.PRIO_PROCESS, pid, BROWSER_NICENESS)
         tasks = []
         for index in range(count):
             tasks.append(asyncio.ensure_future(browser_student(browser, url, f"browser {index}", phase, record)))
@@ -403,10 +423,11 @@ async def browsers(url, count, phase, record, ramp):
 
 
 def status(urls):
-    totals = {"sessions": 0, "session_callbacks": 0}
+    """Open sessions and callbacks summed over the backends, and the worst event-loop lag among them."""
+    totals = {"sessions": 0, "session_callbacks": 0, "loop_lag_p95_ms": 0.0, "loop_lag_max_ms": 0.0}
     for url in urls:
         for key, value in get_json(url + "status").items():
-            totals[key] += value
+            totals[key] = max(totals[key], value) if key.startswith("loop_lag") else totals[key] + value
     return totals
 
 
@@ -420,17 +441,15 @@ def wait_until_destroyed(urls, seconds=60):
         time.sleep(1.0)
 
 
-def load(args, url, pids, status_urls):
-    """The load phase; returns the summary line's values."""
-    record = Record()
-    figures = {}
-    left = wait_until_destroyed(status_urls)
-    if pids:
-        figures["rss_baseline_mib"] = rss_mib(pids)
+def run_class(args, url, pids, seconds, record, name):
+    """``args.sessions`` students arrive over ``args.ramp`` s, work ``seconds`` once all are in, and leave.
+
+    Returns what was measured of the working phase; ``record`` holds the rest.
+    """
     bulk = args.sessions - args.browsers
-    phase = Phase(args.seconds)
-    threads = [threading.Thread(target=Student(url, f"session {i}", phase, record, seed=i).run, daemon=True)
-               for i in range(bulk)]
+    phase = Phase(seconds)
+    threads = [threading.Thread(target=Student(url, f"{name} {i}", phase, record, seed=hash((name, i))).run,
+                                daemon=True) for i in range(bulk)]
     browser_thread = threading.Thread(
         target=lambda: asyncio.run(browsers(url, args.browsers, phase, record, args.ramp)), daemon=True)
     arrival = time.monotonic()
@@ -440,45 +459,69 @@ def load(args, url, pids, status_urls):
         time.sleep(args.ramp / max(1, bulk))
     while record.arrived < args.sessions and time.monotonic() < arrival + 600:
         time.sleep(0.2)
-    figures["all_in_s"] = time.monotonic() - arrival
+    figures = {"all_in_s": time.monotonic() - arrival}
     phase.start()
-    steady_start, cpu_start = time.monotonic(), cpu_seconds(pids) if pids else None
+    start, cpu_start = time.monotonic(), cpu_seconds(pids) if pids else None
     driver_start, browser_start = time.process_time(), browser_cpu_seconds()
-    load_during = []
+    loads = []
     while phase.working():
-        load_during.append(load_average())
+        loads.append(load_average())
         time.sleep(1.0)
-    steady = time.monotonic() - steady_start
+    steady = time.monotonic() - start
     figures["driver_cpu_pct"] = 100 * (time.process_time() - driver_start) / steady
     figures["browser_cpu_pct"] = 100 * (browser_cpu_seconds() - browser_start) / steady
+    figures["load_average"] = statistics.mean(loads) if loads else load_average()
     if pids:
         figures["server_cpu_pct"] = 100 * (cpu_seconds(pids) - cpu_start) / steady
         figures["rss_peak_mib"] = rss_mib(pids)
     for thread in (*threads, browser_thread):
         thread.join(timeout=TIMEOUT * 4)
+    return figures
+
+
+def load(args, url, pids, status_urls):
+    """A warm-up class, then the measured one; returns the summary line's values and the errors."""
+    cold = rss_mib(pids) if pids else None
+    errors = []
+    if args.warm_up:
+        # A first, short class sets the baseline: the server's caches and its allocator's high-water mark are
+        # then those of a class this size, so that memory left after the measured class is a leak, if any.
+        warm = Record()
+        run_class(args, url, pids, min(10.0, args.seconds), warm, "warm-up")
+        errors += warm.errors
+        wait_until_destroyed(status_urls)
+    baseline = rss_mib(pids) if pids else None
+    record = Record()
+    figures = run_class(args, url, pids, args.seconds, record, "session")
+    lag = status(status_urls)
     left = wait_until_destroyed(status_urls)
+    errors += record.errors
     sessions = record.peak
     summary = {
-        "sessions": sessions, "errors": len(record.errors),
+        "sessions": sessions, "errors": len(errors),
         "change_p50_ms": 1000 * percentile(record.changes, 0.5),
         "change_p95_ms": 1000 * percentile(record.changes, 0.95),
         "browser_change_p50_ms": 1000 * percentile(record.browser_changes, 0.5),
         "browser_change_p95_ms": 1000 * percentile(record.browser_changes, 0.95),
+        "browser_arrival_p95_ms": 1000 * percentile(record.browser_arrivals, 0.95),
         "open_p50_ms": 1000 * percentile(record.opens, 0.5), "open_p95_ms": 1000 * percentile(record.opens, 0.95),
         "browser_open_p95_ms": 1000 * percentile(record.browser_opens, 0.95),
         "frame_p50_ms": percentile(record.frames, 0.5), "frame_p95_ms": percentile(record.frames, 0.95),
         "changes": len(record.changes) + len(record.browser_changes), "all_in_s": figures["all_in_s"],
         "driver_cpu_pct": figures["driver_cpu_pct"], "browser_cpu_pct": figures["browser_cpu_pct"],
+        "loop_lag_p95_ms": lag["loop_lag_p95_ms"], "loop_lag_max_ms": lag["loop_lag_max_ms"],
         "leaked_sessions": left["sessions"], "leaked_callbacks": left["session_callbacks"],
-        "load_average": statistics.mean(load_during) if load_during else load_average(),
+        "load_average": figures["load_average"],
     }
     if pids:
-        summary["server_cpu_pct"] = figures["server_cpu_pct"]
-        summary["server_cpu_per_session_pct"] = figures["server_cpu_pct"] / max(1, sessions)
-        summary["rss_baseline_mib"] = figures["rss_baseline_mib"]
-        summary["rss_per_session_mib"] = (figures["rss_peak_mib"] - figures["rss_baseline_mib"]) / max(1, sessions)
-        summary["rss_after_close_mib"] = rss_mib(pids)
-    return summary, record.errors
+        after = rss_mib(pids)
+        summary.update({
+            "server_cpu_pct": figures["server_cpu_pct"],
+            "server_cpu_per_session_pct": figures["server_cpu_pct"] / max(1, sessions),
+            "rss_cold_mib": cold, "rss_baseline_mib": baseline,
+            "rss_per_session_mib": (figures["rss_peak_mib"] - baseline) / max(1, sessions),
+            "rss_after_close_mib": after, "rss_after_close_pct": 100 * (after / baseline - 1)})
+    return summary, errors
 
 
 # --- budgets of part 1 --------------------------------------------------------------------------
@@ -602,6 +645,8 @@ def main():
     parser.add_argument("--pids", default="", help="with --url: the server's process ids, for CPU and memory")
     parser.add_argument("--status-urls", default="", help="with --url: each backend's base URL, for /status")
     parser.add_argument("--budgets", action="store_true", help="first measure the budgets against the baseline app")
+    parser.add_argument("--no-warm-up", dest="warm_up", action="store_false",
+                        help="skip the class that first comes and goes, setting the memory baseline")
     args = parser.parse_args()
     if not 0 <= args.browsers <= args.sessions:
         parser.error("--browsers must be between 0 and --sessions")
@@ -613,7 +658,7 @@ def main():
             status_urls = [u.rstrip("/") + "/" for u in args.status_urls.split(",") if u] or [url]
         else:
             port = free_port()
-            server = Server([sys.executable, "-m", "app", "--port", str(port),
+            server = Server([sys.executable, *os.environ.get("LOAD_SERVER", "-m app").split(), "--port", str(port),
                              "--max-sessions", str(args.sessions + 50)], port, log_dir)
             url, pids, status_urls = server.url, server.pids, [server.url]
         print(f"load.py: {args.sessions} sessions ({args.browsers} in Chromium) for {args.seconds:g} s against "
@@ -635,7 +680,7 @@ def main():
     print(" ".join(f"{key}={value:.3g}" if isinstance(value, float) else f"{key}={value}"
                    for key, value in summary.items()))
     failed = summary["errors"] or summary["leaked_sessions"] or summary["leaked_callbacks"] or (
-        summary["sessions"] < args.sessions)
+        summary["sessions"] < args.sessions) or summary.get("rss_after_close_pct", 0.0) > MEMORY_MARGIN_PCT
     sys.exit(1 if failed else 0)
 
 
