@@ -82,16 +82,56 @@ def _is_number(value):
     return not isinstance(value, bool) and isinstance(value, (int, float)) and math.isfinite(value)
 
 
-def _check_input(field, value):
-    """A message if ``value`` is not a number inside the input's range, else None."""
-    name, scale, label, unit = FIELDS[field]
-    if scale is None:
-        return None
+def _input_range(field):
+    """``(low, high, unit)`` a numeric input accepts, in the input's units."""
+    if field == "playback":
+        return (*PLAYBACK_RANGE, "x")
+    name, scale, _, unit = FIELDS[field]
     info = describe(name)
-    low, high = info["min"] * scale, info["max"] * scale
-    if not _is_number(value) or not low <= value <= high:
-        return f"{label} = {value!r} is outside its valid range [{low:g}, {high:g}] {unit}".rstrip()
-    return None
+    return info["min"] * scale, info["max"] * scale, unit
+
+
+def _in_range(field, value):
+    low, high, _ = _input_range(field)
+    return _is_number(value) and low <= value <= high
+
+
+def _range_text(field):
+    low, high, unit = _input_range(field)
+    return f"[{low:g}, {high:g}] {unit}".rstrip()
+
+
+def _check_input(field, value):
+    """A message if ``value`` is not a number inside the input's range, else None (a choice is checked by param)."""
+    if field in FIELDS and FIELDS[field][1] is None or _in_range(field, value):
+        return None
+    label = "Playback speed" if field == "playback" else FIELDS[field][2]
+    return f"{label} = {value!r} is outside its valid range {_range_text(field)}"
+
+
+def model_values(fields):
+    """Model parameters (fill as a fraction) from input values ``{field: value}``."""
+    values = {}
+    for field, value in fields.items():
+        name, scale, _, _ = FIELDS[field]
+        values[name] = value if scale is None else value / scale
+    return values
+
+
+def _link_value(field, text):
+    """The value that a link's ``text`` stands for in ``field``; a ValueError says why it stands for none."""
+    spec = BenchSession.param[field]
+    if isinstance(spec, param.Selector):
+        if text not in spec.objects:
+            raise ValueError("not one of " + ", ".join(map(str, spec.objects)))
+        return text
+    try:
+        value = float(text)
+    except ValueError:
+        raise ValueError("not a number") from None
+    if not _in_range(field, value):
+        raise ValueError(f"outside its valid range {_range_text(field)}")
+    return value
 
 
 class BenchSession(param.Parameterized):
@@ -166,11 +206,7 @@ class BenchSession(param.Parameterized):
 
     def model_parameters(self):
         """The chosen values as model parameters (fill as a fraction)."""
-        values = {}
-        for field, (name, scale, _, _) in FIELDS.items():
-            value = getattr(self, field)
-            values[name] = value if scale is None else value / scale
-        return values
+        return model_values({field: getattr(self, field) for field in FIELDS})
 
     def shown_run(self):
         """The run as far as the browser has played it: all of it once finished."""
@@ -372,11 +408,11 @@ class BenchSession(param.Parameterized):
 
     @param.depends("playback", watch=True)
     def _on_playback(self):
-        low, high = PLAYBACK_RANGE
-        if _is_number(self.playback) and low <= self.playback <= high:
+        message = _check_input("playback", self.playback)
+        if message is None:
             self._good["playback"] = self.playback
             return
-        self.error = f"Playback speed = {self.playback!r} is outside its valid range [{low:g}, {high:g}] x"
+        self.error = message
         self.playback = self._good["playback"]
 
     @param.depends("mode", watch=True)
@@ -386,7 +422,27 @@ class BenchSession(param.Parameterized):
         self.time = 0.0
         self._recompute(status="finished", time=None)
 
-    def reject_url(self, values):
-        """Called with URL values that could not be applied."""
-        self.error = "The link holds values that could not be used: " + ", ".join(
-            f"{name} = {value!r}" for name, value in values.items())
+    @classmethod
+    def from_link(cls, texts, names=None):
+        """A session set up from a link's values ``{field: text}``, each checked as its input would be.
+
+        The good values are used; the others keep their defaults and are told in one message, each named
+        as in the link (``names`` maps a field to its key there).
+        """
+        names = names or {}
+        values, problems = {}, []
+        for field, text in texts.items():
+            try:
+                values[field] = _link_value(field, text)
+            except ValueError as reason:
+                problems.append(f"{names.get(field, field)} = {text!r} is {reason}")
+        inputs = {field: values.get(field, _default(field)) for field in FIELDS}
+        try:
+            check_parameters(**model_values(inputs))
+        except ModelInputError as error:
+            problems.append(str(error))
+            values = {field: value for field, value in values.items() if field not in FIELDS}
+        session = cls(**values)
+        if problems:
+            session.error = "The link holds values that could not be used: " + "; ".join(problems)
+        return session

@@ -240,8 +240,13 @@ class Dashboard(pn.viewable.Viewer):
         self.measured.stop()
         self._stop_polling()
 
-    def sync_url(self, location):
-        location.sync(self.state, URL_FIELDS, on_error=self.state.reject_url)
+    def link_to(self, location):
+        """Keep the page's URL the link to this setup: every input's present value in its query."""
+        def update(*events):
+            location.update_query(**{URL_FIELDS[event.name]: event.new for event in events})
+
+        self.state.param.watch(update, list(URL_FIELDS))
+        location.update_query(**{key: getattr(self.state, field) for field, key in URL_FIELDS.items()})
 
     def __panel__(self):
         main = pn.Column(self.error, self.warning, self.bench, self.measured_slot, sizing_mode="stretch_width")
@@ -268,11 +273,15 @@ def create_app(max_sessions):
     if len(_DASHBOARDS) >= max_sessions:
         return pn.pane.Markdown(f"## The bench is full\n\nIts {max_sessions} sessions are all in use. "
                                 "Please try again in a minute.")
-    dashboard = Dashboard()
+    # The link's values are checked like the inputs' before the first run, so that a link costs one run.
+    fields = {key: field for field, key in URL_FIELDS.items()}
+    link = {fields[key]: values[-1].decode("utf-8", "replace")
+            for key, values in (pn.state.session_args or {}).items() if key in fields and values}
+    dashboard = Dashboard(state=BenchSession.from_link(link, names=URL_FIELDS))
     document = pn.state.curdoc
     _DASHBOARDS[document] = dashboard
     if pn.state.location is not None:
-        dashboard.sync_url(pn.state.location)
+        dashboard.link_to(pn.state.location)
     COLLECTOR.session_opened()
     pn.state.onload(COLLECTOR.session_ready)
     pn.state.on_session_destroyed(lambda _context: (dashboard.close(), _DASHBOARDS.pop(document, None),

@@ -235,6 +235,18 @@ def test_characteristic_scales_with_the_pump_speed_squared(session):
     np.testing.assert_allclose(curve["torque_Nm"] * (1089.0 / 1000.0) ** 2, at_stall["torque_Nm"], rtol=1e-12)
 
 
-def test_rejected_url_values_are_reported(session):
-    session.reject_url({"fill": "lots"})
-    assert "fill = 'lots'" in session.error
+def test_a_link_is_checked_value_by_value():
+    session = BenchSession.from_link({"mode": "Run-up", "fill_percent": "60", "J1": "lots", "playback": "1e999",
+                                      "torque_unit": "kN"}, names={"fill_percent": "fill", "playback": "speed"})
+    assert session.mode == "Run-up" and session.fill_percent == 60.0 and session.J1 == 0.06
+    assert session.error == ("The link holds values that could not be used: J1 = 'lots' is not a number; "
+                             "speed = '1e999' is outside its valid range [0.1, 10] x; "
+                             "torque_unit = 'kN' is not one of N m, daN m")
+    np.testing.assert_array_equal(session.run["turbine_speed_rpm"],
+                                  simulate("runup", fill=0.6)["turbine_speed_rpm"])
+
+
+def test_a_link_breaking_a_rule_between_values_keeps_the_defaults():
+    session = BenchSession.from_link({"J2": "0.1", "speed_unit": "rad/s"})
+    assert session.J2 == 0.35 and session.speed_unit == "rad/s"
+    assert "J_flywheel = 0.25 kg m^2 must be smaller than J2 = 0.1 kg m^2" in session.error

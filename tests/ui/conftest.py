@@ -4,6 +4,7 @@ The browser is the ``CHROMIUM`` variable, else Debian's /usr/bin/chromium,
 else Playwright's own where one is installed.
 """
 
+import json
 import os
 import shutil
 import socket
@@ -47,36 +48,61 @@ def free_port():
         return probe.getsockname()[1]
 
 
-@pytest.fixture(scope="session")
-def server(home, tmp_path_factory):
-    """``python -m app`` on a free port; yields its base URL."""
-    port = free_port()
-    log = tmp_path_factory.mktemp("server") / "server.log"
-    with open(log, "w") as out:
-        process = subprocess.Popen([sys.executable, "-m", "app", "--port", str(port)], cwd=ROOT, stdout=out,
-                                   stderr=subprocess.STDOUT, env={**os.environ, "HOME": str(home)})
-    url = f"http://localhost:{port}/"
-    deadline = time.monotonic() + 90
-    while True:
+class AppServer:
+    """A dashboard server on a free port (``python -m app``, or ``code`` run before the app's main), with its
+    log, its process and an empty TMPDIR of its own."""
+
+    def __init__(self, folder, home, code=None):
+        self.port = free_port()
+        self.url = f"http://localhost:{self.port}/"
+        self.log = folder / "server.log"
+        self.tmp = folder / "tmp"
+        self.tmp.mkdir()
+        start = ["-m", "app"] if code is None else ["-c", f"{code}\nfrom app.server import main\nmain()"]
+        with open(self.log, "w") as out:
+            self.process = subprocess.Popen(
+                [sys.executable, *start, "--port", str(self.port)], cwd=ROOT, stdout=out, stderr=subprocess.STDOUT,
+                env={**os.environ, "HOME": str(home), "TMPDIR": str(self.tmp)})
+        deadline = time.monotonic() + 90
+        while True:
+            try:
+                with urllib.request.urlopen(self.url, timeout=5) as response:
+                    if response.status == 200:
+                        return
+            except OSError:
+                if self.process.poll() is not None or time.monotonic() > deadline:
+                    self.process.kill()
+                    pytest.fail(f"the dashboard server did not start:\n{self.log.read_text()}")
+                time.sleep(0.3)
+
+    def status(self):
+        with urllib.request.urlopen(self.url + "status", timeout=5) as response:
+            return json.loads(response.read())
+
+    def stop(self):
+        self.process.terminate()
         try:
-            with urllib.request.urlopen(url, timeout=5) as response:
-                if response.status == 200:
-                    break
-        except OSError:
-            if process.poll() is not None or time.monotonic() > deadline:
-                process.kill()
-                pytest.fail(f"the dashboard server did not start:\n{log.read_text()}")
-            time.sleep(0.3)
-    yield url
-    process.terminate()
-    try:
-        process.wait(timeout=10)
-    except subprocess.TimeoutExpired:
-        process.kill()
+            self.process.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+        return self.log.read_text()
+
+
+@pytest.fixture(scope="session")
+def app_server(home, tmp_path_factory):
+    """``python -m app`` for the browser tests."""
+    server = AppServer(tmp_path_factory.mktemp("server"), home)
+    yield server
+    text = server.stop()
     # Tornado may log a closed-websocket write when a page closes mid-message (bokeh/bokeh#7619);
     # a traceback through this project's code is a failure.
-    text = log.read_text()
     assert f'File "{ROOT}' not in text, text
+
+
+@pytest.fixture(scope="session")
+def server(app_server):
+    """The base URL of ``app_server``."""
+    return app_server.url
 
 
 @pytest.fixture
