@@ -16,7 +16,7 @@ from model import simulate
 
 from . import workers
 from .plots import figures_spec
-from .views import create_app
+from .views import ALIVE, create_app
 
 SESSION_CHECK_MS = 10_000
 SESSION_LIFETIME_MS = 10_000
@@ -59,8 +59,8 @@ LOOP_LAG = LoopLag()
 
 
 class StatusHandler(web.RequestHandler):
-    """``GET /status``: this process's open sessions, their periodic callbacks and the event loop's lag over
-    the last minute, as JSON (for monitoring)."""
+    """``GET /status``: this process's open sessions, their periodic callbacks, the dashboards not yet freed
+    and the event loop's lag over the last minute, as JSON (for monitoring)."""
 
     def get(self):
         sessions = self.application.get_sessions("/")
@@ -68,6 +68,7 @@ class StatusHandler(web.RequestHandler):
         self.set_header("Cache-Control", "no-store")
         self.write({"sessions": len(sessions),
                     "session_callbacks": sum(len(session.document.session_callbacks) for session in sessions),
+                    "dashboards_alive": len(ALIVE),
                     **LOOP_LAG.summary()})
 
 

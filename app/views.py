@@ -23,6 +23,8 @@ POLL_MS = 150
 LOG = logging.getLogger("app")
 _DASHBOARDS = weakref.WeakKeyDictionary()
 """Document -> its Dashboard, so that a failure can be told to the session it happened in."""
+ALIVE = weakref.WeakSet()
+"""Every Dashboard not yet freed, closed or not: /status counts them, so that a leak shows."""
 URL_FIELDS = {"mode": "mode", "fill_percent": "fill", "J1": "J1", "J2": "J2", "L": "L", "Phi": "Phi",
               "motor_model": "motor",
               "motor_torque": "motor_torque", "brake_torque": "brake_torque", "playback": "speed",
@@ -280,6 +282,7 @@ def create_app(max_sessions):
     dashboard = Dashboard(state=BenchSession.from_link(link, names=URL_FIELDS))
     document = pn.state.curdoc
     _DASHBOARDS[document] = dashboard
+    ALIVE.add(dashboard)
     if pn.state.location is not None:
         dashboard.link_to(pn.state.location)
     COLLECTOR.session_opened()

@@ -424,7 +424,8 @@ async def browsers(url, count, phase, record, ramp):
 
 def status(urls):
     """Open sessions and callbacks summed over the backends, and the worst event-loop lag among them."""
-    totals = {"sessions": 0, "session_callbacks": 0, "loop_lag_p95_ms": 0.0, "loop_lag_max_ms": 0.0}
+    totals = {"sessions": 0, "session_callbacks": 0, "dashboards_alive": 0, "loop_lag_p95_ms": 0.0,
+              "loop_lag_max_ms": 0.0}
     for url in urls:
         for key, value in get_json(url + "status").items():
             totals[key] = max(totals[key], value) if key.startswith("loop_lag") else totals[key] + value
@@ -432,11 +433,11 @@ def status(urls):
 
 
 def wait_until_destroyed(urls, seconds=60):
-    """Wait for the server to destroy the closed sessions; returns what is left."""
+    """Wait for the server to destroy the closed sessions and free their dashboards; returns what is left."""
     deadline = time.monotonic() + seconds
     while True:
         left = status(urls)
-        if left["sessions"] == 0 or time.monotonic() > deadline:
+        if left["sessions"] == left["dashboards_alive"] == 0 or time.monotonic() > deadline:
             return left
         time.sleep(1.0)
 
@@ -511,6 +512,7 @@ def load(args, url, pids, status_urls):
         "driver_cpu_pct": figures["driver_cpu_pct"], "browser_cpu_pct": figures["browser_cpu_pct"],
         "loop_lag_p95_ms": lag["loop_lag_p95_ms"], "loop_lag_max_ms": lag["loop_lag_max_ms"],
         "leaked_sessions": left["sessions"], "leaked_callbacks": left["session_callbacks"],
+        "leaked_dashboards": left["dashboards_alive"],
         "load_average": figures["load_average"],
     }
     if pids:
@@ -679,8 +681,9 @@ def main():
         print("error:", error)
     print(" ".join(f"{key}={value:.3g}" if isinstance(value, float) else f"{key}={value}"
                    for key, value in summary.items()))
-    failed = summary["errors"] or summary["leaked_sessions"] or summary["leaked_callbacks"] or (
-        summary["sessions"] < args.sessions) or summary.get("rss_after_close_pct", 0.0) > MEMORY_MARGIN_PCT
+    leaks = summary["leaked_sessions"] + summary["leaked_callbacks"] + summary["leaked_dashboards"]
+    failed = summary["errors"] or leaks or summary["sessions"] < args.sessions or (
+        summary.get("rss_after_close_pct", 0.0) > MEMORY_MARGIN_PCT)
     sys.exit(1 if failed else 0)
 
 

@@ -57,7 +57,7 @@ class AppServer:
         self.url = f"http://localhost:{self.port}/"
         self.log = folder / "server.log"
         self.tmp = folder / "tmp"
-        self.tmp.mkdir()
+        self.tmp.mkdir(parents=True)
         start = ["-m", "app"] if code is None else ["-c", f"{code}\nfrom app.server import main\nmain()"]
         with open(self.log, "w") as out:
             self.process = subprocess.Popen(
