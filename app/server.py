@@ -88,6 +88,10 @@ def serve(port, address="localhost", websocket_origin=None, num_procs=1, show=Fa
     # the test suite runs the same checks on the dashboard. BOKEH_VALIDATE_DOC=true turns them back on.
     if "BOKEH_VALIDATE_DOC" not in os.environ:
         settings.perform_document_validation.set_value(False)
+    # Panel asks each JSComponent update for attributes the Bokeh model lacks; Bokeh's diagnostics then rank
+    # every property name by similarity for an error nobody sees, 3 % of a change's server time.
+    if "BOKEH_PERFORM_ERROR_DIAGNOSTICS" not in os.environ:
+        settings.perform_error_diagnostics.set_value(False)
     # Compile (or load from cache) the simulator and build the figures before the first page asks for them.
     simulate("runup", duration=0.1)
     figures_spec()

@@ -407,6 +407,8 @@ async def browser_student(browser, url, name, phase, record):
 BROWSER_NICENESS = 10
 """The pages' browser runs at a lower priority: a student's browser draws on the student's own machine, so
 here it takes only the CPU that the server and the other students leave."""
+DRIVER_NICENESS = 5
+"""So does this process, which plays the other students' computers, once the servers it measures are started."""
 
 
 async def browsers(url, count, phase, record, ramp):
@@ -432,12 +434,13 @@ def status(urls):
     return totals
 
 
-def wait_until_destroyed(urls, seconds=60):
-    """Wait for the server to destroy the closed sessions and free their dashboards; returns what is left."""
+def wait_until_destroyed(urls, seconds=60, keep=0):
+    """Wait for the server to destroy the closed sessions and free their dashboards, all but ``keep`` open
+    ones; returns what is left."""
     deadline = time.monotonic() + seconds
     while True:
         left = status(urls)
-        if left["sessions"] == left["dashboards_alive"] == 0 or time.monotonic() > deadline:
+        if left["sessions"] == left["dashboards_alive"] == keep or time.monotonic() > deadline:
             return left
         time.sleep(1.0)
 
@@ -612,6 +615,8 @@ def budgets(dashboard, log_dir, loads):
             page.get_by_label("Mode").select_option("Run-up")
             page.wait_for_function(f"() => {LIVE}.data.time_s.length === 1001")
             time.sleep(1.0)
+            # The pages opened above are destroyed and collected first, not on this session's account.
+            wait_until_destroyed([dashboard.url], keep=1)
             page.get_by_role("button", name="Play", exact=True).click()
             time.sleep(0.5)
             before, start = cpu_seconds(dashboard.pids), time.monotonic()
@@ -670,6 +675,7 @@ def main():
                 if server is None:
                     parser.error("--budgets needs the server started by load.py (no --url)")
                 budgets(server, log_dir, loads=10)
+            os.nice(DRIVER_NICENESS)
             summary, errors = load(args, url, pids, status_urls)
             if server is not None and server.tracebacks():
                 errors.append(f"the server logged {server.tracebacks()} tracebacks:\n{server.log.read_text()[-3000:]}")
