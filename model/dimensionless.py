@@ -21,6 +21,7 @@ import dataclasses
 import numpy as np
 
 from .coupling import circulating_area, inner_radius_sq
+from .errors import ModelInputError
 
 
 @dataclasses.dataclass(frozen=True)
@@ -46,6 +47,9 @@ def groups(params, w0, *, pump_inertia=None, turbine_inertia=None, fill=None):
     ``fill`` [-] defaults to ``params.fill`` (1 gives the paper's full torus).
     """
     fill = params.fill if fill is None else fill
+    if not fill > 0.0:
+        raise ModelInputError(f"fill = {fill!r}: the groups of Eq. (17) scale with the circulating oil, "
+                              "so they need a fill above 0")
     pump_inertia = params.J1 if pump_inertia is None else pump_inertia
     turbine_inertia = params.J2 if turbine_inertia is None else turbine_inertia
     inertia_scale = params.rho * circulating_area(params.A2, fill) * params.r2 ** 3

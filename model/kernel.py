@@ -26,6 +26,7 @@ _fluid_acceleration = jit(coupling.fluid_acceleration)
 _fluid_torque = jit(coupling.fluid_torque)
 _loss_power = jit(coupling.loss_power)
 _induction_torque = jit(motor.induction_torque)
+_constant_torque = jit(motor.constant_torque)
 _oil_temperature_rate = jit(thermal.oil_temperature_rate)
 _drain_rate = jit(thermal.drain_rate)
 
@@ -60,7 +61,7 @@ N_EVENTS = len(EVENTS)
 EMPTY_FILL = 1e-4
 """Below this fill a draining coupling is taken as empty."""
 
-STATUS_DONE, STATUS_EVENT, STATUS_STEP_UNDERFLOW = 0, 1, 2
+STATUS_DONE, STATUS_EVENT, STATUS_STEP_UNDERFLOW, STATUS_STEP_BUDGET = 0, 1, 2, 3
 
 
 @jit
@@ -69,7 +70,7 @@ def motor_torque(speed, p, m):
     if m[MODE_MOTOR_ON] == 0:
         return 0.0
     if p[P_MOTOR_MODEL] == MOTOR_CONSTANT:
-        return p[P_MOTOR_TORQUE]
+        return _constant_torque(speed, p[P_MOTOR_TORQUE], p[P_FREQUENCY], p[P_POLE_PAIRS])
     return _induction_torque(speed, p[P_VOLTAGE], p[P_FREQUENCY], p[P_POLE_PAIRS],
                              p[P_RS], p[P_RR], p[P_LS], p[P_LR], p[P_LM])
 
@@ -182,14 +183,6 @@ def record(y, p, m, row):
 
 
 @jit
-def _fired(g, armed):
-    for k in range(N_EVENTS):
-        if armed[k] and g[k] < 0.0:
-            return True
-    return False
-
-
-@jit
 def _arm(g, armed):
     for k in range(N_EVENTS):
         if g[k] > 0.0:
@@ -220,14 +213,59 @@ def _dense(r, theta, out):
 
 
 @jit
-def integrate_adaptive(t, y, t_end, h, rtol, atol, h_max, p, m, armed, sample_times, samples):
+def _first_root(r, h, t_new, p, m, armed, g_end, theta_end, y_mid, g_mid):
+    """The first armed event whose switching function is negative at ``theta_end`` of the step, and the
+    fraction of the step just past its root (bisection on the dense output ``r``); ``(-1, theta_end)``
+    if none is."""
+    event = -1
+    first = theta_end
+    for k in range(N_EVENTS):
+        if not (armed[k] and g_end[k] < 0.0):
+            continue
+        lo, hi = 0.0, theta_end
+        for _ in range(200):
+            if (hi - lo) * h <= 1e-13 * max(1.0, abs(t_new)):
+                break
+            mid = 0.5 * (lo + hi)
+            _dense(r, mid, y_mid)
+            event_values(y_mid, p, m, g_mid)
+            if g_mid[k] < 0.0:
+                hi = mid
+            else:
+                lo = mid
+        if event < 0 or hi < first:
+            first = hi
+            event = k
+    return event, first
+
+
+@jit
+def _dip(g_start, g_mid, g_end):
+    """Where a parabola through a switching function's values at the start, middle and end of a step has
+    its minimum, if that lies inside the step below zero; else -1."""
+    curvature = 2.0 * (g_start - 2.0 * g_mid + g_end)
+    if curvature <= 0.0:
+        return -1.0
+    theta = 0.5 * (3.0 * g_start - 4.0 * g_mid + g_end) / curvature
+    if not 0.0 < theta < 1.0:
+        return -1.0
+    lowest = g_start + theta * (4.0 * g_mid - 3.0 * g_start - g_end) + theta * theta * curvature
+    return theta if lowest < 0.0 else -1.0
+
+
+@jit
+def integrate_adaptive(t, y, t_end, h, rtol, atol, h_max, p, m, armed, sample_times, samples, max_steps):
     """Advance ``y`` in place from ``t`` towards ``t_end`` with error-controlled DOPRI5.
 
     Rows of ``samples`` receive the state and torques at ``sample_times``
     (which lie in ``(t, t_end]``) by dense output.  Integration stops early at
     the first armed event, located by bisection on the dense output and
-    reported just past its root.  Returns ``(status, t, h, n_samples, event,
-    n_steps)``.
+    reported just past its root.  A switching function is also looked at in
+    the middle of each step, and where a parabola through its three values
+    dips below zero, so that a breakaway and re-stick inside one step is not
+    missed.  A step with a non-finite value is rejected; after ``max_steps``
+    attempts the run stops with ``STATUS_STEP_BUDGET``.  Returns ``(status,
+    t, h, n_samples, event, n_steps)``.
     """
     n = y.size
     k1 = np.empty(n)
@@ -243,14 +281,22 @@ def integrate_adaptive(t, y, t_end, h, rtol, atol, h_max, p, m, armed, sample_ti
     r = np.empty((5, n))
     g_new = np.empty(N_EVENTS)
     g_mid = np.empty(N_EVENTS)
+    g_old = np.empty(N_EVENTS)
+    g_half = np.empty(N_EVENTS)
+    g_dip = np.empty(N_EVENTS)
     y_mid = np.empty(n)
     n_samples = 0
     n_steps = 0
+    attempts = 0
     evaluate(y, p, m, k1, obs)
+    event_values(y, p, m, g_old)
     while t_end - t > 1e-12 * max(1.0, abs(t_end)):
         h = min(h, h_max, t_end - t)
         if h <= 1e-13 * max(1.0, abs(t)):
             return STATUS_STEP_UNDERFLOW, t, h, n_samples, -1, n_steps
+        attempts += 1
+        if attempts > max_steps:
+            return STATUS_STEP_BUDGET, t, h, n_samples, -1, n_steps
         tmp[:] = y + h * A21 * k1
         evaluate(tmp, p, m, k2, obs)
         tmp[:] = y + h * (A31 * k1 + A32 * k2)
@@ -269,6 +315,9 @@ def integrate_adaptive(t, y, t_end, h, rtol, atol, h_max, p, m, armed, sample_ti
             scale = atol + rtol * max(abs(y[i]), abs(y_new[i]))
             err_sq += (e / scale) ** 2
         err = np.sqrt(err_sq / n)
+        if not np.isfinite(err):
+            h *= 0.2
+            continue
         if err > 1.0:
             h *= max(0.2, 0.9 * err ** -0.2)
             continue
@@ -280,26 +329,24 @@ def integrate_adaptive(t, y, t_end, h, rtol, atol, h_max, p, m, armed, sample_ti
         r[4] = h * (D1 * k1 + D3 * k3 + D4 * k4 + D5 * k5 + D6 * k6 + D7 * k7)
         t_new = t + h
         event_values(y_new, p, m, g_new)
-        event = -1
-        theta_end = 1.0
-        if _fired(g_new, armed):
+        event, theta_end = _first_root(r, h, t_new, p, m, armed, g_new, 1.0, y_mid, g_mid)
+        if np.any(armed):
+            _dense(r, 0.5, y_mid)
+            event_values(y_mid, p, m, g_half)
+            early, theta = _first_root(r, h, t_new, p, m, armed, g_half, 0.5, y_mid, g_mid)
+            if early >= 0 and theta < theta_end:
+                event, theta_end = early, theta
             for k in range(N_EVENTS):
-                if not (armed[k] and g_new[k] < 0.0):
+                if not (armed[k] and g_half[k] >= 0.0 and g_new[k] >= 0.0):
                     continue
-                lo, hi = 0.0, theta_end
-                for _ in range(200):
-                    if (hi - lo) * h <= 1e-13 * max(1.0, abs(t_new)):
-                        break
-                    mid = 0.5 * (lo + hi)
-                    _dense(r, mid, y_mid)
-                    event_values(y_mid, p, m, g_mid)
-                    if g_mid[k] < 0.0:
-                        hi = mid
-                    else:
-                        lo = mid
-                if event < 0 or hi < theta_end:
-                    theta_end = hi
-                    event = k
+                theta = _dip(g_old[k], g_half[k], g_new[k])
+                if 0.0 < theta < theta_end:
+                    _dense(r, theta, y_mid)
+                    event_values(y_mid, p, m, g_dip)
+                    early, theta = _first_root(r, h, t_new, p, m, armed, g_dip, theta, y_mid, g_mid)
+                    if early >= 0 and theta < theta_end:
+                        event, theta_end = early, theta
+        if event >= 0:
             t_new = t + theta_end * h
             _dense(r, theta_end, y_new)
         while n_samples < sample_times.size and sample_times[n_samples] <= t_new:
@@ -311,6 +358,7 @@ def integrate_adaptive(t, y, t_end, h, rtol, atol, h_max, p, m, armed, sample_ti
         if event >= 0:
             return STATUS_EVENT, t, h, n_samples, event, n_steps
         _arm(g_new, armed)
+        g_old[:] = g_new
         k1[:] = k7
         h *= min(5.0, max(0.2, 0.9 * err ** -0.2)) if err > 0.0 else 5.0
     while n_samples < sample_times.size and sample_times[n_samples] <= t_end:

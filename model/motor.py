@@ -20,6 +20,9 @@ References
 
 import math
 
+OVERSPEED_BAND = 0.02
+"""Share of the synchronous speed over which a constant-torque drive's torque falls to zero at it [-]."""
+
 
 def synchronous_speed(frequency, pole_pairs):
     """Synchronous mechanical speed [rad/s] of a motor fed at ``frequency`` [Hz]
@@ -62,3 +65,21 @@ def induction_torque(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm):
     d_re = Rs * c - x_ls * d - x_m * s * x_lr
     d_im = Rs * d + x_ls * c + x_m * Rr
     return 3.0 * phase_voltage_sq * x_m * x_m * s * Rr / ((d_re * d_re + d_im * d_im) * w_sync)
+
+
+def constant_torque(speed, torque, frequency, pole_pairs):
+    """Torque [N m] of the ``constant`` motor model, the paper's ``M_p = torque``, at ``speed`` [rad/s].
+
+    Like a torque-controlled drive it does not run away when it has nothing to
+    drive: within ``OVERSPEED_BAND`` of the synchronous speed of ``frequency``
+    [Hz] and ``pole_pairs`` [-] the torque falls linearly to zero, and beyond
+    it the drive gives none (in either direction of rotation).
+    """
+    limit = 2.0 * math.pi * frequency / pole_pairs
+    ahead = speed if torque >= 0.0 else -speed
+    edge = (1.0 - OVERSPEED_BAND) * limit
+    if ahead <= edge:
+        return torque
+    if ahead >= limit:
+        return 0.0
+    return torque * (limit - ahead) / (limit - edge)

@@ -28,6 +28,8 @@ MAX_RECOMMENDED_FILL = 0.8
 """Above this fill, thermal expansion of the oil can overpressure the casing."""
 
 MOTOR_MODELS = ("induction", "constant")
+WHOLE_NUMBERS = ("motor_pole_pairs",)
+"""Parameters that count something."""
 
 
 class Quantity(param.Number):
@@ -76,7 +78,7 @@ class BenchParameters(param.Parameterized):
     motor_frequency = Quantity(50.0, bounds=(1.0, 400.0), unit="Hz", live=True,
                                doc="Supply frequency of the induction motor.")
     motor_pole_pairs = Quantity(2.0, bounds=(1.0, 12.0), unit="-",
-                                doc="Pole pairs of the induction motor (2 for 4 poles).")
+                                doc="Pole pairs of the induction motor (2 for 4 poles); a whole number.")
     Rs = Quantity(1.405, bounds=(1e-3, 100.0), unit="Ohm", doc="Stator resistance per phase.")
     Rr = Quantity(1.395, bounds=(1e-3, 100.0), unit="Ohm",
                   doc="Rotor resistance per phase, referred to the stator.")
@@ -157,6 +159,8 @@ def coerce(name, value):
     low, high = spec.bounds
     if not math.isfinite(number) or not low <= number <= high:
         raise ParameterError(f"{name} = {value!r} is outside its valid range {valid_range(name)}")
+    if name in WHOLE_NUMBERS and number != round(number):
+        raise ParameterError(f"{name} = {value!r} must be a whole number in {valid_range(name)}")
     return number
 
 

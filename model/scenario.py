@@ -9,7 +9,8 @@ A scenario is a TOML file::
     motor = "on"                   # on | off
     clutch = "released"            # engaged | released
     brake = "locked"               # locked | released
-    motor_speed_rpm = 1500.0       # speeds default to 0 (at rest)
+    motor_speed_rpm = 1500.0       # speeds default to 0 (at rest); "no_load" is the
+    #                              # motor's own speed with nothing to drive
     pump_speed_rpm = 0.0
     turbine_speed_rpm = 0.0
     fluid_velocity_m_s = 0.0       # optional
@@ -40,6 +41,8 @@ BUILTIN_DIR = Path(__file__).with_name("scenarios")
 BUILTIN_NAMES = ("mode1", "mode2", "mode3", "mode4", "braking", "runup")
 MAX_DURATION = 3600.0
 MAX_SPEED_RPM = 20000.0
+NO_LOAD = "no_load"
+"""``initial.motor_speed_rpm``: the speed the motor reaches with nothing to drive (its synchronous speed)."""
 
 _INITIAL_SWITCHES = {"motor": ("on", "off"), "clutch": ("engaged", "released"), "brake": ("locked", "released")}
 _INITIAL_NUMBERS = ("motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm", "fluid_velocity_m_s",
@@ -49,12 +52,13 @@ _TOP_LEVEL = ("name", "title", "description", "duration", "parameters", "initial
 
 @dataclasses.dataclass(frozen=True)
 class InitialState:
-    """The bench at t = 0; speeds in rpm, ``oil_temperature_C`` None for ambient."""
+    """The bench at t = 0; speeds in rpm (``motor_speed_rpm`` may be ``NO_LOAD``), ``oil_temperature_C`` None
+    for ambient."""
 
     motor: str = "off"
     clutch: str = "released"
     brake: str = "released"
-    motor_speed_rpm: float = 0.0
+    motor_speed_rpm: float | str = 0.0
     pump_speed_rpm: float = 0.0
     turbine_speed_rpm: float = 0.0
     fluid_velocity_m_s: float = 0.0
@@ -128,7 +132,9 @@ def _parse_initial(table):
             raise ScenarioError("initial.steady = true needs initial.motor = 'on' and initial.clutch = 'engaged'")
     values["steady"] = steady
     for key in _INITIAL_NUMBERS[:3]:
-        if key in table:
+        if key == "motor_speed_rpm" and table.get(key) == NO_LOAD:
+            values[key] = NO_LOAD
+        elif key in table:
             values[key] = _number(table[key], f"initial.{key}", -MAX_SPEED_RPM, MAX_SPEED_RPM, "rpm")
     if "fluid_velocity_m_s" in table:
         values["fluid_velocity_m_s"] = _number(table["fluid_velocity_m_s"], "initial.fluid_velocity_m_s",

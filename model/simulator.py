@@ -17,9 +17,10 @@ import numpy as np
 from . import kernel as k
 from .coupling import circulating_area, fluid_kinetic_energy
 from .errors import ModelInputError, ParameterError
+from .motor import synchronous_speed
 from .parameters import coerce, fill_warning, is_live, make_parameters
 from .results import Result
-from .scenario import ACTIONS, Event, load_scenario
+from .scenario import ACTIONS, NO_LOAD, Event, load_scenario
 from .steady import operating_point
 
 RPM = 30.0 / math.pi
@@ -27,6 +28,22 @@ METHODS = ("adaptive", "paper")
 MAX_SAMPLE_INTERVAL = 10.0
 MAX_STEP = 0.05
 """Largest adaptive step [s]: short enough that no stick or slip phase hides inside one step."""
+FIRST_STEP = 1e-4
+"""Adaptive step [s] at the start and after every discrete event, which may make the bench far stiffer."""
+BASE_STEPS = 20_000
+STEPS_PER_SECOND = 5_000
+"""Step budget of one ``advance``: BASE_STEPS + STEPS_PER_SECOND per simulated second, about 100 times what
+the published modes take; a bench stiffer than that (a time constant below about 50 us) is refused within
+about a second instead of running for minutes."""
+MAX_EVENTS = 20_000
+"""Discrete events in one run beyond which the bench is taken to chatter between stick and slip."""
+_STIFFNESS = {
+    k.WM: ("the motor", "J_motor, Rr, motor_pole_pairs, motor_frequency",
+           "raise J_motor or Rr, or use fewer pole pairs or a higher supply frequency"),
+    k.C2: ("the fluid", "Phi, L, fill", "raise Phi or lower L"),
+    k.W1: ("the pump shaft", "J1", "raise J1"),
+    k.W2: ("the turbine shaft", "J2", "raise J2"),
+}
 _EVENT_LABELS = {"clutch": ("clutch locked", "clutch slipping"), "brake": ("turbine held", "turbine turning")}
 
 
@@ -91,7 +108,8 @@ class Simulator:
         self.events = []
         self._rows = []
         self._next_sample = 1
-        self._h = 1e-4
+        self._h = FIRST_STEP
+        self._steps_left = BASE_STEPS
         self.steps = 0
         self.time = 0.0
         self._queue = list(self.scenario.events)
@@ -114,7 +132,8 @@ class Simulator:
             y[k.W2] = point["turbine_speed"]
             y[k.C2] = point["fluid_velocity"]
         else:
-            y[k.WM] = initial.motor_speed_rpm / RPM
+            y[k.WM] = (synchronous_speed(self.params.motor_frequency, self.params.motor_pole_pairs)
+                       if initial.motor_speed_rpm == NO_LOAD else initial.motor_speed_rpm / RPM)
             y[k.W1] = initial.pump_speed_rpm / RPM
             y[k.W2] = initial.turbine_speed_rpm / RPM
             y[k.C2] = initial.fluid_velocity_m_s
@@ -167,6 +186,11 @@ class Simulator:
     def _log(self, action, label, source):
         self.events.append({"time_s": self.time, "action": action, "label": label, "source": source,
                             "modes": self.modes})
+        self._h = FIRST_STEP
+        if len(self.events) > MAX_EVENTS:
+            raise ModelInputError(
+                f"the bench switched {MAX_EVENTS} times by t = {self.time:.6g} s (clutch or brake chattering "
+                "between stick and slip); change clutch_capacity, brake_torque or the inertias")
 
     def _snap_clutch(self):
         y, jm, j1 = self._y, self.params.J_motor, self.params.J1
@@ -278,8 +302,9 @@ class Simulator:
         if self.method == "adaptive":
             status, t, h, n, event, steps = k.integrate_adaptive(
                 self.time, self._y, t_end, self._h, self.rtol, self.atol, MAX_STEP, self._p, self._m,
-                self._armed, times, samples)
+                self._armed, times, samples, self._steps_left)
             self._h = h
+            self._steps_left -= steps
         else:
             status, t, h, n, event, steps = k.integrate_paper(
                 self.time, self._y, t_end, self.step, self._p, self._m, self._armed, times, samples)
@@ -290,10 +315,39 @@ class Simulator:
             self._rows.append(np.column_stack((times[:n], samples[:n])))
             self._next_sample = first + n
         self.time = t
-        if status == k.STATUS_STEP_UNDERFLOW:
-            raise ModelInputError(f"the integration cannot proceed at t = {t:.6g} s (step size underflow); "
-                                  "check for extreme parameter values")
+        if status in (k.STATUS_STEP_UNDERFLOW, k.STATUS_STEP_BUDGET):
+            raise ModelInputError(self._stiffness_message())
         return event
+
+    def _stiffness_message(self):
+        """Why the bench is too stiff to integrate now: its fastest mode (the Jacobian's largest eigenvalue),
+        the part that mode moves most, its time constant and what to change."""
+        parts = list(_STIFFNESS)
+        obs = np.empty(k.N_OBS)
+        rates = np.empty(k.N_STATE)
+        k.evaluate(self._y, self._p, self._m, rates, obs)
+        jacobian = np.empty((len(parts), len(parts)))
+        for column, index in enumerate(parts):
+            nudged = self._y.copy()
+            delta = 1e-6 * max(1.0, abs(nudged[index]))
+            nudged[index] += delta
+            nudged_rates = np.empty(k.N_STATE)
+            k.evaluate(nudged, self._p, self._m, nudged_rates, obs)
+            jacobian[:, column] = (nudged_rates[parts] - rates[parts]) / delta
+        values, vectors = np.linalg.eig(np.nan_to_num(jacobian))
+        fastest = int(np.argmax(np.abs(values)))
+        moved = parts[int(np.argmax(np.abs(vectors[:, fastest])))]
+        clutch_stuck = self._m[k.MODE_CLUTCH] == 1 and self._m[k.MODE_CLUTCH_SLIP] == 0
+        if moved == k.W1 and clutch_stuck:
+            moved = k.WM  # a stuck clutch makes motor and pump one shaft, and the motor's slope its stiffness
+        part, names, advice = _STIFFNESS[moved]
+        if part == "the motor" and self.params.motor_model == "constant":
+            names, advice = ("motor_torque, motor_frequency, motor_pole_pairs, J_motor",
+                             "lower motor_torque, raise J_motor, or use fewer pole pairs or a higher frequency")
+        speed = abs(values[fastest])
+        time_constant = f"{1.0 / speed:.2g} s" if speed > 0.0 else "no finite time constant"
+        return (f"the bench is too stiff to simulate at t = {self.time:.6g} s: {part} has a time constant of "
+                f"{time_constant} (set by {names}); {advice}")
 
     def advance(self, until):
         """Run to time ``until`` [s], firing scenario events on the way; returns the new rows."""
@@ -302,6 +356,7 @@ class Simulator:
         if abs(until - nearest_sample) < 1e-9 * self.sample_interval:
             until = nearest_sample  # a clock's rounding must not drop the row it has reached
         start = len(self._rows)
+        self._steps_left = BASE_STEPS + int(STEPS_PER_SECOND * max(0.0, until - self.time))
         while True:
             while self._queue and self._queue[0].time <= self.time:
                 event = self._queue.pop(0)

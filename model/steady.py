@@ -62,7 +62,8 @@ def characteristic(params=None, pump_speed_rpm=1436.0, fill=None, slips=None):
 
 def _motor_curve(params):
     if params.motor_model == "constant":
-        return lambda speed: params.motor_torque
+        return lambda speed: motor.constant_torque(speed, params.motor_torque, params.motor_frequency,
+                                                   params.motor_pole_pairs)
     return lambda speed: motor.induction_torque(speed, params.motor_voltage, params.motor_frequency,
                                                 params.motor_pole_pairs, params.Rs, params.Rr,
                                                 params.Ls, params.Lr, params.Lm)
@@ -98,19 +99,18 @@ def _operating_point(items, brake):
     drive = _motor_curve(params)
     capacity = params.brake_lock_torque if brake == "locked" else params.brake_torque
     w_top = motor.synchronous_speed(params.motor_frequency, params.motor_pole_pairs)
-    if params.motor_model == "constant":
-        w_top = 1e4
     r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, params.fill)
     w_stall = _highest_root(lambda w: drive(w) - steady_torque(w, 0.0, params), w_top)
     if w_stall is not None and steady_torque(w_stall, 0.0, params) <= capacity:
         return {"motor_speed": w_stall, "turbine_speed": 0.0, "torque": steady_torque(w_stall, 0.0, params),
                 "fluid_velocity": coupling.steady_fluid_velocity(w_stall, 0.0, r1e_sq, params.r2, params.L)}
-    if params.motor_model == "constant":
-        raise ScenarioError("initial.steady: with a constant motor torque and a turning turbine the speeds "
-                            "are not fixed by a steady state; give the initial speeds instead")
     w1 = _highest_root(lambda w: drive(w) - capacity, w_top)
     if w1 is None:
-        raise ScenarioError(f"initial.steady: the motor cannot carry brake_torque = {capacity:g} N m")
+        name = "brake_lock_torque" if brake == "locked" else "brake_torque"
+        most = max(drive(w) for w in np.linspace(0.0, w_top, 100))
+        raise ScenarioError(f"initial.steady: below its synchronous speed the motor gives at most {most:.3g} N m, "
+                            f"so it cannot carry {name} = {capacity:.3g} N m; lower {name}, strengthen the "
+                            "motor, or give the initial speeds instead")
     w2 = brentq(lambda w: steady_torque(w1, w, params) - capacity, 0.0, w1, xtol=1e-13, rtol=1e-14)
     return {"motor_speed": w1, "turbine_speed": w2, "torque": capacity,
             "fluid_velocity": coupling.steady_fluid_velocity(w1, w2, r1e_sq, params.r2, params.L)}
