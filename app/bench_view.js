@@ -477,19 +477,21 @@ class BenchPlayer {
     const d = this.model.directive;
     const locked = bench.brake_locked === 1;
     const brake = locked ? "locked" : `${+d.brake_setting.toFixed(6)} N·m`;
-    const key = [bench.motor_on, bench.clutch_engaged, locked, bench.plug_melted, (100 * fill).toFixed(0),
-                 brake].join("|");
+    const key = [bench.motor_on, bench.clutch_engaged, locked, bench.plug_melted, bench.relay_tripped,
+                 (100 * fill).toFixed(0), brake].join("|");
     if (key === this.drawn.schematic) return;
     this.drawn.schematic = key;
     const svg = this.schematic;
     const motor = bench.motor_on === 1;
     const clutch = bench.clutch_engaged === 1;
     const melted = bench.plug_melted === 1;
+    const tripped = bench.relay_tripped === 1;
+    const motorState = motor ? "on" : tripped ? "off, relay tripped" : "off";
     const set = (selector, property, value) => {
       const node = svg.querySelector(selector);
       if (node) node.style[property] = value;
     };
-    set("#motor rect", "fill", motor ? "#7bc96f" : "#d9d9d9");
+    set("#motor rect", "fill", motor ? "#7bc96f" : tripped ? "#e06666" : "#d9d9d9");
     set("#clutch-open", "display", clutch ? "none" : "inline");
     set("#clutch-closed", "display", clutch ? "inline" : "none");
     set("#clutch-closed rect", "fill", "#7bc96f");
@@ -500,9 +502,9 @@ class BenchPlayer {
       const node = svg.querySelector(selector);
       if (node) node.textContent = value;
     };
-    text("#motor-label", motor ? "on" : "off");
+    text("#motor-label", motor ? "on" : tripped ? "tripped" : "off");
     text("#brake-label", brake);
-    this.statusLine.textContent = `Motor ${motor ? "on" : "off"} · clutch ${clutch ? "engaged" : "released"} · ` +
+    this.statusLine.textContent = `Motor ${motorState} · clutch ${clutch ? "engaged" : "released"} · ` +
       `brake ${locked ? "locked" : "released"} · plug ${melted ? "melted, oil drained" : "intact"} · ` +
       `fill ${(100 * fill).toFixed(0)} %`;
   }

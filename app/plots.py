@@ -52,7 +52,7 @@ UNITS = {"speed": {"rpm": 1.0, "rad/s": math.pi / 30.0}, "torque": {"N m": 1.0, 
 """Unit kind -> {unit: factor from the schema's unit}."""
 UNIT_LABELS = {"rpm": "rpm", "rad/s": "rad/s", "N m": "N·m", "daN m": "daN·m"}
 DEFAULT_UNITS = {"speed": "rpm", "torque": "N m"}
-BENCH_STATE = ("motor_on", "clutch_engaged", "brake_locked", "plug_melted")
+BENCH_STATE = ("motor_on", "clutch_engaged", "brake_locked", "plug_melted", "relay_tripped")
 """What the schematic shows of the bench's discrete state."""
 
 

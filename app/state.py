@@ -32,7 +32,7 @@ from model.steady import characteristic
 
 MANUAL = "manual"
 MODES = {"Mode 1": "mode1", "Mode 2": "mode2", "Mode 3": "mode3", "Mode 4": "mode4", "Braking": "braking",
-         "Run-up": "runup", "Manual bench": MANUAL}
+         "Run-up": "runup", "Locked start": "locked_start", "Manual bench": MANUAL}
 MANUAL_DURATION = 600.0
 """Longest manual session [s]."""
 MANUAL_HORIZON = 60.0

@@ -1,9 +1,10 @@
 """Time ``simulate("runup", duration=10, brake_torque=26.6)`` against a plain SciPy version.
 
-The baseline integrates the same equations, the same ten states and the
-same events with ``scipy.integrate.solve_ivp(method="RK45")`` and a
-pure-Python right-hand side built from the model's own uncompiled physics
-functions (``model.coupling``, ``model.motor``, ``model.thermal``).  Both use
+The baseline integrates the same equations, the same eleven states (the
+motor's overload relay among them) and the same events with
+``scipy.integrate.solve_ivp(method="RK45")`` and a pure-Python right-hand
+side built from the model's own uncompiled physics functions
+(``model.coupling``, ``model.motor``, ``model.thermal``, ``model.relay``).  Both use
 rtol = 1e-6, atol = 1e-8 and write rows every 10 ms; their accuracy is the
 largest turbine-speed error against a run at rtol = 1e-12.  Both are timed
 in this one process, interleaved, and the medians and their ratio printed.
@@ -18,7 +19,7 @@ import time
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from model import coupling, make_parameters, motor, simulate, thermal
+from model import coupling, make_parameters, motor, relay, simulate, thermal
 
 DURATION, LOAD, RTOL, ATOL = 10.0, 26.6, 1e-6, 1e-8
 TIMES = np.round(np.arange(0.0, DURATION + 1e-9, 0.01), 10)
@@ -39,23 +40,28 @@ def baseline(params):
                                        p.Rs, p.Rr, p.Ls, p.Lr, p.Lm)
         return fluid, loss, drive, r1e_sq
 
+    relay_tau = relay.time_constant(float(p.relay_class))
+
     def rhs(t, y, turning):
         c2, wm, w1, w2, temperature = y[:5]
         fluid, loss, drive, r1e_sq = forces(y)
         dw = (drive - fluid) / (p.J_motor + p.J1)
         brake = LOAD if turning else fluid
         dw2 = (fluid - brake) / p.J2 if turning else 0.0
+        current = motor.stator_current(wm, p.motor_voltage, p.motor_frequency, p.motor_pole_pairs,
+                                       p.Rs, p.Rr, p.Ls, p.Lr, p.Lm)
         return [coupling.fluid_acceleration(c2, w1, w2, r1e_sq, p.r2, p.Phi, p.L), dw, dw, dw2,
                 thermal.oil_temperature_rate(temperature, loss, p.heat_capacity, p.cooling_conductance,
                                              p.ambient_temperature),
-                0.0, drive * wm, brake * w2, loss, 0.0]
+                0.0, drive * wm, brake * w2, loss, 0.0,
+                relay.heating_rate(y[10], current, p.relay_current, relay_tau)]
 
     def breakaway(t, y, turning):
         return LOAD - abs(forces(y)[0])
 
     breakaway.terminal = True
     breakaway.direction = -1
-    y0 = np.zeros(10)
+    y0 = np.zeros(11)
     y0[4], y0[5] = p.ambient_temperature, p.fill
     held = solve_ivp(rhs, (0.0, DURATION), y0, method="RK45", rtol=RTOL, atol=ATOL, args=(False,),
                      events=breakaway, dense_output=True)

@@ -48,9 +48,10 @@ CHANNELS = {
 """Channel -> recognised header names, compared without units, case or punctuation."""
 
 KINDS = {"s": "time", "rpm": "speed", "N m": "torque", "degC": "temperature", "m/s": "velocity", "J": "energy",
-         "W": "power", "-": "ratio"}
+         "W": "power", "-": "ratio", "A": "current"}
 TARGET = {"time": "second", "speed": "revolution/minute", "torque": "newton*meter", "temperature": "degC",
-          "velocity": "meter/second", "energy": "joule", "power": "watt", "ratio": "dimensionless"}
+          "velocity": "meter/second", "energy": "joule", "power": "watt", "ratio": "dimensionless",
+          "current": "ampere"}
 _SPELLINGS = {
     "speed": {"rpm": "revolution/minute", "1/min": "revolution/minute", "min-1": "revolution/minute",
               "min^-1": "revolution/minute", "u/min": "revolution/minute", "rev/min": "revolution/minute",
@@ -68,6 +69,7 @@ _SPELLINGS = {
     "velocity": {"m/s": "meter/second"},
     "energy": {"j": "joule", "kj": "kilojoule"},
     "power": {"w": "watt", "kw": "kilowatt"},
+    "current": {"a": "ampere", "ma": "milliampere"},
     "ratio": {"-": "dimensionless", "": "dimensionless", "%": "percent", "1": "dimensionless"},
 }
 _UNIT_IN_HEADER = re.compile(r"^(?P<name>.*?)\s*[\[(](?P<unit>[^\])]*)[\])]\s*$")

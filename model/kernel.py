@@ -13,10 +13,12 @@ hybrid: stuck, or slipping in a stored direction, switched by events.
 [1] T. Khatir, M. Bouchetara, D. Boutchicha, Mechanika 20(4), 2014.
 """
 
+import math
+
 import numba
 import numpy as np
 
-from . import coupling, motor, thermal
+from . import coupling, motor, relay, thermal
 
 jit = numba.njit(cache=True)
 
@@ -25,54 +27,71 @@ _inner_radius_sq = jit(coupling.inner_radius_sq)
 _fluid_acceleration = jit(coupling.fluid_acceleration)
 _fluid_torque = jit(coupling.fluid_torque)
 _loss_power = jit(coupling.loss_power)
-_induction_torque = jit(motor.induction_torque)
+_induction_circuit = jit(motor.induction_circuit)
 _constant_torque = jit(motor.constant_torque)
+_relay_heating_rate = jit(relay.heating_rate)
+_relay_time_constant = jit(relay.time_constant)
 _oil_temperature_rate = jit(thermal.oil_temperature_rate)
 _drain_rate = jit(thermal.drain_rate)
 
 STATE = ("fluid_velocity", "motor_speed", "pump_speed", "turbine_speed", "oil_temperature", "fill",
-         "energy_motor", "energy_brake", "energy_hydraulic_loss", "energy_clutch_loss")
-C2, WM, W1, W2, TOIL, FILL, E_MOTOR, E_BRAKE, E_HYDRAULIC, E_CLUTCH = range(len(STATE))
+         "energy_motor", "energy_brake", "energy_hydraulic_loss", "energy_clutch_loss", "relay_heat")
+C2, WM, W1, W2, TOIL, FILL, E_MOTOR, E_BRAKE, E_HYDRAULIC, E_CLUTCH, RELAY = range(len(STATE))
 N_STATE = len(STATE)
 
 PACKED_PARAMETERS = ("rho", "r1", "r2", "A2", "Phi", "L", "J1", "J2", "J_flywheel", "J_motor",
                      "motor_model", "motor_torque", "motor_voltage", "motor_frequency",
                      "motor_pole_pairs", "Rs", "Rr", "Ls", "Lr", "Lm", "clutch_capacity",
                      "brake_torque", "brake_lock_torque", "heat_capacity", "cooling_conductance",
-                     "ambient_temperature", "plug_temperature", "drain_time")
+                     "ambient_temperature", "plug_temperature", "drain_time", "relay_class", "relay_current",
+                     "coupling")
 (P_RHO, P_R1, P_R2, P_A2, P_PHI, P_L, P_J1, P_J2, P_JFLY, P_JMOTOR, P_MOTOR_MODEL, P_MOTOR_TORQUE,
  P_VOLTAGE, P_FREQUENCY, P_POLE_PAIRS, P_RS, P_RR, P_LS, P_LR, P_LM, P_CLUTCH_CAPACITY,
  P_BRAKE_TORQUE, P_BRAKE_LOCK_TORQUE, P_HEAT_CAPACITY, P_COOLING, P_AMBIENT, P_PLUG,
- P_DRAIN_TIME) = range(len(PACKED_PARAMETERS))
+ P_DRAIN_TIME, P_RELAY_CLASS, P_RELAY_CURRENT, P_COUPLING) = range(len(PACKED_PARAMETERS))
+COUPLING_RIGID = 1.0
+"""``coupling`` packed: 1 for a rigid shaft in place of the fluid coupling, 0 for the fluid."""
+RELAY_OFF = 0.0
+"""``relay_class`` packed: the class in seconds, 0 when the relay is off."""
 MOTOR_CONSTANT = 1.0
 
-MODES = ("motor_on", "clutch_engaged", "clutch_slip", "brake_locked", "brake_slip", "plug_melted", "drained")
-MODE_MOTOR_ON, MODE_CLUTCH, MODE_CLUTCH_SLIP, MODE_BRAKE_LOCKED, MODE_BRAKE_SLIP, MODE_PLUG, MODE_DRAINED = (
-    range(len(MODES)))
+MODES = ("motor_on", "clutch_engaged", "clutch_slip", "brake_locked", "brake_slip", "plug_melted", "drained",
+         "relay_tripped")
+(MODE_MOTOR_ON, MODE_CLUTCH, MODE_CLUTCH_SLIP, MODE_BRAKE_LOCKED, MODE_BRAKE_SLIP, MODE_PLUG, MODE_DRAINED,
+ MODE_RELAY_TRIPPED) = range(len(MODES))
 
-OBSERVED = ("motor_torque", "pump_torque", "fluid_torque", "brake_torque", "turbine_torque", "loss_power")
-OBS_MOTOR, OBS_PUMP, OBS_FLUID, OBS_BRAKE, OBS_TURBINE, OBS_LOSS = range(len(OBSERVED))
+OBSERVED = ("motor_torque", "pump_torque", "fluid_torque", "brake_torque", "turbine_torque", "loss_power",
+            "motor_current")
+OBS_MOTOR, OBS_PUMP, OBS_FLUID, OBS_BRAKE, OBS_TURBINE, OBS_LOSS, OBS_CURRENT = range(len(OBSERVED))
 N_OBS = len(OBSERVED)
 
-EVENTS = ("clutch", "brake", "plug", "drain")
-EV_CLUTCH, EV_BRAKE, EV_PLUG, EV_DRAIN = range(len(EVENTS))
+EVENTS = ("clutch", "brake", "plug", "drain", "relay")
+EV_CLUTCH, EV_BRAKE, EV_PLUG, EV_DRAIN, EV_RELAY = range(len(EVENTS))
 N_EVENTS = len(EVENTS)
 
 EMPTY_FILL = 1e-4
 """Below this fill a draining coupling is taken as empty."""
+_RELAY_TRIP = relay.TRIP_LEVEL
 
 STATUS_DONE, STATUS_EVENT, STATUS_STEP_UNDERFLOW, STATUS_STEP_BUDGET = 0, 1, 2, 3
 
 
 @jit
-def motor_torque(speed, p, m):
-    """Motor air-gap torque [N m] at ``speed`` [rad/s]; zero when switched off."""
+def motor_drive(speed, p, m):
+    """Motor air-gap torque [N m] and stator current [A] at ``speed`` [rad/s]: zero when switched off; the
+    constant-torque motor has no circuit, so its current is NaN."""
     if m[MODE_MOTOR_ON] == 0:
-        return 0.0
+        return 0.0, 0.0
     if p[P_MOTOR_MODEL] == MOTOR_CONSTANT:
-        return _constant_torque(speed, p[P_MOTOR_TORQUE], p[P_FREQUENCY], p[P_POLE_PAIRS])
-    return _induction_torque(speed, p[P_VOLTAGE], p[P_FREQUENCY], p[P_POLE_PAIRS],
-                             p[P_RS], p[P_RR], p[P_LS], p[P_LR], p[P_LM])
+        return _constant_torque(speed, p[P_MOTOR_TORQUE], p[P_FREQUENCY], p[P_POLE_PAIRS]), np.nan
+    return _induction_circuit(speed, p[P_VOLTAGE], p[P_FREQUENCY], p[P_POLE_PAIRS],
+                              p[P_RS], p[P_RR], p[P_LS], p[P_LR], p[P_LM])
+
+
+@jit
+def relay_on(p):
+    """Whether the overload relay watches the current (on, and a motor with a circuit)."""
+    return p[P_RELAY_CLASS] != RELAY_OFF and p[P_MOTOR_MODEL] != MOTOR_CONSTANT
 
 
 @jit
@@ -96,9 +115,12 @@ def evaluate(y, p, m, dydt, obs):
     rho, r2 = p[P_RHO], p[P_R2]
     area = _circulating_area(p[P_A2], fill)
     r1e_sq = _inner_radius_sq(p[P_R1], r2, fill)
+    drive, current = motor_drive(wm, p, m)
+    if p[P_COUPLING] == COUPLING_RIGID:
+        _evaluate_rigid(y, p, m, drive, current, dydt, obs)
+        return
     fluid = _fluid_torque(c2, w1, w2, rho, area, r1e_sq, r2)
     loss = _loss_power(c2, w1, w2, rho, area, r1e_sq, r2, p[P_L])
-    drive = motor_torque(wm, p, m)
     j_motor, j_pump, j_turbine = p[P_JMOTOR], p[P_J1], p[P_J2]
 
     if m[MODE_CLUTCH] == 0:
@@ -127,23 +149,76 @@ def evaluate(y, p, m, dydt, obs):
         dfill = 0.0
 
     dydt[C2] = _fluid_acceleration(c2, w1, w2, r1e_sq, r2, p[P_PHI], p[P_L])
+    dydt[TOIL] = _oil_temperature_rate(y[TOIL], loss, p[P_HEAT_CAPACITY], p[P_COOLING], p[P_AMBIENT])
+    dydt[FILL] = dfill
+    # Oil leaving through the plug carries its share of the circulation's kinetic energy.
+    dydt[E_HYDRAULIC] = loss - 0.5 * rho * p[P_A2] * p[P_PHI] * c2 * c2 * dfill
+    _shafts(y, p, drive, current, clutch, fluid, brake, dwm, dw1, dw2, loss, dydt, obs)
+
+
+@jit
+def _shafts(y, p, drive, current, clutch, shaft, brake, dwm, dw1, dw2, loss, dydt, obs):
+    """The shafts' and the relay's derivatives and the observed torques, the pump-to-turbine torque
+    being ``shaft``."""
+    wm, w1, w2 = y[WM], y[W1], y[W2]
     dydt[WM] = dwm
     dydt[W1] = dw1
     dydt[W2] = dw2
-    dydt[TOIL] = _oil_temperature_rate(y[TOIL], loss, p[P_HEAT_CAPACITY], p[P_COOLING], p[P_AMBIENT])
-    dydt[FILL] = dfill
     dydt[E_MOTOR] = drive * wm
     dydt[E_BRAKE] = brake * w2
-    # Oil leaving through the plug carries its share of the circulation's kinetic energy.
-    dydt[E_HYDRAULIC] = loss - 0.5 * rho * p[P_A2] * p[P_PHI] * c2 * c2 * dfill
     dydt[E_CLUTCH] = clutch * (wm - w1)
-
+    if relay_on(p):
+        dydt[RELAY] = _relay_heating_rate(y[RELAY], current, p[P_RELAY_CURRENT],
+                                          _relay_time_constant(p[P_RELAY_CLASS]))
+    else:
+        dydt[RELAY] = 0.0
     obs[OBS_MOTOR] = drive
     obs[OBS_PUMP] = clutch
-    obs[OBS_FLUID] = fluid
+    obs[OBS_FLUID] = shaft
     obs[OBS_BRAKE] = brake
-    obs[OBS_TURBINE] = fluid - (j_turbine - p[P_JFLY]) * dw2
+    obs[OBS_TURBINE] = shaft - (p[P_J2] - p[P_JFLY]) * dw2
     obs[OBS_LOSS] = loss
+    obs[OBS_CURRENT] = current
+
+
+@jit
+def _evaluate_rigid(y, p, m, drive, current, dydt, obs):
+    """``evaluate`` with a rigid shaft in place of the coupling: pump and turbine turn as one body, and
+    the torque between them (reported as the fluid torque) is the shaft's reaction.  No oil moves."""
+    j_motor, j_pump, j_turbine = p[P_JMOTOR], p[P_J1], p[P_J2]
+    clutch_open = m[MODE_CLUTCH] == 0
+    clutch_stuck = m[MODE_CLUTCH] == 1 and m[MODE_CLUTCH_SLIP] == 0
+    if m[MODE_BRAKE_SLIP] == 0:
+        # The brake holds the whole line: the pump stands with the turbine, and with it a stuck clutch's motor.
+        dw1 = dw2 = 0.0
+        if clutch_open:
+            clutch, dwm = 0.0, drive / j_motor
+        elif clutch_stuck:
+            clutch, dwm = drive, 0.0
+        else:
+            clutch = m[MODE_CLUTCH_SLIP] * p[P_CLUTCH_CAPACITY]
+            dwm = (drive - clutch) / j_motor
+        shaft = brake = clutch
+    else:
+        brake = m[MODE_BRAKE_SLIP] * brake_capacity(p, m)
+        if clutch_open:
+            clutch, dwm = 0.0, drive / j_motor
+            dw1 = -brake / (j_pump + j_turbine)
+        elif clutch_stuck:
+            dwm = (drive - brake) / (j_motor + j_pump + j_turbine)
+            dw1 = dwm
+            clutch = drive - j_motor * dwm
+        else:
+            clutch = m[MODE_CLUTCH_SLIP] * p[P_CLUTCH_CAPACITY]
+            dwm = (drive - clutch) / j_motor
+            dw1 = (clutch - brake) / (j_pump + j_turbine)
+        dw2 = dw1
+        shaft = clutch - j_pump * dw1
+    dydt[C2] = 0.0
+    dydt[TOIL] = _oil_temperature_rate(y[TOIL], 0.0, p[P_HEAT_CAPACITY], p[P_COOLING], p[P_AMBIENT])
+    dydt[FILL] = 0.0
+    dydt[E_HYDRAULIC] = 0.0
+    _shafts(y, p, drive, current, clutch, shaft, brake, dwm, dw1, dw2, 0.0, dydt, obs)
 
 
 @jit
@@ -170,6 +245,8 @@ def event_values(y, p, m, g):
         g[EV_PLUG] = p[P_PLUG] - y[TOIL]
     elif m[MODE_DRAINED] == 0:
         g[EV_DRAIN] = y[FILL] - EMPTY_FILL
+    if relay_on(p) and m[MODE_MOTOR_ON] == 1:
+        g[EV_RELAY] = _RELAY_TRIP - y[RELAY]
 
 
 @jit
@@ -239,10 +316,14 @@ def _first_root(r, h, t_new, p, m, armed, g_end, theta_end, y_mid, g_mid):
     return event, first
 
 
+GRAZING = 0.25
+"""A parabola's minimum below this share of its three values' spread is looked for on the dense output."""
+
+
 @jit
 def _dip(g_start, g_mid, g_end):
     """Where a parabola through a switching function's values at the start, middle and end of a step has
-    its minimum, if that lies inside the step below zero; else -1."""
+    its minimum, if that lies inside the step and near or below zero; else -1."""
     curvature = 2.0 * (g_start - 2.0 * g_mid + g_end)
     if curvature <= 0.0:
         return -1.0
@@ -250,7 +331,32 @@ def _dip(g_start, g_mid, g_end):
     if not 0.0 < theta < 1.0:
         return -1.0
     lowest = g_start + theta * (4.0 * g_mid - 3.0 * g_start - g_end) + theta * theta * curvature
-    return theta if lowest < 0.0 else -1.0
+    spread = max(g_start, g_mid, g_end) - min(g_start, g_mid, g_end)
+    return theta if lowest < GRAZING * spread else -1.0
+
+
+@jit
+def _lowest(r, k, theta, p, m, y_mid, g_mid):
+    """The fraction of the step where switching function ``k`` is lowest near ``theta`` (golden-section
+    search of the dense output ``r`` over the half step around it); leaves its values in ``g_mid``."""
+    lo, hi = max(0.0, theta - 0.25), min(1.0, theta + 0.25)
+    ratio = 0.5 * (math.sqrt(5.0) - 1.0)
+    for _ in range(40):
+        a = hi - ratio * (hi - lo)
+        b = lo + ratio * (hi - lo)
+        _dense(r, a, y_mid)
+        event_values(y_mid, p, m, g_mid)
+        g_a = g_mid[k]
+        _dense(r, b, y_mid)
+        event_values(y_mid, p, m, g_mid)
+        if g_a < g_mid[k]:
+            hi = b
+        else:
+            lo = a
+    best = 0.5 * (lo + hi)
+    _dense(r, best, y_mid)
+    event_values(y_mid, p, m, g_mid)
+    return best
 
 
 @jit
@@ -341,8 +447,7 @@ def integrate_adaptive(t, y, t_end, h, rtol, atol, h_max, p, m, armed, sample_ti
                     continue
                 theta = _dip(g_old[k], g_half[k], g_new[k])
                 if 0.0 < theta < theta_end:
-                    _dense(r, theta, y_mid)
-                    event_values(y_mid, p, m, g_dip)
+                    theta = _lowest(r, k, theta, p, m, y_mid, g_dip)
                     early, theta = _first_root(r, h, t_new, p, m, armed, g_dip, theta, y_mid, g_mid)
                     if early >= 0 and theta < theta_end:
                         event, theta_end = early, theta

@@ -30,8 +30,9 @@ def synchronous_speed(frequency, pole_pairs):
     return 2.0 * math.pi * frequency / pole_pairs
 
 
-def induction_torque(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm):
-    """Air-gap torque [N m] of a star-connected induction motor at ``speed`` [rad/s].
+def induction_circuit(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm):
+    """Air-gap torque [N m] and RMS stator line current [A] of a star-connected induction motor at
+    ``speed`` [rad/s], from its per-phase equivalent circuit.
 
     Parameters
     ----------
@@ -46,12 +47,14 @@ def induction_torque(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm):
     Notes
     -----
     ``T = 3 |I_r|^2 (Rr / s) / w_sync`` (Eq. 6.33 in [2]).  Multiplying the
-    rotor branch by the slip ``s`` gives the closed form
+    rotor branch by the slip ``s`` gives the closed forms
 
-        T = 3 V^2 Xm^2 s Rr / (|D|^2 w_sync),
+        T = 3 V^2 Xm^2 s Rr / (|D|^2 w_sync),     |I| = V |Rr + j s (Xm + Xlr)| / |D|,
         D = Zs (s Zm + Rr + j s Xlr) + Zm (Rr + j s Xlr),
 
-    with ``Zs = Rs + j Xls`` and ``Zm = j Xm``, which stays finite at s = 0.
+    with ``Zs = Rs + j Xls``, ``Zm = j Xm`` and ``V`` the phase voltage: the
+    current is the phase voltage over ``Zs + Zm || (Rr / s + j Xlr)``.  Both
+    stay finite at s = 0, where the current is the magnetising current.
     """
     w_e = 2.0 * math.pi * frequency
     w_sync = w_e / pole_pairs
@@ -64,7 +67,19 @@ def induction_torque(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm):
     d = s * (x_m + x_lr)
     d_re = Rs * c - x_ls * d - x_m * s * x_lr
     d_im = Rs * d + x_ls * c + x_m * Rr
-    return 3.0 * phase_voltage_sq * x_m * x_m * s * Rr / ((d_re * d_re + d_im * d_im) * w_sync)
+    d_sq = d_re * d_re + d_im * d_im
+    torque = 3.0 * phase_voltage_sq * x_m * x_m * s * Rr / (d_sq * w_sync)
+    return torque, math.sqrt(phase_voltage_sq * (c * c + d * d) / d_sq)
+
+
+def induction_torque(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm):
+    """Air-gap torque [N m] at ``speed`` [rad/s] (``induction_circuit``'s arguments)."""
+    return induction_circuit(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm)[0]
+
+
+def stator_current(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm):
+    """RMS stator line current [A] at ``speed`` [rad/s] (``induction_circuit``'s arguments)."""
+    return induction_circuit(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm)[1]
 
 
 def constant_torque(speed, torque, frequency, pole_pairs):

@@ -20,6 +20,7 @@ import math
 import param
 
 from .errors import ParameterError
+from .relay import TRIP_CLASSES
 
 SERVICE_FILL = 1.84 / 2.3
 """Service fill of Table 2 in [1]: 1.84 of 2.3 dm^3."""
@@ -28,6 +29,9 @@ MAX_RECOMMENDED_FILL = 0.8
 """Above this fill, thermal expansion of the oil can overpressure the casing."""
 
 MOTOR_MODELS = ("induction", "constant")
+COUPLINGS = ("fluid", "rigid")
+SELECTORS = ("motor_model", "coupling", "relay_class")
+"""Parameters that take one of a few names."""
 WHOLE_NUMBERS = ("motor_pole_pairs",)
 """Parameters that count something."""
 
@@ -85,6 +89,12 @@ class BenchParameters(param.Parameterized):
     Ls = Quantity(0.178039, bounds=(1e-4, 10.0), unit="H", doc="Stator self-inductance per phase.")
     Lr = Quantity(0.178039, bounds=(1e-4, 10.0), unit="H", doc="Rotor self-inductance per phase.")
     Lm = Quantity(0.1722, bounds=(1e-4, 10.0), unit="H", doc="Magnetising inductance per phase.")
+    coupling = param.Selector(default="fluid", objects=list(COUPLINGS),
+                              doc="Between pump and turbine: the 'fluid' coupling, or a 'rigid' shaft for comparison.")
+    relay_class = param.Selector(default="10", objects=list(TRIP_CLASSES),
+                                 doc="Trip class of the motor's overload relay (IEC 60947-4-1), or 'off'.")
+    relay_current = Quantity(7.8, bounds=(0.1, 1000.0), unit="A", live=True,
+                             doc="Setting current of the overload relay; the motor's rated 7.8 A.")
     clutch_capacity = Quantity(120.0, bounds=(0.0, 10000.0), unit="N m", live=True,
                                doc="Friction torque of the engaged clutch, above the motor's 92 N m peak.")
     brake_torque = Quantity(26.6, bounds=(0.0, 10000.0), unit="N m", live=True,
@@ -125,7 +135,7 @@ def describe(name):
 
 def is_live(name):
     """Whether a ``set`` event may change ``name`` during a run."""
-    return name == "motor_model" or BenchParameters.param[name].live
+    return name in ("motor_model", "relay_class") or BenchParameters.param[name].live
 
 
 def valid_range(name):

@@ -7,6 +7,7 @@ import numpy as np
 
 from . import kernel as k
 from .coupling import circulating_area, fluid_kinetic_energy
+from .relay import TRIP_LEVEL
 from .schema import COLUMN_NAMES
 
 RPM = 30.0 / math.pi
@@ -41,6 +42,8 @@ def _columns(rows, params):
         "slip": slip,
         "fill": fill,
         "hydraulic_loss_W": obs[:, k.OBS_LOSS],
+        "motor_current_A": obs[:, k.OBS_CURRENT],
+        "relay_thermal_state": state[:, k.RELAY] / TRIP_LEVEL,
     }
 
 

@@ -20,6 +20,8 @@ COLUMNS = (
     ("slip", "-", "Coupling slip 1 - w2/w1 (empty while the pump is at rest)"),
     ("fill", "-", "Oil fill as a fraction of the working space"),
     ("hydraulic_loss_W", "W", "Hydraulic loss power, Eq. (9)"),
+    ("motor_current_A", "A", "Motor stator line current (empty for the constant-torque motor)"),
+    ("relay_thermal_state", "-", "Overload relay's thermal state, 1 at its trip"),
 )
 
 COLUMN_NAMES = tuple(name for name, _, _ in COLUMNS)

@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from . import kernel as k
+from . import relay
 from .coupling import circulating_area, fluid_kinetic_energy
 from .errors import ModelInputError, ParameterError
 from .motor import synchronous_speed
@@ -35,7 +36,7 @@ STEPS_PER_SECOND = 5_000
 """Step budget of one ``advance``: BASE_STEPS + STEPS_PER_SECOND per simulated second, about 100 times what
 the published modes take; a bench stiffer than that (a time constant below about 50 us) is refused within
 about a second instead of running for minutes."""
-MAX_EVENTS = 20_000
+MAX_EVENTS = 5_000
 """Discrete events in one run beyond which the bench is taken to chatter between stick and slip."""
 _STIFFNESS = {
     k.WM: ("the motor", "J_motor, Rr, motor_pole_pairs, motor_frequency",
@@ -69,6 +70,8 @@ def pack(params):
     """The parameters as the float array the kernel reads (``kernel.PACKED_PARAMETERS``)."""
     values = params.as_dict()
     values["motor_model"] = k.MOTOR_CONSTANT if values["motor_model"] == "constant" else 0.0
+    values["relay_class"] = k.RELAY_OFF if values["relay_class"] == "off" else float(values["relay_class"])
+    values["coupling"] = k.COUPLING_RIGID if values["coupling"] == "rigid" else 0.0
     return np.array([float(values[name]) for name in k.PACKED_PARAMETERS])
 
 
@@ -140,15 +143,25 @@ class Simulator:
         temperature = initial.oil_temperature_C
         y[k.TOIL] = self.params.ambient_temperature if temperature is None else temperature
         y[k.FILL] = self.params.fill
+        if self.params.coupling == "rigid":
+            if initial.steady or y[k.W1] != y[k.W2] or y[k.C2] != 0.0:
+                raise ModelInputError("coupling = 'rigid' joins pump and turbine: start them at one speed with no "
+                                      "fluid velocity, and give the speeds rather than initial.steady")
+            y[k.FILL] = 0.0  # a solid shaft holds no oil
+        if initial.steady and k.relay_on(self._p):
+            # A bench in steady operation has run long enough for its relay to be warm.
+            current = k.motor_drive(y[k.WM], self._p, m)[1]
+            y[k.RELAY] = (current / self.params.relay_current) ** 2
         return y, m
 
     # --- discrete logic -------------------------------------------------
 
-    def _required_torques(self):
-        """Clutch and brake torques with both elements stuck, at the present state."""
+    def _required_torques(self, clutch_slip=0, brake_slip=0):
+        """Clutch and brake torques at the present state with the clutch and the brake stuck, or slipping as
+        ``clutch_slip`` and ``brake_slip`` say."""
         m = self._m.copy()
-        m[k.MODE_CLUTCH_SLIP] = 0
-        m[k.MODE_BRAKE_SLIP] = 0
+        m[k.MODE_CLUTCH_SLIP] = clutch_slip
+        m[k.MODE_BRAKE_SLIP] = brake_slip
         dydt = np.empty(k.N_STATE)
         obs = np.empty(k.N_OBS)
         k.evaluate(self._y, self._p, m, dydt, obs)
@@ -162,7 +175,8 @@ class Simulator:
         sticking requires, and otherwise slips in that torque's direction.
         """
         y, m = self._y, self._m
-        clutch_torque, brake_torque = self._required_torques()
+        # On a rigid shaft each element carries what the other passes: a turning brake sets the clutch's load.
+        clutch_torque = self._required_torques(brake_slip=np.sign(y[k.W2]))[0]
         if m[k.MODE_CLUTCH] == 0:
             m[k.MODE_CLUTCH_SLIP] = 0
         elif y[k.WM] != y[k.W1]:
@@ -173,6 +187,7 @@ class Simulator:
         if y[k.W2] != 0.0:
             m[k.MODE_BRAKE_SLIP] = np.sign(y[k.W2])
         else:
+            brake_torque = self._required_torques(clutch_slip=m[k.MODE_CLUTCH_SLIP])[1]
             capacity = k.brake_capacity(self._p, m)
             m[k.MODE_BRAKE_SLIP] = 0 if abs(brake_torque) <= capacity else np.sign(brake_torque)
         g = np.empty(k.N_EVENTS)
@@ -227,12 +242,22 @@ class Simulator:
             self.warnings.append(
                 f"the fusible plug melted at t = {self.time:.2f} s (oil at {self._y[k.TOIL]:.0f} degC): "
                 "the oil drains and the coupling stops transmitting torque")
-        else:
+        elif event == k.EV_DRAIN:
             self._y[k.E_HYDRAULIC] += self._fluid_energy(self._y[k.FILL])
             self._y[k.FILL] = 0.0
             m[k.MODE_DRAINED] = 1
             self._settle()
             self._log("drained", "coupling drained", "bench")
+        else:
+            current = k.motor_drive(self._y[k.WM], self._p, m)[1]
+            m[k.MODE_MOTOR_ON] = 0
+            m[k.MODE_RELAY_TRIPPED] = 1
+            self._settle()
+            self._log("relay_tripped", "relay tripped", "bench")
+            self.warnings.append(
+                f"the motor's overload relay (class {self.params.relay_class}, set at "
+                f"{self.params.relay_current:g} A) tripped at t = {self.time:.2f} s with the motor drawing "
+                f"{current:.1f} A: the motor is off")
 
     def _warn_fill(self):
         warning = fill_warning(self._y[k.FILL])
@@ -278,6 +303,16 @@ class Simulator:
         if action == "set":
             self._set(values)
         elif action in ("motor_on", "motor_off"):
+            hot = action == "motor_on" and m[k.MODE_RELAY_TRIPPED] and self._relay_still_hot()
+            if hot and source != "scenario":
+                raise ModelInputError(hot)
+            if hot:
+                # The script presses "on" as a hand would; a tripped relay keeps the motor off.
+                self.warnings.append(f"t = {self.time:.2f} s, motor_on: {hot}")
+                self._log(action, "motor on refused: relay tripped", source)
+                return
+            if action == "motor_on":
+                m[k.MODE_RELAY_TRIPPED] = 0
             m[k.MODE_MOTOR_ON] = action == "motor_on"
         elif action in ("clutch_engage", "clutch_release"):
             m[k.MODE_CLUTCH] = action == "clutch_engage"
@@ -285,6 +320,15 @@ class Simulator:
             m[k.MODE_BRAKE_LOCKED] = action == "brake_lock"
         self._settle()
         self._log(action, Event(self.time, action, values).label, source)
+
+    def _relay_still_hot(self):
+        """Why a tripped relay cannot be reset yet, or None once it has cooled enough."""
+        heat = self._y[k.RELAY]
+        if heat <= relay.RESET_LEVEL or not k.relay_on(self._p):
+            return None
+        wait = relay.time_constant(float(self.params.relay_class)) * math.log(heat / relay.RESET_LEVEL)
+        return (f"the overload relay tripped and is still hot: it can be reset, and the motor started, in about "
+                f"{wait:.0f} s (relay_class = {self.params.relay_class})")
 
     # --- integration ----------------------------------------------------
 

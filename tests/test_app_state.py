@@ -152,15 +152,13 @@ def test_a_refused_live_change_leaves_the_run_and_says_why():
     session.play(0.0)
     for action in ("motor_on", "clutch_engage", "brake_lock"):
         session.act(action, 0.0)
-    while session.computed_until < 300.0:
-        session.extend(session.computed_until)
-    melted = next(e["time_s"] for e in session.run.events if e["label"] == "fusible plug melted")
+    tripped = next(e["time_s"] for e in session.run.events if e["label"] == "relay tripped")
     run = session.run
-    session.fill_percent = 70.0
-    session.held("playing", melted + 1.0)
-    assert "fill cannot be set after the fusible plug has melted" in session.error
-    assert session.user_actions == 3 and session.keep_until == melted + 1.0
-    np.testing.assert_allclose(session.run["oil_temperature_C"], run["oil_temperature_C"], rtol=RTOL)
+    session.act("motor_on", tripped + 1.0)
+    assert "the overload relay tripped and is still hot" in session.error
+    assert session.user_actions == 3 and session.keep_until == tripped + 1.0
+    kept = len(run)
+    np.testing.assert_allclose(session.run["relay_thermal_state"][:kept], run["relay_thermal_state"], rtol=RTOL)
 
 
 def test_manual_bench_is_computed_a_horizon_ahead_and_extended():

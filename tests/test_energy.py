@@ -46,8 +46,8 @@ def test_fill_changes_during_a_run_keep_energy_closed():
 
 
 def test_long_stall_melts_the_plug_and_saves_the_motor():
-    """Held turbine: the oil heats to the plug, drains, and the motor runs free again."""
-    result = simulate("braking", duration=240.0, sample_interval=0.5)
+    """Held turbine with the motor's relay off: the oil heats to the plug, drains, and the motor runs free."""
+    result = simulate("braking", duration=240.0, sample_interval=0.5, relay_class="off")
     labels = [event["label"] for event in result.events]
     assert "fusible plug melted" in labels and "coupling drained" in labels
     melted = next(e["time_s"] for e in result.events if e["label"] == "fusible plug melted")

@@ -15,14 +15,20 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from model import ModelInputError, simulate
-from model.parameters import MOTOR_MODELS, describe, parameter_names
+from model.parameters import SELECTORS, describe, parameter_names
 
-MODES = ("mode1", "mode2", "mode3", "mode4", "braking", "runup")
+MODES = ("mode1", "mode2", "mode3", "mode4", "braking", "runup", "locked_start")
 WALL_LIMIT_S = 10.0
 """Generous for a loaded machine: the step budget refuses a stiff bench in well under a second here."""
 ENERGY_TOLERANCE = 5e-4
 DERIVED = {"r1": ("r2", 0.05, 0.95), "J_flywheel": ("J2", 0.0, 0.99), "Lm": ("Ls", 0.5, 0.999)}
 """Parameters drawn as a share of another, so that most draws keep the rules between values."""
+
+
+@pytest.fixture(scope="module", autouse=True)
+def compiled():
+    """The kernel compiled (or loaded from its cache) before any run is timed."""
+    simulate("runup", duration=0.1)
 
 
 def _number(name):
@@ -37,8 +43,10 @@ def _number(name):
 @st.composite
 def parameter_sets(draw):
     values = {name: draw(_number(name)) for name in parameter_names()
-              if name not in DERIVED and name != "motor_model"}
-    values["motor_model"] = draw(st.sampled_from(MOTOR_MODELS))
+              if name not in DERIVED and name not in SELECTORS}
+    values.update({name: draw(st.sampled_from(describe(name)["choices"])) for name in SELECTORS})
+    if values["coupling"] == "rigid" and draw(st.integers(0, 3)):
+        values["coupling"] = "fluid"  # most modes start the shafts apart, which a rigid shaft refuses
     values["Ls"] = values["Lr"] = min(values["Ls"], values["Lr"])
     for name, (base, low, high) in DERIVED.items():
         share = draw(st.floats(low, high)) * values[base]
@@ -59,7 +67,9 @@ def outcome(mode, values):
     finally:
         assert time.perf_counter() - start < WALL_LIMIT_S, f"{mode} took {time.perf_counter() - start:.1f} s"
     for name, column in result.columns.items():
-        if name != "slip":  # slip is undefined, NaN, while the pump stands still
+        if name == "motor_current_A" and values.get("motor_model") == "constant":
+            assert np.isnan(column[result["motor_torque_Nm"] != 0.0]).all(), "a constant motor has no circuit"
+        elif name != "slip":  # slip is undefined, NaN, while the pump stands still
             assert np.isfinite(column).all(), f"{mode}: {name} is not finite"
     energies = ("energy_motor_J", "energy_brake_J", "energy_hydraulic_loss_J", "energy_kinetic_J")
     scale = max(float(np.max(np.abs(result[name]))) for name in energies)

@@ -41,7 +41,7 @@ def test_rated_slip_is_in_the_catalogue_range(settled_runup):
 
 def test_locked_turbine_does_not_stall_the_motor():
     """Locked at service fill, the motor settles on the stable side of its breakdown torque."""
-    end = simulate("braking", duration=8.0).row(-1)
+    end = simulate("braking", duration=8.0, relay_class="off").row(-1)
     breakdown = minimize_scalar(lambda w: -phasor_torque(w), bounds=(1.0, 156.0), method="bounded").x
     w1 = end["motor_speed_rpm"] * np.pi / 30
     assert end["turbine_speed_rpm"] == 0.0

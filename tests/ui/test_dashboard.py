@@ -15,7 +15,7 @@ def rows(page):
 def test_page_loads_on_a_ready_default(dashboard):
     expect(dashboard.get_by_label("Mode")).to_have_value("Braking")
     options = dashboard.get_by_label("Mode").locator("option").all_inner_texts()
-    assert options == ["Mode 1", "Mode 2", "Mode 3", "Mode 4", "Braking", "Run-up", "Manual bench"]
+    assert options == ["Mode 1", "Mode 2", "Mode 3", "Mode 4", "Braking", "Run-up", "Locked start", "Manual bench"]
     for label in ("Oil fill [%]", "J1, pump side [kg·m²]", "J2, turbine side with flywheel [kg·m²]", "Motor",
                   "Motor torque, constant [N·m]", "Brake torque [N·m]", "Playback speed [× real time]"):
         expect(dashboard.get_by_label(label, exact=True)).to_be_visible()
@@ -167,3 +167,14 @@ def test_c2_and_slip_each_scale_their_own_axis(dashboard):
         span = max(values) - min(values)
         assert start <= min(values) and end >= max(values), (ranges, min(values), max(values))
         assert end - start < 1.5 * span, "the axis follows its own line only"
+
+
+def test_the_relay_trips_the_motor_on_the_plots_and_the_schematic(page, server):
+    page.goto(server + "?mode=Locked+start&speed=10")
+    wait_for_data(page)
+    page.get_by_role("button", name="Play", exact=True).click()
+    expect(page.get_by_text("Motor off, relay tripped", exact=False)).to_be_visible(timeout=20_000)
+    labels = page.evaluate(f"() => Array.from({named('run_events')}.data.label)")
+    assert "relay tripped" in labels
+    assert page.locator("#motor-label").text_content() == "tripped"
+    expect(page.get_by_text("overload relay (class 10, set at 7.8 A) tripped", exact=False)).to_be_visible()

@@ -13,7 +13,7 @@ import pytest
 from playwright.sync_api import expect
 
 from tests.test_importer import ROOT
-from tests.ui.conftest import LIVE, AppServer, wait_for_data
+from tests.ui.conftest import ALL_MODELS, LIVE, AppServer, wait_for_data
 from tests.ui.test_measured import OVERLAY_ROWS, open_card, upload
 
 REDRAW_BOUND_S = 1.5
@@ -133,18 +133,21 @@ def test_a_fit_does_not_hold_up_another_session(browser, own_server):
     fitting.get_by_label("Mode").select_option("Mode 2")
     upload(fitting, "synthetic-mode2-ms.csv")
     fitting.wait_for_function(f"() => ({OVERLAY_ROWS})() === 1201")
+    # All five parameters, as a user picks them in the list: the longest fit there is.
+    fitting.evaluate(f"""() => {{ const choice = {ALL_MODELS}.find((m) => m.title === 'Parameters to fit');
+      choice.value = ['L', 'Phi', 'J1', 'J2', 'fill']; }}""")
     fitting.get_by_role("button", name="Fit", exact=True).click()
     running = fitting.get_by_text("fitting:", exact=False)
     expect(running).to_be_visible()
-    redraws = []
+    redraws = []  # each change is made while the fit runs
     for percent in (60, 70, 75, 65, 85, 90):
-        redraw = change_fill_and_time_the_redraw(other, percent)
         if not running.is_visible():
             break
-        redraws.append(redraw)
-    assert redraws, "the fit ended before the other session redrew once"
+        redraws.append(change_fill_and_time_the_redraw(other, percent))
+    assert redraws, "the fit ended before the other session could change anything"
     assert max(redraws) < REDRAW_BOUND_S, redraws
     expect(fitting.get_by_text("RMSE before -> after:")).to_be_visible(timeout=60_000)
+    assert "J1 = " in fitting.get_by_text("RMSE before -> after:").inner_text(), "the five-parameter fit ran"
 
 
 def test_an_upload_over_the_limit_gets_a_message(dashboard, tmp_path):
