@@ -4,7 +4,8 @@ import math
 
 import numpy as np
 
-from . import coupling, dimensionless
+from . import coupling
+from .errors import ModelInputError
 
 COMPARED = ("motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm", "fluid_velocity_m_s", "motor_torque_Nm",
             "pump_torque_Nm", "turbine_torque_Nm", "brake_torque_Nm", "oil_temperature_C")
@@ -68,23 +69,85 @@ def align(recording, result, channel="turbine_speed_rpm", max_shift=None):
     return best
 
 
-def torques_from_speeds(time_s, pump_speed_rpm, turbine_speed_rpm, params, fluid_velocity_m_s=None):
-    """Fluid velocity and the torques at meters 4 and 7 from measured speeds, by Eq. (18).
+TORQUE_NOISE_NM = 0.5
+"""Noise [N m] that the automatic smoothing window lets through to a torque from a speed's derivative."""
+MAX_WINDOW_S = 0.1
+"""Longest automatic smoothing window [s]: longer ones flatten the transients the bench is about."""
 
-    Eq. (18) read backwards: ``c2`` is integrated from the speeds by its
-    first line, then ``M_P = J1 dw1/dt + M`` and ``M_T = M - (J2 - J_flywheel)
-    dw2/dt``.  ``fluid_velocity_m_s`` [m/s] starts ``c2``; by default the
+
+def speed_noise(speed):
+    """The white-noise level [same unit] of a sampled ``speed``, from its second differences (robust to the
+    signal's own curvature: a median, not a mean)."""
+    second = np.diff(np.asarray(speed, dtype=float), 2)
+    if second.size == 0:
+        return 0.0
+    return float(1.4826 * np.median(np.abs(second - np.median(second))) / math.sqrt(6.0))
+
+
+def smoothing_window(noise, dt, inertia, torque_noise=TORQUE_NOISE_NM):
+    """Samples [odd, >= 5] of a quadratic Savitzky-Golay derivative that keeps ``inertia`` [kg m^2] times
+    the derivative's noise under ``torque_noise`` [N m], for speed ``noise`` [rad/s] sampled every ``dt``
+    [s]: the slope of ``N`` points has a noise of ``noise sqrt(12 / N^3) / dt``; at most ``MAX_WINDOW_S``."""
+    wanted = (12.0 * (noise * inertia / (dt * torque_noise)) ** 2) ** (1.0 / 3.0) if noise > 0.0 else 0.0
+    longest = max(5, int(MAX_WINDOW_S / dt))
+    samples = int(min(max(5.0, math.ceil(wanted)), longest))
+    return samples if samples % 2 else samples + 1
+
+
+def _fluid_velocity(time_s, w1, w2, params, c0):
+    """``c2`` [m/s] from the fluid line of Eq. (16) with the measured speeds, by the implicit trapezoidal
+    rule: each step solves ``c + k c|c| = rhs`` in closed form, stable for any sample interval."""
+    r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, params.fill)
+    drive = 0.5 * (params.r2 ** 2 - r1e_sq) * (w1 * w1 - w2 * w2) / params.Phi
+    damping = 0.5 * params.L / params.Phi
+    c2 = np.empty_like(w1)
+    c2[0] = c0
+    for i in range(len(w1) - 1):
+        h = time_s[i + 1] - time_s[i]
+        c = c2[i]
+        rhs = c + 0.5 * h * (drive[i] - damping * c * abs(c) + drive[i + 1])
+        k = 0.5 * h * damping
+        c2[i + 1] = math.copysign((math.sqrt(1.0 + 4.0 * k * abs(rhs)) - 1.0) / (2.0 * k), rhs) if k > 0 else rhs
+    return c2
+
+
+def torques_from_speeds(time_s, pump_speed_rpm, turbine_speed_rpm, params, fluid_velocity_m_s=None, window=None):
+    """Fluid velocity and the torques at meters 4 and 7 from measured speeds: Eq. (16) read backwards.
+
+    ``c2`` is integrated from the speeds (``_fluid_velocity``, stable for any
+    sample interval), the fluid torque follows from Eq. (14), and ``M_P = J1
+    dw1/dt + M``, ``M_T = M - (J2 - J_flywheel) dw2/dt`` with the derivatives
+    of a quadratic Savitzky-Golay filter over ``window`` samples (odd; by
+    default ``smoothing_window`` of the speeds' own noise), which also smooths
+    the speeds.  ``fluid_velocity_m_s`` [m/s] starts ``c2``; by default the
     steady value at the first sample.  Returns ``{"fluid_velocity_m_s",
-    "pump_torque_Nm", "turbine_torque_Nm"}`` arrays [m/s, N m].
+    "pump_torque_Nm", "turbine_torque_Nm", "window"}`` [m/s, N m, samples].
+    ``dimensionless.torques_from_speeds`` is the paper's own explicit Eq. (18).
     """
+    from scipy.signal import savgol_filter
+
+    time_s = np.asarray(time_s, dtype=float)
     w1 = np.asarray(pump_speed_rpm, dtype=float) / RPM
     w2 = np.asarray(turbine_speed_rpm, dtype=float) / RPM
-    w0 = max(float(np.max(np.abs(w1))), 1.0)
-    g = dimensionless.groups(params, w0, turbine_inertia=params.J2 - params.J_flywheel)
+    dt = float(np.median(np.diff(time_s)))
+    turbine_inertia = params.J2 - params.J_flywheel
+    if window is None:
+        window = max(smoothing_window(speed_noise(w1), dt, params.J1),
+                     smoothing_window(speed_noise(w2), dt, turbine_inertia))
+    window = min(window, len(time_s) - (1 - len(time_s) % 2))
+    if window < 3:
+        raise ModelInputError(f"torques from speeds need at least 3 samples, not {len(time_s)}")
+    order = min(2, window - 1)
+    smooth = [savgol_filter(w, window, order) for w in (w1, w2)]
+    rates = [savgol_filter(w, window, order, deriv=1, delta=dt) for w in (w1, w2)]
     if fluid_velocity_m_s is None:
         r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, params.fill)
-        fluid_velocity_m_s = coupling.steady_fluid_velocity(w1[0], w2[0], r1e_sq, params.r2, params.L)
-    x, t1, t2 = dimensionless.torques_from_speeds(w0 * np.asarray(time_s, dtype=float), w1 / w0, w2 / w0, g,
-                                                  x0=fluid_velocity_m_s / g.velocity_scale)
-    return {"fluid_velocity_m_s": x * g.velocity_scale, "pump_torque_Nm": t1 * g.torque_scale,
-            "turbine_torque_Nm": t2 * g.torque_scale}
+        fluid_velocity_m_s = coupling.steady_fluid_velocity(smooth[0][0], smooth[1][0], r1e_sq, params.r2,
+                                                            params.L)
+    c2 = _fluid_velocity(time_s, *smooth, params, fluid_velocity_m_s)
+    area = coupling.circulating_area(params.A2, params.fill)
+    r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, params.fill)
+    fluid = np.array([coupling.fluid_torque(c, a, b, params.rho, area, r1e_sq, params.r2)
+                      for c, a, b in zip(c2, *smooth, strict=True)])
+    return {"fluid_velocity_m_s": c2, "pump_torque_Nm": params.J1 * rates[0] + fluid,
+            "turbine_torque_Nm": fluid - turbine_inertia * rates[1], "window": window}

@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from model import make_parameters, simulate
+from model import dimensionless, make_parameters, simulate
 from model.compare import align, metrics, torques_from_speeds
 from model.fit import FitCancelledError, fit
 from model.importer import Recording, read_recording
@@ -69,6 +69,44 @@ def test_torques_from_speeds_follow_the_model():
     for channel in ("pump_torque_Nm", "turbine_torque_Nm"):
         assert np.max(np.abs(torques[channel][late] - result[channel][late])) < 0.05
     assert np.max(np.abs(torques["fluid_velocity_m_s"][late] - result["fluid_velocity_m_s"][late])) < 0.01
+
+
+def test_torques_from_speeds_stay_stable_at_any_sample_interval():
+    """The explicit Eq. (18) diverged above 0.034 s intervals; the implicit fluid step does not."""
+    result = simulate("mode2", sample_interval=0.1)
+    torques = torques_from_speeds(result["time_s"], result["pump_speed_rpm"], result["turbine_speed_rpm"],
+                                  make_parameters())
+    late = result["time_s"] > 1.5
+    assert all(np.isfinite(torques[c]).all() for c in ("fluid_velocity_m_s", "turbine_torque_Nm"))
+    assert np.max(np.abs(torques["turbine_torque_Nm"][late] - result["turbine_torque_Nm"][late])) < 2.5
+    assert np.max(np.abs(torques["fluid_velocity_m_s"][late] - result["fluid_velocity_m_s"][late])) < 0.3
+
+
+def test_noisy_speeds_give_torques_within_half_a_newton_metre():
+    """2 rpm of noise at 5 ms: the smoothing derivative keeps M_T within 0.5 N m RMS of the truth, where
+    differencing the speeds (the paper's Eq. 18) gives several N m."""
+    result = simulate("mode2", sample_interval=0.005)
+    rng = np.random.default_rng(7)
+    noisy = [result[c] + rng.normal(0.0, 2.0, len(result)) for c in ("pump_speed_rpm", "turbine_speed_rpm")]
+    params = make_parameters()
+    torques = torques_from_speeds(result["time_s"], *noisy, params)
+    late = result["time_s"] > 1.3
+    error = torques["turbine_torque_Nm"][late] - result["turbine_torque_Nm"][late]
+    assert np.sqrt(np.mean(error ** 2)) < 0.5 and torques["window"] > 5, "a window chosen from the noise"
+    w0 = float(np.max(np.abs(noisy[0]))) * np.pi / 30
+    groups = dimensionless.groups(params, w0, turbine_inertia=params.J2 - params.J_flywheel)
+    x0 = result["fluid_velocity_m_s"][0] / groups.velocity_scale
+    _, _, t2 = dimensionless.torques_from_speeds(w0 * result["time_s"], *(n * np.pi / 30 / w0 for n in noisy),
+                                                 groups, x0=x0)
+    differenced = t2[late] * groups.torque_scale - result["turbine_torque_Nm"][late]
+    assert np.sqrt(np.mean(differenced ** 2)) > 3.0
+
+
+def test_a_given_smoothing_window_is_used():
+    result = simulate("mode2", sample_interval=0.005)
+    torques = torques_from_speeds(result["time_s"], result["pump_speed_rpm"], result["turbine_speed_rpm"],
+                                  make_parameters(), window=21)
+    assert torques["window"] == 21
 
 
 def test_fit_recovers_known_parameters_from_a_noisy_recording():
