@@ -127,8 +127,13 @@ def _fit(args):
     names = [name.strip() for name in args.fit.split(",") if name.strip()]
     scenario = args.mode or args.scenario
     offset = _offset(args, recording, simulate(scenario, sample_interval=0.005, **overrides))
-    result = fit(recording, scenario, names, offset=offset, **overrides)
+    result = fit(recording, scenario, names, offset=offset, fit_offset=args.fit_offset, **overrides)
     print("\n".join(result.lines()))
+    if result.offset is not None:
+        print(f"offset = {result.offset:.6g} s (fitted with them)")
+    if len(names) > 1:
+        print("correlation of the fitted values:")
+        print("\n".join(result.correlation_lines()))
     print("before:")
     print("\n".join(_metrics_lines(result.before)))
     print("after:")
@@ -182,6 +187,8 @@ def build_parser():
     _add_source(fitter)
     _add_offset(fitter)
     fitter.add_argument("--fit", required=True, metavar="NAME,NAME", help="parameters to fit, such as L,Phi,J2")
+    fitter.add_argument("--fit-offset", action="store_true",
+                        help="fit the recorder's time offset too, starting from --offset or --align")
     fitter.set_defaults(handler=_fit)
     return parser
 

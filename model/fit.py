@@ -32,11 +32,30 @@ class FitResult:
     after: dict
     evaluations: int
     message: str
+    correlation: dict = dataclasses.field(default_factory=dict)
+    """``{(a, b): r}``: the correlation of the fitted values of ``a`` and ``b``, from the covariance."""
+    at_bound: dict = dataclasses.field(default_factory=dict)
+    """``{name: "lower" | "upper"}`` for each parameter that ended on a bound of its valid range."""
+    offset: float | None = None
+    """The recorder's time offset [s], when it was fitted with the parameters."""
 
     def lines(self):
-        """``NAME = VALUE ± STDERR UNIT``, one per fitted parameter."""
-        return [f"{name} = {value:.6g} ± {self.stderr[name]:.2g} {describe(name)['unit']}".rstrip(" -")
-                for name, value in self.values.items()]
+        """``NAME = VALUE ± STDERR UNIT``, one per fitted parameter, a bound it stuck at named."""
+        lines = []
+        for name, value in self.values.items():
+            line = f"{name} = {value:.6g} ± {self.stderr[name]:.2g} {describe(name)['unit']}".rstrip(" -")
+            if name in self.at_bound:
+                line += f"   (at its {self.at_bound[name]} bound: the best value may lie beyond the valid range)"
+            lines.append(line)
+        return lines
+
+    def correlation_lines(self):
+        """The correlation matrix as text, one row per parameter."""
+        names = list(self.values)
+        width = max(len(name) for name in names)
+        rows = [" " * width + "".join(f"{name:>9}" for name in names)]
+        rows += [f"{a:<{width}}" + "".join(f"{self.correlation[a, b]:9.3f}" for b in names) for a in names]
+        return rows
 
 
 def _check_names(names):
@@ -49,16 +68,21 @@ def _check_names(names):
         raise ModelInputError("each parameter may be fitted once")
 
 
-def fit(recording, scenario, names, *, offset=0.0, channels=None, progress=None, cancelled=None,
+def fit(recording, scenario, names, *, offset=0.0, fit_offset=False, channels=None, progress=None, cancelled=None,
         max_evaluations=200, **fixed):
     """Fit parameters ``names`` so that ``scenario`` reproduces ``recording``.
 
     Residuals are simulated minus measured, each channel divided by its
     measured spread, over the common time span (measured time + ``offset``
-    [s]).  Bounds are the parameters' valid ranges.  ``progress(evaluations,
-    cost)`` is called after every simulation; ``cancelled()`` returning true
-    stops the fit with FitCancelledError.  ``fixed`` are parameters held at given
-    values.  Standard errors come from the Jacobian at the solution.
+    [s]; with ``fit_offset`` the offset is fitted too, within a quarter of the
+    recording's span of the given one).  Bounds are the parameters' valid
+    ranges.  ``progress(evaluations, cost)`` is called after every
+    simulation; ``cancelled()`` returning true stops the fit with
+    FitCancelledError.  ``fixed`` are parameters held at given values.
+    Standard errors and correlations come from the Jacobian at the solution;
+    a parameter that ends on a bound is named in ``at_bound``.  Where a trial
+    cannot be simulated, the residuals are the last simulated ones, grown with
+    the distance from that trial, so that the cost rises smoothly into it.
     """
     names = list(names)
     _check_names(names)
@@ -75,12 +99,21 @@ def fit(recording, scenario, names, *, offset=0.0, channels=None, progress=None,
     scale = np.where(start != 0.0, np.abs(start), 1.0)
     low = np.array([describe(name)["min"] for name in names]) / scale
     high = np.array([describe(name)["max"] for name in names]) / scale
+    reach = 0.25 * float(recording["time_s"][-1] - recording["time_s"][0])
+    if fit_offset:
+        # The offset is the last unknown, in seconds about the given offset.
+        duration = scenario.duration
+        scale, low, high = np.append(scale, 1.0), np.append(low, -reach), np.append(high, reach)
     evaluations = 0
-    cost_of_failure = 1e3
+    last_good = {}
+
+    def unpack(x):
+        values = dict(base, **{name: float(v) for name, v in zip(names, x[:len(names)] * scale[:len(names)],
+                                                                  strict=True)})
+        return values, offset + (float(x[-1]) if fit_offset else 0.0)
 
     def run(x):
-        values = dict(base, **{name: float(v) for name, v in zip(names, x * scale, strict=True)})
-        return simulate(scenario, duration=duration, sample_interval=SAMPLE_INTERVAL, **values)
+        return simulate(scenario, duration=duration, sample_interval=SAMPLE_INTERVAL, **unpack(x)[0])
 
     def residuals(x):
         nonlocal evaluations
@@ -90,27 +123,46 @@ def fit(recording, scenario, names, *, offset=0.0, channels=None, progress=None,
         try:
             result = run(x)
         except ModelInputError:
-            return np.full(len(recording["time_s"]) * len(channels), cost_of_failure)
+            if not last_good:
+                raise
+            return last_good["vector"] * (1.0 + 10.0 * float(np.linalg.norm(x - last_good["x"])))
+        shift = unpack(x)[1]
         parts = []
         for channel in channels:
-            error = (_simulated_at(recording, result, channel, offset) - recording[channel]) / spans[channel]
+            error = (_simulated_at(recording, result, channel, shift) - recording[channel]) / spans[channel]
             parts.append(np.nan_to_num(error, nan=0.0))
         vector = np.concatenate(parts)
+        last_good.update(x=np.array(x, dtype=float), vector=vector)
         if progress is not None:
             progress(evaluations, float(0.5 * vector @ vector))
         return vector
 
-    before = metrics(recording, run(np.ones(len(names))), offset, channels)
-    solution = least_squares(residuals, np.ones(len(names)), bounds=(low, high), x_scale="jac", diff_step=1e-4,
+    first = np.append(np.ones(len(names)), 0.0) if fit_offset else np.ones(len(names))
+    before = metrics(recording, run(first), offset, channels)
+    solution = least_squares(residuals, first, bounds=(low, high), x_scale="jac", diff_step=1e-4,
                              max_nfev=max_evaluations)
-    values = {name: float(v) for name, v in zip(names, solution.x * scale, strict=True)}
-    dof = max(1, solution.fun.size - len(names))
+    values, fitted_offset = unpack(solution.x)
+    values = {name: values[name] for name in names}
+    dof = max(1, solution.fun.size - solution.x.size)
     jacobian = solution.jac
     try:
         covariance = np.linalg.inv(jacobian.T @ jacobian) * (2.0 * solution.cost / dof)
-        errors = np.sqrt(np.clip(np.diag(covariance), 0.0, None)) * scale
+        sigma = np.sqrt(np.clip(np.diag(covariance), 0.0, None))
+        correlation = covariance / np.outer(sigma, sigma)
     except np.linalg.LinAlgError:
-        errors = np.full(len(names), np.inf)
-    after = metrics(recording, run(solution.x), offset, channels)
-    return FitResult(values, {name: float(e) for name, e in zip(names, errors, strict=True)},
-                     {name: base[name] for name in names}, before, after, evaluations, solution.message)
+        sigma = np.full(solution.x.size, np.inf)
+        correlation = np.full((solution.x.size, solution.x.size), np.nan)
+    errors = sigma * scale
+    near = 1e-4 * (high - low)
+    at_bound = {}
+    for index, name in enumerate(names):
+        if solution.active_mask[index] < 0 or solution.x[index] - low[index] <= near[index]:
+            at_bound[name] = "lower"
+        elif solution.active_mask[index] > 0 or high[index] - solution.x[index] <= near[index]:
+            at_bound[name] = "upper"
+    after = metrics(recording, run(solution.x), fitted_offset, channels)
+    return FitResult(values, {name: float(e) for name, e in zip(names, errors, strict=False)},
+                     {name: base[name] for name in names}, before, after, evaluations, solution.message,
+                     correlation={(a, b): float(correlation[i, j]) for i, a in enumerate(names)
+                                  for j, b in enumerate(names)},
+                     at_bound=at_bound, offset=fitted_offset if fit_offset else None)

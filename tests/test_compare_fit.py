@@ -175,3 +175,25 @@ def test_cli_errors_are_one_line(tmp_path, args, message):
     done = cli(*args)
     assert done.returncode == 2 and "Traceback" not in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1 and message in done.stderr, done.stderr
+
+
+def test_a_fit_reports_correlations_and_can_fit_the_recorders_offset():
+    recording = read_recording(ROOT / "assets" / "synthetic-braking.csv")
+    result = fit(recording, "braking", ["L", "J2"], fit_offset=True)
+    assert result.offset == pytest.approx(0.5, abs=0.01), "the sample's recorder started 0.5 s into the run"
+    assert result.values["J2"] == pytest.approx(0.38, rel=0.02)
+    for a in result.values:
+        assert result.correlation[a, a] == pytest.approx(1.0)
+        for b in result.values:
+            assert result.correlation[a, b] == pytest.approx(result.correlation[b, a])
+            assert -1.0 - 1e-9 <= result.correlation[a, b] <= 1.0 + 1e-9
+    assert result.correlation_lines()[0].split() == ["L", "J2"]
+
+
+def test_a_parameter_pushed_to_its_bound_is_flagged():
+    """A recording made with a full coupling: the fitted fill ends on its upper bound, 1."""
+    recording = simulate("mode2", fill=1.0, sample_interval=0.005)
+    result = fit(recording, "mode2", ["fill", "L"], channels=["turbine_speed_rpm"])
+    assert result.values["fill"] == pytest.approx(1.0)
+    assert result.at_bound == {"fill": "upper"}
+    assert "at its upper bound" in result.lines()[0] and "bound" not in result.lines()[1]
