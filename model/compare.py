@@ -94,10 +94,9 @@ def smoothing_window(noise, dt, inertia, torque_noise=TORQUE_NOISE_NM):
     return samples if samples % 2 else samples + 1
 
 
-def _fluid_velocity(time_s, w1, w2, params, c0):
+def _fluid_velocity(time_s, w1, w2, params, r1e_sq, c0):
     """``c2`` [m/s] from the fluid line of Eq. (16) with the measured speeds, by the implicit trapezoidal
     rule: each step solves ``c + k c|c| = rhs`` in closed form, stable for any sample interval."""
-    r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, params.fill)
     drive = 0.5 * (params.r2 ** 2 - r1e_sq) * (w1 * w1 - w2 * w2) / params.Phi
     damping = 0.5 * params.L / params.Phi
     c2 = np.empty_like(w1)
@@ -140,13 +139,12 @@ def torques_from_speeds(time_s, pump_speed_rpm, turbine_speed_rpm, params, fluid
     order = min(2, window - 1)
     smooth = [savgol_filter(w, window, order) for w in (w1, w2)]
     rates = [savgol_filter(w, window, order, deriv=1, delta=dt) for w in (w1, w2)]
+    r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, params.fill)
     if fluid_velocity_m_s is None:
-        r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, params.fill)
         fluid_velocity_m_s = coupling.steady_fluid_velocity(smooth[0][0], smooth[1][0], r1e_sq, params.r2,
                                                             params.L)
-    c2 = _fluid_velocity(time_s, *smooth, params, fluid_velocity_m_s)
+    c2 = _fluid_velocity(time_s, *smooth, params, r1e_sq, fluid_velocity_m_s)
     area = coupling.circulating_area(params.A2, params.fill)
-    r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, params.fill)
     fluid = np.array([coupling.fluid_torque(c, a, b, params.rho, area, r1e_sq, params.r2)
                       for c, a, b in zip(c2, *smooth, strict=True)])
     return {"fluid_velocity_m_s": c2, "pump_torque_Nm": params.J1 * rates[0] + fluid,

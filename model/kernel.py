@@ -30,7 +30,6 @@ _loss_power = jit(coupling.loss_power)
 _induction_circuit = jit(motor.induction_circuit)
 _constant_torque = jit(motor.constant_torque)
 _relay_heating_rate = jit(relay.heating_rate)
-_relay_time_constant = jit(relay.time_constant)
 _oil_temperature_rate = jit(thermal.oil_temperature_rate)
 _drain_rate = jit(thermal.drain_rate)
 
@@ -43,16 +42,16 @@ PACKED_PARAMETERS = ("rho", "r1", "r2", "A2", "Phi", "L", "J1", "J2", "J_flywhee
                      "motor_model", "motor_torque", "motor_voltage", "motor_frequency",
                      "motor_pole_pairs", "Rs", "Rr", "Ls", "Lr", "Lm", "clutch_capacity",
                      "brake_torque", "brake_lock_torque", "heat_capacity", "cooling_conductance",
-                     "ambient_temperature", "plug_temperature", "drain_time", "relay_class", "relay_current",
+                     "ambient_temperature", "plug_temperature", "drain_time", "relay_time_constant", "relay_current",
                      "coupling")
 (P_RHO, P_R1, P_R2, P_A2, P_PHI, P_L, P_J1, P_J2, P_JFLY, P_JMOTOR, P_MOTOR_MODEL, P_MOTOR_TORQUE,
  P_VOLTAGE, P_FREQUENCY, P_POLE_PAIRS, P_RS, P_RR, P_LS, P_LR, P_LM, P_CLUTCH_CAPACITY,
  P_BRAKE_TORQUE, P_BRAKE_LOCK_TORQUE, P_HEAT_CAPACITY, P_COOLING, P_AMBIENT, P_PLUG,
- P_DRAIN_TIME, P_RELAY_CLASS, P_RELAY_CURRENT, P_COUPLING) = range(len(PACKED_PARAMETERS))
+ P_DRAIN_TIME, P_RELAY_TAU, P_RELAY_CURRENT, P_COUPLING) = range(len(PACKED_PARAMETERS))
 COUPLING_RIGID = 1.0
 """``coupling`` packed: 1 for a rigid shaft in place of the fluid coupling, 0 for the fluid."""
 RELAY_OFF = 0.0
-"""``relay_class`` packed: the class in seconds, 0 when the relay is off."""
+"""``relay_time_constant`` packed, from ``relay_class`` (``relay.time_constant``) [s]: 0 when the relay is off."""
 MOTOR_CONSTANT = 1.0
 
 MODES = ("motor_on", "clutch_engaged", "clutch_slip", "brake_locked", "brake_slip", "plug_melted", "drained",
@@ -91,7 +90,7 @@ def motor_drive(speed, p, m):
 @jit
 def relay_on(p):
     """Whether the overload relay watches the current (on, and a motor with a circuit)."""
-    return p[P_RELAY_CLASS] != RELAY_OFF and p[P_MOTOR_MODEL] != MOTOR_CONSTANT
+    return p[P_RELAY_TAU] != RELAY_OFF and p[P_MOTOR_MODEL] != MOTOR_CONSTANT
 
 
 @jit
@@ -168,8 +167,7 @@ def _shafts(y, p, drive, current, clutch, shaft, brake, dwm, dw1, dw2, loss, dyd
     dydt[E_BRAKE] = brake * w2
     dydt[E_CLUTCH] = clutch * (wm - w1)
     if relay_on(p):
-        dydt[RELAY] = _relay_heating_rate(y[RELAY], current, p[P_RELAY_CURRENT],
-                                          _relay_time_constant(p[P_RELAY_CLASS]))
+        dydt[RELAY] = _relay_heating_rate(y[RELAY], current, p[P_RELAY_CURRENT], p[P_RELAY_TAU])
     else:
         dydt[RELAY] = 0.0
     obs[OBS_MOTOR] = drive

@@ -90,7 +90,7 @@ def constant_torque(speed, torque, frequency, pole_pairs):
     [Hz] and ``pole_pairs`` [-] the torque falls linearly to zero, and beyond
     it the drive gives none (in either direction of rotation).
     """
-    limit = 2.0 * math.pi * frequency / pole_pairs
+    limit = 2.0 * math.pi * frequency / pole_pairs  # synchronous_speed, inline: numba compiles this alone
     ahead = speed if torque >= 0.0 else -speed
     edge = (1.0 - OVERSPEED_BAND) * limit
     if ahead <= edge:

@@ -70,7 +70,8 @@ def pack(params):
     """The parameters as the float array the kernel reads (``kernel.PACKED_PARAMETERS``)."""
     values = params.as_dict()
     values["motor_model"] = k.MOTOR_CONSTANT if values["motor_model"] == "constant" else 0.0
-    values["relay_class"] = k.RELAY_OFF if values["relay_class"] == "off" else float(values["relay_class"])
+    trip_class = values["relay_class"]
+    values["relay_time_constant"] = k.RELAY_OFF if trip_class == "off" else relay.time_constant(float(trip_class))
     values["coupling"] = k.COUPLING_RIGID if values["coupling"] == "rigid" else 0.0
     return np.array([float(values[name]) for name in k.PACKED_PARAMETERS])
 
@@ -326,7 +327,7 @@ class Simulator:
         heat = self._y[k.RELAY]
         if heat <= relay.RESET_LEVEL or not k.relay_on(self._p):
             return None
-        wait = relay.time_constant(float(self.params.relay_class)) * math.log(heat / relay.RESET_LEVEL)
+        wait = self._p[k.P_RELAY_TAU] * math.log(heat / relay.RESET_LEVEL)
         return (f"the overload relay tripped and is still hot: it can be reset, and the motor started, in about "
                 f"{wait:.0f} s (relay_class = {self.params.relay_class})")
 
