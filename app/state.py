@@ -103,7 +103,8 @@ def _range_text(field):
 
 def _check_input(field, value):
     """A message if ``value`` is not a number inside the input's range, else None (a choice is checked by param)."""
-    if field in FIELDS and FIELDS[field][1] is None or _in_range(field, value):
+    is_choice = field in FIELDS and FIELDS[field][1] is None
+    if is_choice or _in_range(field, value):
         return None
     label = "Playback speed" if field == "playback" else FIELDS[field][2]
     return f"{label} = {value!r} is outside its valid range {_range_text(field)}"
