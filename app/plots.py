@@ -43,12 +43,14 @@ from bokeh.models import (
 from bokeh.plotting import figure
 from bokeh.transform import transform
 
+from model.schema import RPM
+
 PLOTTED = ("time_s", "motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm", "fluid_velocity_m_s",
            "motor_torque_Nm", "pump_torque_Nm", "turbine_torque_Nm", "brake_torque_Nm", "oil_temperature_C",
            "slip")
 SENT = (*PLOTTED, "fill", "fluid_torque_Nm")
 """The columns a page receives: the plotted ones, and what the schematic and the operating point show."""
-UNITS = {"speed": {"rpm": 1.0, "rad/s": math.pi / 30.0}, "torque": {"N m": 1.0, "daN m": 0.1}}
+UNITS = {"speed": {"rpm": 1.0, "rad/s": 1.0 / RPM}, "torque": {"N m": 1.0, "daN m": 0.1}}
 """Unit kind -> {unit: factor from the schema's unit}."""
 UNIT_LABELS = {"rpm": "rpm", "rad/s": "rad/s", "N m": "N·m", "daN m": "daN·m"}
 DEFAULT_UNITS = {"speed": "rpm", "torque": "N m"}

@@ -6,14 +6,14 @@ import numpy as np
 
 from . import coupling
 from .errors import ModelInputError
+from .schema import RPM
 
 COMPARED = ("motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm", "fluid_velocity_m_s", "motor_torque_Nm",
             "pump_torque_Nm", "turbine_torque_Nm", "brake_torque_Nm", "oil_temperature_C")
 """Channels that metrics and fits consider, when both runs have them."""
-RPM = 30.0 / math.pi
 
 
-def _simulated_at(recording, result, channel, offset):
+def simulated_at(recording, result, channel, offset):
     """Simulated ``channel`` at the measured times shifted by ``offset`` [s], NaN outside the run."""
     return np.interp(recording["time_s"] + offset, result["time_s"], result[channel], left=np.nan, right=np.nan)
 
@@ -27,7 +27,7 @@ def metrics(recording, result, offset=0.0, channels=None):
     channels = [c for c in (channels or COMPARED) if c in recording.columns]
     table = {}
     for channel in channels:
-        simulated = _simulated_at(recording, result, channel, offset)
+        simulated = simulated_at(recording, result, channel, offset)
         measured = recording[channel]
         keep = np.isfinite(simulated) & np.isfinite(measured)
         if keep.sum() < 2:
@@ -59,7 +59,7 @@ def align(recording, result, channel="turbine_speed_rpm", max_shift=None):
     measured = recording[channel]
     best, best_error = 0.0, np.inf
     for shift in shifts:
-        simulated = _simulated_at(recording, result, channel, shift)
+        simulated = simulated_at(recording, result, channel, shift)
         keep = np.isfinite(simulated) & np.isfinite(measured)
         if keep.sum() < 0.5 * measured.size:
             continue

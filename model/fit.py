@@ -5,7 +5,7 @@ import dataclasses
 import numpy as np
 from scipy.optimize import least_squares
 
-from .compare import COMPARED, _simulated_at, metrics
+from .compare import COMPARED, metrics, simulated_at
 from .errors import ModelInputError
 from .parameters import describe, make_parameters
 from .scenario import load_scenario
@@ -129,7 +129,7 @@ def fit(recording, scenario, names, *, offset=0.0, fit_offset=False, channels=No
         shift = unpack(x)[1]
         parts = []
         for channel in channels:
-            error = (_simulated_at(recording, result, channel, shift) - recording[channel]) / spans[channel]
+            error = (simulated_at(recording, result, channel, shift) - recording[channel]) / spans[channel]
             parts.append(np.nan_to_num(error, nan=0.0))
         vector = np.concatenate(parts)
         last_good.update(x=np.array(x, dtype=float), vector=vector)

@@ -1,23 +1,22 @@
 """A run's output in the project's column schema (``schema.COLUMNS``)."""
 
 import copy
-import math
 
 import numpy as np
 
-from . import kernel as k
+from . import bench
+from .bench import OBS, S
 from .coupling import circulating_area, fluid_kinetic_energy
 from .relay import TRIP_LEVEL
-from .schema import COLUMN_NAMES
-
-RPM = 30.0 / math.pi
+from .schema import COLUMN_NAMES, RPM
 
 
 def _columns(rows, params):
     """Schema columns from raw rows ``[time, state..., observed...]``."""
-    state = rows[:, 1:1 + k.N_STATE]
-    obs = rows[:, 1 + k.N_STATE:]
-    c2, wm, w1, w2, fill = (state[:, i] for i in (k.C2, k.WM, k.W1, k.W2, k.FILL))
+    state = rows[:, 1:1 + bench.N_STATE]
+    obs = rows[:, 1 + bench.N_STATE:]
+    c2, wm, w1, w2, fill = (state[:, i] for i in (S.fluid_velocity, S.motor_speed, S.pump_speed, S.turbine_speed,
+                                                   S.fill))
     kinetic = (0.5 * (params.J_motor * wm ** 2 + params.J1 * w1 ** 2 + params.J2 * w2 ** 2)
                + fluid_kinetic_energy(c2, params.rho, circulating_area(params.A2, fill), params.Phi))
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -28,22 +27,22 @@ def _columns(rows, params):
         "pump_speed_rpm": w1 * RPM,
         "turbine_speed_rpm": w2 * RPM,
         "fluid_velocity_m_s": c2,
-        "motor_torque_Nm": obs[:, k.OBS_MOTOR],
-        "pump_torque_Nm": obs[:, k.OBS_PUMP],
-        "turbine_torque_Nm": obs[:, k.OBS_TURBINE],
-        "brake_torque_Nm": obs[:, k.OBS_BRAKE],
-        "oil_temperature_C": state[:, k.TOIL],
-        "energy_motor_J": state[:, k.E_MOTOR],
-        "energy_brake_J": state[:, k.E_BRAKE],
-        "energy_hydraulic_loss_J": state[:, k.E_HYDRAULIC],
-        "energy_clutch_loss_J": state[:, k.E_CLUTCH],
+        "motor_torque_Nm": obs[:, OBS.motor_torque],
+        "pump_torque_Nm": obs[:, OBS.pump_torque],
+        "turbine_torque_Nm": obs[:, OBS.turbine_torque],
+        "brake_torque_Nm": obs[:, OBS.brake_torque],
+        "oil_temperature_C": state[:, S.oil_temperature],
+        "energy_motor_J": state[:, S.energy_motor],
+        "energy_brake_J": state[:, S.energy_brake],
+        "energy_hydraulic_loss_J": state[:, S.energy_hydraulic_loss],
+        "energy_clutch_loss_J": state[:, S.energy_clutch_loss],
         "energy_kinetic_J": kinetic,
-        "fluid_torque_Nm": obs[:, k.OBS_FLUID],
+        "fluid_torque_Nm": obs[:, OBS.fluid_torque],
         "slip": slip,
         "fill": fill,
-        "hydraulic_loss_W": obs[:, k.OBS_LOSS],
-        "motor_current_A": obs[:, k.OBS_CURRENT],
-        "relay_thermal_state": state[:, k.RELAY] / TRIP_LEVEL,
+        "hydraulic_loss_W": obs[:, OBS.loss_power],
+        "motor_current_A": obs[:, OBS.motor_current],
+        "relay_thermal_state": state[:, S.relay_heat] / TRIP_LEVEL,
     }
 
 
@@ -55,7 +54,7 @@ class Result:
     """
 
     def __init__(self, rows, params, scenario="", events=(), warnings=()):
-        self.columns = _columns(np.asarray(rows, dtype=float).reshape(-1, 1 + k.N_STATE + k.N_OBS), params)
+        self.columns = _columns(np.asarray(rows, dtype=float).reshape(-1, 1 + bench.N_STATE + bench.N_OBS), params)
         self.parameters = params.as_dict()
         self.scenario = scenario
         self.events = list(events)

@@ -1,5 +1,10 @@
 """The one column schema of a run: simulator output, CSV downloads and uploads."""
 
+import math
+
+RPM = 30.0 / math.pi
+"""Revolutions per minute in one radian per second: the schema's speeds are in rpm, the physics' in rad/s."""
+
 COLUMNS = (
     ("time_s", "s", "Time since the start of the run"),
     ("motor_speed_rpm", "rpm", "Motor speed (tachometer 1)"),

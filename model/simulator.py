@@ -1,7 +1,7 @@
 """The stepping simulator of the bench, and ``simulate`` which runs it to the end.
 
 ``Simulator`` holds the hybrid state of the bench (Fig. 4 of [1]) and
-advances it with the compiled integrators of ``kernel``.  Scenario events
+advances it with the compiled integrators of ``integrators``.  Scenario events
 fire at their times; ``apply`` acts at the present time, the way a hand on
 the bench would.  Every switch of the friction elements (stick, slip), the
 fusible plug and the drain is an event located by the integrator.
@@ -14,17 +14,17 @@ import math
 
 import numpy as np
 
-from . import kernel as k
-from . import relay
+from . import bench, integrators, relay
+from .bench import EV, OBS, M, P, S
 from .coupling import circulating_area, fluid_kinetic_energy
 from .errors import ModelInputError, ParameterError
 from .motor import synchronous_speed
 from .parameters import coerce, fill_warning, is_live, make_parameters
 from .results import Result
 from .scenario import ACTIONS, NO_LOAD, Event, load_scenario
+from .schema import RPM
 from .steady import operating_point
 
-RPM = 30.0 / math.pi
 METHODS = ("adaptive", "paper")
 MAX_SAMPLE_INTERVAL = 10.0
 MAX_STEP = 0.05
@@ -39,11 +39,11 @@ about a second instead of running for minutes."""
 MAX_EVENTS = 5_000
 """Discrete events in one run beyond which the bench is taken to chatter between stick and slip."""
 _STIFFNESS = {
-    k.WM: ("the motor", "J_motor, Rr, motor_pole_pairs, motor_frequency",
+    S.motor_speed: ("the motor", "J_motor, Rr, motor_pole_pairs, motor_frequency",
            "raise J_motor or Rr, or use fewer pole pairs or a higher supply frequency"),
-    k.C2: ("the fluid", "Phi, L, fill", "raise Phi or lower L"),
-    k.W1: ("the pump shaft", "J1", "raise J1"),
-    k.W2: ("the turbine shaft", "J2", "raise J2"),
+    S.fluid_velocity: ("the fluid", "Phi, L, fill", "raise Phi or lower L"),
+    S.pump_speed: ("the pump shaft", "J1", "raise J1"),
+    S.turbine_speed: ("the turbine shaft", "J2", "raise J2"),
 }
 _EVENT_LABELS = {"clutch": ("clutch locked", "clutch slipping"), "brake": ("turbine held", "turbine turning")}
 
@@ -67,13 +67,13 @@ class Checkpoint:
 
 
 def pack(params):
-    """The parameters as the float array the kernel reads (``kernel.PACKED_PARAMETERS``)."""
+    """The parameters as the float array the compiled bench reads (``bench.PACKED_PARAMETERS``)."""
     values = params.as_dict()
-    values["motor_model"] = k.MOTOR_CONSTANT if values["motor_model"] == "constant" else 0.0
+    values["motor_model"] = bench.MOTOR_CONSTANT if values["motor_model"] == "constant" else 0.0
     trip_class = values["relay_class"]
-    values["relay_time_constant"] = k.RELAY_OFF if trip_class == "off" else relay.time_constant(float(trip_class))
-    values["coupling"] = k.COUPLING_RIGID if values["coupling"] == "rigid" else 0.0
-    return np.array([float(values[name]) for name in k.PACKED_PARAMETERS])
+    values["relay_time_constant"] = bench.RELAY_OFF if trip_class == "off" else relay.time_constant(float(trip_class))
+    values["coupling"] = bench.COUPLING_RIGID if values["coupling"] == "rigid" else 0.0
+    return np.array([float(values[name]) for name in bench.PACKED_PARAMETERS])
 
 
 def _check_option(name, value, low, high):
@@ -118,41 +118,41 @@ class Simulator:
         self.time = 0.0
         self._queue = list(self.scenario.events)
         self._y, self._m = self._initial_state()
-        self._armed = np.zeros(k.N_EVENTS, dtype=np.bool_)
+        self._armed = np.zeros(bench.N_EVENTS, dtype=np.bool_)
         self._settle()
         self._warn_fill()
         self._rows.append(self._sample_now())
 
     def _initial_state(self):
         initial = self.scenario.initial
-        m = np.zeros(len(k.MODES), dtype=np.int64)
-        m[k.MODE_MOTOR_ON] = initial.motor == "on"
-        m[k.MODE_CLUTCH] = initial.clutch == "engaged"
-        m[k.MODE_BRAKE_LOCKED] = initial.brake == "locked"
-        y = np.zeros(k.N_STATE)
+        m = np.zeros(len(bench.MODES), dtype=np.int64)
+        m[M.motor_on] = initial.motor == "on"
+        m[M.clutch_engaged] = initial.clutch == "engaged"
+        m[M.brake_locked] = initial.brake == "locked"
+        y = np.zeros(bench.N_STATE)
         if initial.steady:
             point = operating_point(self.params, initial.brake)
-            y[k.WM] = y[k.W1] = point["motor_speed"]
-            y[k.W2] = point["turbine_speed"]
-            y[k.C2] = point["fluid_velocity"]
+            y[S.motor_speed] = y[S.pump_speed] = point["motor_speed"]
+            y[S.turbine_speed] = point["turbine_speed"]
+            y[S.fluid_velocity] = point["fluid_velocity"]
         else:
-            y[k.WM] = (synchronous_speed(self.params.motor_frequency, self.params.motor_pole_pairs)
+            y[S.motor_speed] = (synchronous_speed(self.params.motor_frequency, self.params.motor_pole_pairs)
                        if initial.motor_speed_rpm == NO_LOAD else initial.motor_speed_rpm / RPM)
-            y[k.W1] = initial.pump_speed_rpm / RPM
-            y[k.W2] = initial.turbine_speed_rpm / RPM
-            y[k.C2] = initial.fluid_velocity_m_s
+            y[S.pump_speed] = initial.pump_speed_rpm / RPM
+            y[S.turbine_speed] = initial.turbine_speed_rpm / RPM
+            y[S.fluid_velocity] = initial.fluid_velocity_m_s
         temperature = initial.oil_temperature_C
-        y[k.TOIL] = self.params.ambient_temperature if temperature is None else temperature
-        y[k.FILL] = self.params.fill
+        y[S.oil_temperature] = self.params.ambient_temperature if temperature is None else temperature
+        y[S.fill] = self.params.fill
         if self.params.coupling == "rigid":
-            if initial.steady or y[k.W1] != y[k.W2] or y[k.C2] != 0.0:
+            if initial.steady or y[S.pump_speed] != y[S.turbine_speed] or y[S.fluid_velocity] != 0.0:
                 raise ModelInputError("coupling = 'rigid' joins pump and turbine: start them at one speed with no "
                                       "fluid velocity, and give the speeds rather than initial.steady")
-            y[k.FILL] = 0.0  # a solid shaft holds no oil
-        if initial.steady and k.relay_on(self._p):
+            y[S.fill] = 0.0  # a solid shaft holds no oil
+        if initial.steady and bench.relay_on(self._p):
             # A bench in steady operation has run long enough for its relay to be warm.
-            current = k.motor_drive(y[k.WM], self._p, m)[1]
-            y[k.RELAY] = (current / self.params.relay_current) ** 2
+            current = bench.motor_drive(y[S.motor_speed], self._p, m)[1]
+            y[S.relay_heat] = (current / self.params.relay_current) ** 2
         return y, m
 
     # --- discrete logic -------------------------------------------------
@@ -161,12 +161,12 @@ class Simulator:
         """Clutch and brake torques at the present state with the clutch and the brake stuck, or slipping as
         ``clutch_slip`` and ``brake_slip`` say."""
         m = self._m.copy()
-        m[k.MODE_CLUTCH_SLIP] = clutch_slip
-        m[k.MODE_BRAKE_SLIP] = brake_slip
-        dydt = np.empty(k.N_STATE)
-        obs = np.empty(k.N_OBS)
-        k.evaluate(self._y, self._p, m, dydt, obs)
-        return obs[k.OBS_PUMP], obs[k.OBS_FLUID]
+        m[M.clutch_slip] = clutch_slip
+        m[M.brake_slip] = brake_slip
+        dydt = np.empty(bench.N_STATE)
+        obs = np.empty(bench.N_OBS)
+        bench.evaluate(self._y, self._p, m, dydt, obs)
+        return obs[OBS.pump_torque], obs[OBS.fluid_torque]
 
     def _settle(self):
         """Choose stick or slip for clutch and brake, and arm the events.
@@ -177,25 +177,25 @@ class Simulator:
         """
         y, m = self._y, self._m
         # On a rigid shaft each element carries what the other passes: a turning brake sets the clutch's load.
-        clutch_torque = self._required_torques(brake_slip=np.sign(y[k.W2]))[0]
-        if m[k.MODE_CLUTCH] == 0:
-            m[k.MODE_CLUTCH_SLIP] = 0
-        elif y[k.WM] != y[k.W1]:
-            m[k.MODE_CLUTCH_SLIP] = np.sign(y[k.WM] - y[k.W1])
+        clutch_torque = self._required_torques(brake_slip=np.sign(y[S.turbine_speed]))[0]
+        if m[M.clutch_engaged] == 0:
+            m[M.clutch_slip] = 0
+        elif y[S.motor_speed] != y[S.pump_speed]:
+            m[M.clutch_slip] = np.sign(y[S.motor_speed] - y[S.pump_speed])
         else:
-            m[k.MODE_CLUTCH_SLIP] = 0 if abs(clutch_torque) <= self.params.clutch_capacity else np.sign(
+            m[M.clutch_slip] = 0 if abs(clutch_torque) <= self.params.clutch_capacity else np.sign(
                 clutch_torque)
-        if y[k.W2] != 0.0:
-            m[k.MODE_BRAKE_SLIP] = np.sign(y[k.W2])
+        if y[S.turbine_speed] != 0.0:
+            m[M.brake_slip] = np.sign(y[S.turbine_speed])
         else:
-            brake_torque = self._required_torques(clutch_slip=m[k.MODE_CLUTCH_SLIP])[1]
-            capacity = k.brake_capacity(self._p, m)
-            m[k.MODE_BRAKE_SLIP] = 0 if abs(brake_torque) <= capacity else np.sign(brake_torque)
-        g = np.empty(k.N_EVENTS)
-        k.event_values(y, self._p, m, g)
-        slipping = {k.EV_CLUTCH: m[k.MODE_CLUTCH] == 1 and m[k.MODE_CLUTCH_SLIP] != 0,
-                    k.EV_BRAKE: m[k.MODE_BRAKE_SLIP] != 0}
-        for event in range(k.N_EVENTS):
+            brake_torque = self._required_torques(clutch_slip=m[M.clutch_slip])[1]
+            capacity = bench.brake_capacity(self._p, m)
+            m[M.brake_slip] = 0 if abs(brake_torque) <= capacity else np.sign(brake_torque)
+        g = np.empty(bench.N_EVENTS)
+        bench.event_values(y, self._p, m, g)
+        slipping = {EV.clutch: m[M.clutch_engaged] == 1 and m[M.clutch_slip] != 0,
+                    EV.brake: m[M.brake_slip] != 0}
+        for event in range(bench.N_EVENTS):
             # A slip that has just begun sits at zero relative speed; it may only end once it has grown.
             self._armed[event] = g[event] > 0.0 if slipping.get(event, False) else True
 
@@ -210,49 +210,49 @@ class Simulator:
 
     def _snap_clutch(self):
         y, jm, j1 = self._y, self.params.J_motor, self.params.J1
-        w = (jm * y[k.WM] + j1 * y[k.W1]) / (jm + j1)
-        y[k.E_CLUTCH] += 0.5 * (jm * y[k.WM] ** 2 + j1 * y[k.W1] ** 2 - (jm + j1) * w * w)
-        y[k.WM] = y[k.W1] = w
+        w = (jm * y[S.motor_speed] + j1 * y[S.pump_speed]) / (jm + j1)
+        y[S.energy_clutch_loss] += 0.5 * (jm * y[S.motor_speed] ** 2 + j1 * y[S.pump_speed] ** 2 - (jm + j1) * w * w)
+        y[S.motor_speed] = y[S.pump_speed] = w
 
     def _snap_turbine(self):
         y = self._y
-        y[k.E_BRAKE] += 0.5 * self.params.J2 * y[k.W2] ** 2
-        y[k.W2] = 0.0
+        y[S.energy_brake] += 0.5 * self.params.J2 * y[S.turbine_speed] ** 2
+        y[S.turbine_speed] = 0.0
 
     def _fluid_energy(self, fill):
-        return fluid_kinetic_energy(self._y[k.C2], self.params.rho, circulating_area(self.params.A2, fill),
+        return fluid_kinetic_energy(self._y[S.fluid_velocity], self.params.rho, circulating_area(self.params.A2, fill),
                                     self.params.Phi)
 
     def _on_bench_event(self, event):
         m = self._m
-        name = k.EVENTS[event]
-        if event == k.EV_CLUTCH:
-            if m[k.MODE_CLUTCH_SLIP] != 0:
+        name = bench.EVENTS[event]
+        if event == EV.clutch:
+            if m[M.clutch_slip] != 0:
                 self._snap_clutch()
             self._settle()
-            self._log(name, _EVENT_LABELS[name][int(m[k.MODE_CLUTCH_SLIP] != 0)], "bench")
-        elif event == k.EV_BRAKE:
-            if m[k.MODE_BRAKE_SLIP] != 0:
+            self._log(name, _EVENT_LABELS[name][int(m[M.clutch_slip] != 0)], "bench")
+        elif event == EV.brake:
+            if m[M.brake_slip] != 0:
                 self._snap_turbine()
             self._settle()
-            self._log(name, _EVENT_LABELS[name][int(m[k.MODE_BRAKE_SLIP] != 0)], "bench")
-        elif event == k.EV_PLUG:
-            m[k.MODE_PLUG] = 1
+            self._log(name, _EVENT_LABELS[name][int(m[M.brake_slip] != 0)], "bench")
+        elif event == EV.plug:
+            m[M.plug_melted] = 1
             self._settle()
             self._log("plug_melted", "fusible plug melted", "bench")
             self.warnings.append(
-                f"the fusible plug melted at t = {self.time:.2f} s (oil at {self._y[k.TOIL]:.0f} degC): "
+                f"the fusible plug melted at t = {self.time:.2f} s (oil at {self._y[S.oil_temperature]:.0f} degC): "
                 "the oil drains and the coupling stops transmitting torque")
-        elif event == k.EV_DRAIN:
-            self._y[k.E_HYDRAULIC] += self._fluid_energy(self._y[k.FILL])
-            self._y[k.FILL] = 0.0
-            m[k.MODE_DRAINED] = 1
+        elif event == EV.drain:
+            self._y[S.energy_hydraulic_loss] += self._fluid_energy(self._y[S.fill])
+            self._y[S.fill] = 0.0
+            m[M.drained] = 1
             self._settle()
             self._log("drained", "coupling drained", "bench")
         else:
-            current = k.motor_drive(self._y[k.WM], self._p, m)[1]
-            m[k.MODE_MOTOR_ON] = 0
-            m[k.MODE_RELAY_TRIPPED] = 1
+            current = bench.motor_drive(self._y[S.motor_speed], self._p, m)[1]
+            m[M.motor_on] = 0
+            m[M.relay_tripped] = 1
             self._settle()
             self._log("relay_tripped", "relay tripped", "bench")
             self.warnings.append(
@@ -261,7 +261,7 @@ class Simulator:
                 f"{current:.1f} A: the motor is off")
 
     def _warn_fill(self):
-        warning = fill_warning(self._y[k.FILL])
+        warning = fill_warning(self._y[S.fill])
         if warning and warning not in self.warnings:
             self.warnings.append(warning)
 
@@ -273,17 +273,17 @@ class Simulator:
                 raise ParameterError(f"{name} cannot change during a run; start a new run with it")
         params = make_parameters(self.params, **checked)
         if "fill" in checked:
-            if self._m[k.MODE_PLUG]:
+            if self._m[M.plug_melted]:
                 raise ParameterError("fill cannot be set after the fusible plug has melted; start a new run")
-            y, old, new = self._y, self._y[k.FILL], checked["fill"]
+            y, old, new = self._y, self._y[S.fill], checked["fill"]
             if new > old:
                 # Fresh oil joins at rest: the stream's momentum is shared, the rest is a mixing loss.
                 before = self._fluid_energy(old)
-                y[k.C2] *= old / new
-                y[k.E_HYDRAULIC] += before - self._fluid_energy(new)
+                y[S.fluid_velocity] *= old / new
+                y[S.energy_hydraulic_loss] += before - self._fluid_energy(new)
             else:
-                y[k.E_HYDRAULIC] += self._fluid_energy(old) - self._fluid_energy(new)
-            y[k.FILL] = new
+                y[S.energy_hydraulic_loss] += self._fluid_energy(old) - self._fluid_energy(new)
+            y[S.fill] = new
         self.params = params
         self._p = pack(params)
         self._warn_fill()
@@ -304,7 +304,7 @@ class Simulator:
         if action == "set":
             self._set(values)
         elif action in ("motor_on", "motor_off"):
-            hot = action == "motor_on" and m[k.MODE_RELAY_TRIPPED] and self._relay_still_hot()
+            hot = action == "motor_on" and m[M.relay_tripped] and self._relay_still_hot()
             if hot and source != "scenario":
                 raise ModelInputError(hot)
             if hot:
@@ -313,29 +313,29 @@ class Simulator:
                 self._log(action, "motor on refused: relay tripped", source)
                 return
             if action == "motor_on":
-                m[k.MODE_RELAY_TRIPPED] = 0
-            m[k.MODE_MOTOR_ON] = action == "motor_on"
+                m[M.relay_tripped] = 0
+            m[M.motor_on] = action == "motor_on"
         elif action in ("clutch_engage", "clutch_release"):
-            m[k.MODE_CLUTCH] = action == "clutch_engage"
+            m[M.clutch_engaged] = action == "clutch_engage"
         else:
-            m[k.MODE_BRAKE_LOCKED] = action == "brake_lock"
+            m[M.brake_locked] = action == "brake_lock"
         self._settle()
         self._log(action, Event(self.time, action, values).label, source)
 
     def _relay_still_hot(self):
         """Why a tripped relay cannot be reset yet, or None once it has cooled enough."""
-        heat = self._y[k.RELAY]
-        if heat <= relay.RESET_LEVEL or not k.relay_on(self._p):
+        heat = self._y[S.relay_heat]
+        if heat <= relay.RESET_LEVEL or not bench.relay_on(self._p):
             return None
-        wait = self._p[k.P_RELAY_TAU] * math.log(heat / relay.RESET_LEVEL)
+        wait = self._p[P.relay_time_constant] * math.log(heat / relay.RESET_LEVEL)
         return (f"the overload relay tripped and is still hot: it can be reset, and the motor started, in about "
                 f"{wait:.0f} s (relay_class = {self.params.relay_class})")
 
     # --- integration ----------------------------------------------------
 
     def _sample_now(self):
-        row = np.empty(k.N_STATE + k.N_OBS)
-        k.record(self._y, self._p, self._m, row)
+        row = np.empty(bench.N_STATE + bench.N_OBS)
+        bench.record(self._y, self._p, self._m, row)
         return np.concatenate(([self.time], row))[None, :]
 
     def _integrate(self, t_end):
@@ -343,24 +343,24 @@ class Simulator:
         first = self._next_sample
         last = math.floor(t_end / self.sample_interval + 1e-9)
         times = np.arange(first, last + 1) * self.sample_interval
-        samples = np.empty((times.size, k.N_STATE + k.N_OBS))
+        samples = np.empty((times.size, bench.N_STATE + bench.N_OBS))
         if self.method == "adaptive":
-            status, t, h, n, event, steps = k.integrate_adaptive(
+            status, t, h, n, event, steps = integrators.integrate_adaptive(
                 self.time, self._y, t_end, self._h, self.rtol, self.atol, MAX_STEP, self._p, self._m,
                 self._armed, times, samples, self._steps_left)
             self._h = h
             self._steps_left -= steps
         else:
-            status, t, h, n, event, steps = k.integrate_paper(
+            status, t, h, n, event, steps = integrators.integrate_paper(
                 self.time, self._y, t_end, self.step, self._p, self._m, self._armed, times, samples)
         self.steps += steps
-        if status == k.STATUS_DONE:
+        if status == integrators.STATUS_DONE:
             t = t_end
         if n:
             self._rows.append(np.column_stack((times[:n], samples[:n])))
             self._next_sample = first + n
         self.time = t
-        if status in (k.STATUS_STEP_UNDERFLOW, k.STATUS_STEP_BUDGET):
+        if status in (integrators.STATUS_STEP_UNDERFLOW, integrators.STATUS_STEP_BUDGET):
             raise ModelInputError(self._stiffness_message())
         return event
 
@@ -368,23 +368,23 @@ class Simulator:
         """Why the bench is too stiff to integrate now: its fastest mode (the Jacobian's largest eigenvalue),
         the part that mode moves most, its time constant and what to change."""
         parts = list(_STIFFNESS)
-        obs = np.empty(k.N_OBS)
-        rates = np.empty(k.N_STATE)
-        k.evaluate(self._y, self._p, self._m, rates, obs)
+        obs = np.empty(bench.N_OBS)
+        rates = np.empty(bench.N_STATE)
+        bench.evaluate(self._y, self._p, self._m, rates, obs)
         jacobian = np.empty((len(parts), len(parts)))
         for column, index in enumerate(parts):
             nudged = self._y.copy()
             delta = 1e-6 * max(1.0, abs(nudged[index]))
             nudged[index] += delta
-            nudged_rates = np.empty(k.N_STATE)
-            k.evaluate(nudged, self._p, self._m, nudged_rates, obs)
+            nudged_rates = np.empty(bench.N_STATE)
+            bench.evaluate(nudged, self._p, self._m, nudged_rates, obs)
             jacobian[:, column] = (nudged_rates[parts] - rates[parts]) / delta
         values, vectors = np.linalg.eig(np.nan_to_num(jacobian))
         fastest = int(np.argmax(np.abs(values)))
         moved = parts[int(np.argmax(np.abs(vectors[:, fastest])))]
-        clutch_stuck = self._m[k.MODE_CLUTCH] == 1 and self._m[k.MODE_CLUTCH_SLIP] == 0
-        if moved == k.W1 and clutch_stuck:
-            moved = k.WM  # a stuck clutch makes motor and pump one shaft, and the motor's slope its stiffness
+        clutch_stuck = self._m[M.clutch_engaged] == 1 and self._m[M.clutch_slip] == 0
+        if moved == S.pump_speed and clutch_stuck:
+            moved = S.motor_speed  # a stuck clutch makes motor and pump one shaft, and the motor's slope its stiffness
         part, names, advice = _STIFFNESS[moved]
         if part == "the motor" and self.params.motor_model == "constant":
             names, advice = ("motor_torque, motor_frequency, motor_pole_pairs, J_motor",
@@ -447,7 +447,7 @@ class Simulator:
 
     def _result(self, first_chunk, chunks=None):
         chunks = self._rows[first_chunk:] if chunks is None else chunks
-        rows = np.concatenate(chunks) if chunks else np.empty((0, 1 + k.N_STATE + k.N_OBS))
+        rows = np.concatenate(chunks) if chunks else np.empty((0, 1 + bench.N_STATE + bench.N_OBS))
         return Result(rows, self.params, scenario=self.scenario.name, events=list(self.events),
                       warnings=list(self.warnings))
 
@@ -464,7 +464,7 @@ class Simulator:
     @property
     def modes(self):
         """The discrete state: ``{"motor_on", "clutch_engaged", "clutch_slip", ...}``."""
-        return {name: int(value) for name, value in zip(k.MODES, self._m, strict=True)}
+        return {name: int(value) for name, value in zip(bench.MODES, self._m, strict=True)}
 
 
 def simulate(scenario, *, duration=None, method="adaptive", sample_interval=0.01, rtol=1e-6, atol=1e-8,

@@ -8,7 +8,6 @@ matches that torque to the motor curve and to the brake.
 """
 
 import functools
-import math
 from types import SimpleNamespace
 
 import numpy as np
@@ -17,6 +16,7 @@ from scipy.optimize import brentq
 from . import coupling, motor
 from .errors import ScenarioError
 from .parameters import make_parameters
+from .schema import RPM
 
 
 def _plain(params):
@@ -53,7 +53,7 @@ def characteristic(params=None, pump_speed_rpm=1436.0, fill=None, slips=None):
     """
     params = _plain(make_parameters() if params is None else params)
     slips = np.linspace(0.0, 1.0, 201) if slips is None else np.asarray(slips, dtype=float)
-    w1 = pump_speed_rpm * math.pi / 30.0
+    w1 = pump_speed_rpm / RPM
     torque = np.array([steady_torque(w1, w1 * (1.0 - s), params, fill) for s in slips])
     return {"slip": slips, "turbine_speed_rpm": pump_speed_rpm * (1.0 - slips), "torque_Nm": torque,
             "capacity_factor": capacity_factor(torque, params.rho, w1, 2.0 * params.r2) if w1 else

@@ -27,7 +27,7 @@ DERIVED = {"r1": ("r2", 0.05, 0.95), "J_flywheel": ("J2", 0.0, 0.99), "Lm": ("Ls
 
 @pytest.fixture(scope="module", autouse=True)
 def compiled():
-    """The kernel compiled (or loaded from its cache) before any run is timed."""
+    """The bench compiled (or loaded from its cache) before any run is timed."""
     simulate("runup", duration=0.1)
 
 

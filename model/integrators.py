@@ -1,260 +1,21 @@
-"""Compiled right-hand side and integrators of the bench.
+"""The integrators of the bench's hybrid system (``bench.evaluate``), compiled.
 
-The physics stays in the small pure functions of ``coupling``, ``motor`` and
-``thermal``; this module compiles them with numba and assembles the whole
-bench of Fig. 4 in [1] around them, so the simulator runs at machine speed
-while the same functions remain callable from plain Python.
-
-Layout: the state vector (``C2`` ... ``E_CLUTCH``), the packed parameter
-array (``PACKED_PARAMETERS``), the discrete modes (``MODE_*``) and the
-observed torques (``OBS_*``).  The friction elements (clutch, brake) are
-hybrid: stuck, or slipping in a stored direction, switched by events.
+DOPRI5 with dense output, error control, a step budget and event location
+(``integrate_adaptive``), and the explicit scheme of Eq. (18) in [1]
+(``integrate_paper``).  Both stop at the first armed event so that the
+simulator can switch a mode and resume.
 
 [1] T. Khatir, M. Bouchetara, D. Boutchicha, Mechanika 20(4), 2014.
 """
 
 import math
 
-import numba
 import numpy as np
 
-from . import coupling, motor, relay, thermal
-
-jit = numba.njit(cache=True)
-
-_circulating_area = jit(coupling.circulating_area)
-_inner_radius_sq = jit(coupling.inner_radius_sq)
-_fluid_acceleration = jit(coupling.fluid_acceleration)
-_fluid_torque = jit(coupling.fluid_torque)
-_loss_power = jit(coupling.loss_power)
-_induction_circuit = jit(motor.induction_circuit)
-_constant_torque = jit(motor.constant_torque)
-_relay_heating_rate = jit(relay.heating_rate)
-_oil_temperature_rate = jit(thermal.oil_temperature_rate)
-_drain_rate = jit(thermal.drain_rate)
-
-STATE = ("fluid_velocity", "motor_speed", "pump_speed", "turbine_speed", "oil_temperature", "fill",
-         "energy_motor", "energy_brake", "energy_hydraulic_loss", "energy_clutch_loss", "relay_heat")
-C2, WM, W1, W2, TOIL, FILL, E_MOTOR, E_BRAKE, E_HYDRAULIC, E_CLUTCH, RELAY = range(len(STATE))
-N_STATE = len(STATE)
-
-PACKED_PARAMETERS = ("rho", "r1", "r2", "A2", "Phi", "L", "J1", "J2", "J_flywheel", "J_motor",
-                     "motor_model", "motor_torque", "motor_voltage", "motor_frequency",
-                     "motor_pole_pairs", "Rs", "Rr", "Ls", "Lr", "Lm", "clutch_capacity",
-                     "brake_torque", "brake_lock_torque", "heat_capacity", "cooling_conductance",
-                     "ambient_temperature", "plug_temperature", "drain_time", "relay_time_constant", "relay_current",
-                     "coupling")
-(P_RHO, P_R1, P_R2, P_A2, P_PHI, P_L, P_J1, P_J2, P_JFLY, P_JMOTOR, P_MOTOR_MODEL, P_MOTOR_TORQUE,
- P_VOLTAGE, P_FREQUENCY, P_POLE_PAIRS, P_RS, P_RR, P_LS, P_LR, P_LM, P_CLUTCH_CAPACITY,
- P_BRAKE_TORQUE, P_BRAKE_LOCK_TORQUE, P_HEAT_CAPACITY, P_COOLING, P_AMBIENT, P_PLUG,
- P_DRAIN_TIME, P_RELAY_TAU, P_RELAY_CURRENT, P_COUPLING) = range(len(PACKED_PARAMETERS))
-COUPLING_RIGID = 1.0
-"""``coupling`` packed: 1 for a rigid shaft in place of the fluid coupling, 0 for the fluid."""
-RELAY_OFF = 0.0
-"""``relay_time_constant`` packed, from ``relay_class`` (``relay.time_constant``) [s]: 0 when the relay is off."""
-MOTOR_CONSTANT = 1.0
-
-MODES = ("motor_on", "clutch_engaged", "clutch_slip", "brake_locked", "brake_slip", "plug_melted", "drained",
-         "relay_tripped")
-(MODE_MOTOR_ON, MODE_CLUTCH, MODE_CLUTCH_SLIP, MODE_BRAKE_LOCKED, MODE_BRAKE_SLIP, MODE_PLUG, MODE_DRAINED,
- MODE_RELAY_TRIPPED) = range(len(MODES))
-
-OBSERVED = ("motor_torque", "pump_torque", "fluid_torque", "brake_torque", "turbine_torque", "loss_power",
-            "motor_current")
-OBS_MOTOR, OBS_PUMP, OBS_FLUID, OBS_BRAKE, OBS_TURBINE, OBS_LOSS, OBS_CURRENT = range(len(OBSERVED))
-N_OBS = len(OBSERVED)
-
-EVENTS = ("clutch", "brake", "plug", "drain", "relay")
-EV_CLUTCH, EV_BRAKE, EV_PLUG, EV_DRAIN, EV_RELAY = range(len(EVENTS))
-N_EVENTS = len(EVENTS)
-
-EMPTY_FILL = 1e-4
-"""Below this fill a draining coupling is taken as empty."""
-_RELAY_TRIP = relay.TRIP_LEVEL
+from .bench import N_EVENTS, N_OBS, S, evaluate, event_values, record
+from .compiled import jit
 
 STATUS_DONE, STATUS_EVENT, STATUS_STEP_UNDERFLOW, STATUS_STEP_BUDGET = 0, 1, 2, 3
-
-
-@jit
-def motor_drive(speed, p, m):
-    """Motor air-gap torque [N m] and stator current [A] at ``speed`` [rad/s]: zero when switched off; the
-    constant-torque motor has no circuit, so its current is NaN."""
-    if m[MODE_MOTOR_ON] == 0:
-        return 0.0, 0.0
-    if p[P_MOTOR_MODEL] == MOTOR_CONSTANT:
-        return _constant_torque(speed, p[P_MOTOR_TORQUE], p[P_FREQUENCY], p[P_POLE_PAIRS]), np.nan
-    return _induction_circuit(speed, p[P_VOLTAGE], p[P_FREQUENCY], p[P_POLE_PAIRS],
-                              p[P_RS], p[P_RR], p[P_LS], p[P_LR], p[P_LM])
-
-
-@jit
-def relay_on(p):
-    """Whether the overload relay watches the current (on, and a motor with a circuit)."""
-    return p[P_RELAY_TAU] != RELAY_OFF and p[P_MOTOR_MODEL] != MOTOR_CONSTANT
-
-
-@jit
-def brake_capacity(p, m):
-    """Friction torque [N m] the brake can exert in its present mode."""
-    return p[P_BRAKE_LOCK_TORQUE] if m[MODE_BRAKE_LOCKED] else p[P_BRAKE_TORQUE]
-
-
-@jit
-def evaluate(y, p, m, dydt, obs):
-    """Fill ``dydt`` with the state derivatives and ``obs`` with the torques.
-
-    Pump and turbine follow Eqs. (14)-(15) of [1], the fluid Eq. (16).  A
-    stuck clutch makes motor and pump one body; its torque is then the
-    constraint reaction.  A stuck brake holds the turbine with the reaction
-    ``M_b = M_fluid``.  A slipping element transmits its capacity in its
-    stored direction.  Torque meter 7 sits between turbine wheel and
-    flywheel, so it reads the fluid torque less the wheel's inertia torque.
-    """
-    c2, wm, w1, w2, fill = y[C2], y[WM], y[W1], y[W2], y[FILL]
-    rho, r2 = p[P_RHO], p[P_R2]
-    area = _circulating_area(p[P_A2], fill)
-    r1e_sq = _inner_radius_sq(p[P_R1], r2, fill)
-    drive, current = motor_drive(wm, p, m)
-    if p[P_COUPLING] == COUPLING_RIGID:
-        _evaluate_rigid(y, p, m, drive, current, dydt, obs)
-        return
-    fluid = _fluid_torque(c2, w1, w2, rho, area, r1e_sq, r2)
-    loss = _loss_power(c2, w1, w2, rho, area, r1e_sq, r2, p[P_L])
-    j_motor, j_pump, j_turbine = p[P_JMOTOR], p[P_J1], p[P_J2]
-
-    if m[MODE_CLUTCH] == 0:
-        clutch = 0.0
-        dwm = drive / j_motor
-        dw1 = -fluid / j_pump
-    elif m[MODE_CLUTCH_SLIP] == 0:
-        dwm = (drive - fluid) / (j_motor + j_pump)
-        dw1 = dwm
-        clutch = drive - j_motor * dwm
-    else:
-        clutch = m[MODE_CLUTCH_SLIP] * p[P_CLUTCH_CAPACITY]
-        dwm = (drive - clutch) / j_motor
-        dw1 = (clutch - fluid) / j_pump
-
-    if m[MODE_BRAKE_SLIP] == 0:
-        brake = fluid
-        dw2 = 0.0
-    else:
-        brake = m[MODE_BRAKE_SLIP] * brake_capacity(p, m)
-        dw2 = (fluid - brake) / j_turbine
-
-    if m[MODE_PLUG] == 1 and m[MODE_DRAINED] == 0:
-        dfill = _drain_rate(fill, p[P_DRAIN_TIME])
-    else:
-        dfill = 0.0
-
-    dydt[C2] = _fluid_acceleration(c2, w1, w2, r1e_sq, r2, p[P_PHI], p[P_L])
-    dydt[TOIL] = _oil_temperature_rate(y[TOIL], loss, p[P_HEAT_CAPACITY], p[P_COOLING], p[P_AMBIENT])
-    dydt[FILL] = dfill
-    # Oil leaving through the plug carries its share of the circulation's kinetic energy.
-    dydt[E_HYDRAULIC] = loss - 0.5 * rho * p[P_A2] * p[P_PHI] * c2 * c2 * dfill
-    _shafts(y, p, drive, current, clutch, fluid, brake, dwm, dw1, dw2, loss, dydt, obs)
-
-
-@jit
-def _shafts(y, p, drive, current, clutch, shaft, brake, dwm, dw1, dw2, loss, dydt, obs):
-    """The shafts' and the relay's derivatives and the observed torques, the pump-to-turbine torque
-    being ``shaft``."""
-    wm, w1, w2 = y[WM], y[W1], y[W2]
-    dydt[WM] = dwm
-    dydt[W1] = dw1
-    dydt[W2] = dw2
-    dydt[E_MOTOR] = drive * wm
-    dydt[E_BRAKE] = brake * w2
-    dydt[E_CLUTCH] = clutch * (wm - w1)
-    if relay_on(p):
-        dydt[RELAY] = _relay_heating_rate(y[RELAY], current, p[P_RELAY_CURRENT], p[P_RELAY_TAU])
-    else:
-        dydt[RELAY] = 0.0
-    obs[OBS_MOTOR] = drive
-    obs[OBS_PUMP] = clutch
-    obs[OBS_FLUID] = shaft
-    obs[OBS_BRAKE] = brake
-    obs[OBS_TURBINE] = shaft - (p[P_J2] - p[P_JFLY]) * dw2
-    obs[OBS_LOSS] = loss
-    obs[OBS_CURRENT] = current
-
-
-@jit
-def _evaluate_rigid(y, p, m, drive, current, dydt, obs):
-    """``evaluate`` with a rigid shaft in place of the coupling: pump and turbine turn as one body, and
-    the torque between them (reported as the fluid torque) is the shaft's reaction.  No oil moves."""
-    j_motor, j_pump, j_turbine = p[P_JMOTOR], p[P_J1], p[P_J2]
-    clutch_open = m[MODE_CLUTCH] == 0
-    clutch_stuck = m[MODE_CLUTCH] == 1 and m[MODE_CLUTCH_SLIP] == 0
-    if m[MODE_BRAKE_SLIP] == 0:
-        # The brake holds the whole line: the pump stands with the turbine, and with it a stuck clutch's motor.
-        dw1 = dw2 = 0.0
-        if clutch_open:
-            clutch, dwm = 0.0, drive / j_motor
-        elif clutch_stuck:
-            clutch, dwm = drive, 0.0
-        else:
-            clutch = m[MODE_CLUTCH_SLIP] * p[P_CLUTCH_CAPACITY]
-            dwm = (drive - clutch) / j_motor
-        shaft = brake = clutch
-    else:
-        brake = m[MODE_BRAKE_SLIP] * brake_capacity(p, m)
-        if clutch_open:
-            clutch, dwm = 0.0, drive / j_motor
-            dw1 = -brake / (j_pump + j_turbine)
-        elif clutch_stuck:
-            dwm = (drive - brake) / (j_motor + j_pump + j_turbine)
-            dw1 = dwm
-            clutch = drive - j_motor * dwm
-        else:
-            clutch = m[MODE_CLUTCH_SLIP] * p[P_CLUTCH_CAPACITY]
-            dwm = (drive - clutch) / j_motor
-            dw1 = (clutch - brake) / (j_pump + j_turbine)
-        dw2 = dw1
-        shaft = clutch - j_pump * dw1
-    dydt[C2] = 0.0
-    dydt[TOIL] = _oil_temperature_rate(y[TOIL], 0.0, p[P_HEAT_CAPACITY], p[P_COOLING], p[P_AMBIENT])
-    dydt[FILL] = 0.0
-    dydt[E_HYDRAULIC] = 0.0
-    _shafts(y, p, drive, current, clutch, shaft, brake, dwm, dw1, dw2, 0.0, dydt, obs)
-
-
-@jit
-def event_values(y, p, m, g):
-    """Fill ``g`` with the switching functions; an armed event fires when its value turns negative.
-
-    A stuck element breaks away when its required torque exceeds its
-    capacity; a slipping one ends when its relative speed reaches zero.
-    """
-    dydt = np.empty(N_STATE)
-    obs = np.empty(N_OBS)
-    evaluate(y, p, m, dydt, obs)
-    g[:] = 1.0
-    if m[MODE_CLUTCH] == 1:
-        if m[MODE_CLUTCH_SLIP] == 0:
-            g[EV_CLUTCH] = p[P_CLUTCH_CAPACITY] - abs(obs[OBS_PUMP])
-        else:
-            g[EV_CLUTCH] = m[MODE_CLUTCH_SLIP] * (y[WM] - y[W1])
-    if m[MODE_BRAKE_SLIP] == 0:
-        g[EV_BRAKE] = brake_capacity(p, m) - abs(obs[OBS_FLUID])
-    else:
-        g[EV_BRAKE] = m[MODE_BRAKE_SLIP] * y[W2]
-    if m[MODE_PLUG] == 0:
-        g[EV_PLUG] = p[P_PLUG] - y[TOIL]
-    elif m[MODE_DRAINED] == 0:
-        g[EV_DRAIN] = y[FILL] - EMPTY_FILL
-    if relay_on(p) and m[MODE_MOTOR_ON] == 1:
-        g[EV_RELAY] = _RELAY_TRIP - y[RELAY]
-
-
-@jit
-def record(y, p, m, row):
-    """Fill ``row`` with the state and the observed torques."""
-    dydt = np.empty(N_STATE)
-    obs = np.empty(N_OBS)
-    evaluate(y, p, m, dydt, obs)
-    row[:N_STATE] = y
-    row[N_STATE:] = obs
 
 
 @jit
@@ -486,10 +247,10 @@ def paper_step(y, h, p, m, y_new):
     obs = np.empty(N_OBS)
     evaluate(y, p, m, dydt, obs)
     y_new[:] = y
-    y_new[C2] = y[C2] + h * dydt[C2]
+    y_new[S.fluid_velocity] = y[S.fluid_velocity] + h * dydt[S.fluid_velocity]
     evaluate(y_new, p, m, dydt, obs)
     for i in range(n):
-        if i != C2:
+        if i != S.fluid_velocity:
             y_new[i] = y[i] + h * dydt[i]
 
 

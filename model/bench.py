@@ -1,0 +1,264 @@
+"""The bench's state layout and right-hand side, compiled.
+
+The physics stays in the small pure functions of ``coupling``, ``motor``,
+``relay`` and ``thermal``; this module compiles them (``compiled.jit``) and
+assembles the whole bench of Fig. 4 in [1] around them, so the integrators
+run at machine speed while the same functions remain callable from Python.
+
+Layout: the state vector (``STATE``), the packed parameter array
+(``PACKED_PARAMETERS``), the discrete modes (``MODES``), the observed torques
+(``OBSERVED``) and the switching functions (``EVENTS``).  Each is indexed by
+name through its ``layout`` (``y[S.fill]``, ``p[P.Phi]``), so an index always
+follows its name.  The friction elements (clutch, brake) are hybrid: stuck,
+or slipping in a stored direction, switched by events.
+
+[1] T. Khatir, M. Bouchetara, D. Boutchicha, Mechanika 20(4), 2014.
+"""
+
+import collections
+
+import numpy as np
+
+from . import coupling, motor, relay, thermal
+from .compiled import jit
+
+_circulating_area = jit(coupling.circulating_area)
+_inner_radius_sq = jit(coupling.inner_radius_sq)
+_fluid_acceleration = jit(coupling.fluid_acceleration)
+_fluid_torque = jit(coupling.fluid_torque)
+_loss_power = jit(coupling.loss_power)
+_induction_circuit = jit(motor.induction_circuit)
+_constant_torque = jit(motor.constant_torque)
+_relay_heating_rate = jit(relay.heating_rate)
+_oil_temperature_rate = jit(thermal.oil_temperature_rate)
+_drain_rate = jit(thermal.drain_rate)
+
+
+def layout(names):
+    """Each name's position in ``names``, as attributes: ``layout(("a", "b")).b == 1``."""
+    return collections.namedtuple("Layout", names)(*range(len(names)))
+
+
+STATE = ("fluid_velocity", "motor_speed", "pump_speed", "turbine_speed", "oil_temperature", "fill",
+         "energy_motor", "energy_brake", "energy_hydraulic_loss", "energy_clutch_loss", "relay_heat")
+S = layout(STATE)
+N_STATE = len(STATE)
+
+PACKED_PARAMETERS = ("rho", "r1", "r2", "A2", "Phi", "L", "J1", "J2", "J_flywheel", "J_motor",
+                     "motor_model", "motor_torque", "motor_voltage", "motor_frequency",
+                     "motor_pole_pairs", "Rs", "Rr", "Ls", "Lr", "Lm", "clutch_capacity",
+                     "brake_torque", "brake_lock_torque", "heat_capacity", "cooling_conductance",
+                     "ambient_temperature", "plug_temperature", "drain_time", "relay_time_constant", "relay_current",
+                     "coupling")
+P = layout(PACKED_PARAMETERS)
+COUPLING_RIGID = 1.0
+"""``coupling`` packed: 1 for a rigid shaft in place of the fluid coupling, 0 for the fluid."""
+RELAY_OFF = 0.0
+"""``relay_time_constant`` packed, from ``relay_class`` (``relay.time_constant``) [s]: 0 when the relay is off."""
+MOTOR_CONSTANT = 1.0
+
+MODES = ("motor_on", "clutch_engaged", "clutch_slip", "brake_locked", "brake_slip", "plug_melted", "drained",
+         "relay_tripped")
+M = layout(MODES)
+
+OBSERVED = ("motor_torque", "pump_torque", "fluid_torque", "brake_torque", "turbine_torque", "loss_power",
+            "motor_current")
+OBS = layout(OBSERVED)
+N_OBS = len(OBSERVED)
+
+EVENTS = ("clutch", "brake", "plug", "drain", "relay")
+EV = layout(EVENTS)
+N_EVENTS = len(EVENTS)
+
+EMPTY_FILL = 1e-4
+"""Below this fill a draining coupling is taken as empty."""
+_RELAY_TRIP = relay.TRIP_LEVEL
+
+
+@jit
+def motor_drive(speed, p, m):
+    """Motor air-gap torque [N m] and stator current [A] at ``speed`` [rad/s]: zero when switched off; the
+    constant-torque motor has no circuit, so its current is NaN."""
+    if m[M.motor_on] == 0:
+        return 0.0, 0.0
+    if p[P.motor_model] == MOTOR_CONSTANT:
+        return _constant_torque(speed, p[P.motor_torque], p[P.motor_frequency], p[P.motor_pole_pairs]), np.nan
+    return _induction_circuit(speed, p[P.motor_voltage], p[P.motor_frequency], p[P.motor_pole_pairs],
+                              p[P.Rs], p[P.Rr], p[P.Ls], p[P.Lr], p[P.Lm])
+
+
+@jit
+def relay_on(p):
+    """Whether the overload relay watches the current (on, and a motor with a circuit)."""
+    return p[P.relay_time_constant] != RELAY_OFF and p[P.motor_model] != MOTOR_CONSTANT
+
+
+@jit
+def brake_capacity(p, m):
+    """Friction torque [N m] the brake can exert in its present mode."""
+    return p[P.brake_lock_torque] if m[M.brake_locked] else p[P.brake_torque]
+
+
+@jit
+def evaluate(y, p, m, dydt, obs):
+    """Fill ``dydt`` with the state derivatives and ``obs`` with the torques.
+
+    Pump and turbine follow Eqs. (14)-(15) of [1], the fluid Eq. (16).  A
+    stuck clutch makes motor and pump one body; its torque is then the
+    constraint reaction.  A stuck brake holds the turbine with the reaction
+    ``M_b = M_fluid``.  A slipping element transmits its capacity in its
+    stored direction.  Torque meter 7 sits between turbine wheel and
+    flywheel, so it reads the fluid torque less the wheel's inertia torque.
+    """
+    c2, wm, w1, w2, fill = y[S.fluid_velocity], y[S.motor_speed], y[S.pump_speed], y[S.turbine_speed], y[S.fill]
+    rho, r2 = p[P.rho], p[P.r2]
+    area = _circulating_area(p[P.A2], fill)
+    r1e_sq = _inner_radius_sq(p[P.r1], r2, fill)
+    drive, current = motor_drive(wm, p, m)
+    if p[P.coupling] == COUPLING_RIGID:
+        _evaluate_rigid(y, p, m, drive, current, dydt, obs)
+        return
+    fluid = _fluid_torque(c2, w1, w2, rho, area, r1e_sq, r2)
+    loss = _loss_power(c2, w1, w2, rho, area, r1e_sq, r2, p[P.L])
+    j_motor, j_pump, j_turbine = p[P.J_motor], p[P.J1], p[P.J2]
+
+    if m[M.clutch_engaged] == 0:
+        clutch = 0.0
+        dwm = drive / j_motor
+        dw1 = -fluid / j_pump
+    elif m[M.clutch_slip] == 0:
+        dwm = (drive - fluid) / (j_motor + j_pump)
+        dw1 = dwm
+        clutch = drive - j_motor * dwm
+    else:
+        clutch = m[M.clutch_slip] * p[P.clutch_capacity]
+        dwm = (drive - clutch) / j_motor
+        dw1 = (clutch - fluid) / j_pump
+
+    if m[M.brake_slip] == 0:
+        brake = fluid
+        dw2 = 0.0
+    else:
+        brake = m[M.brake_slip] * brake_capacity(p, m)
+        dw2 = (fluid - brake) / j_turbine
+
+    if m[M.plug_melted] == 1 and m[M.drained] == 0:
+        dfill = _drain_rate(fill, p[P.drain_time])
+    else:
+        dfill = 0.0
+
+    dydt[S.fluid_velocity] = _fluid_acceleration(c2, w1, w2, r1e_sq, r2, p[P.Phi], p[P.L])
+    dydt[S.oil_temperature] = _oil_rate(y, loss, p)
+    dydt[S.fill] = dfill
+    # Oil leaving through the plug carries its share of the circulation's kinetic energy.
+    dydt[S.energy_hydraulic_loss] = loss - 0.5 * rho * p[P.A2] * p[P.Phi] * c2 * c2 * dfill
+    _shafts(y, p, drive, current, clutch, fluid, brake, dwm, dw1, dw2, loss, dydt, obs)
+
+
+@jit
+def _oil_rate(y, loss, p):
+    """The oil temperature's rate [K/s] with ``loss`` [W] dissipated in it."""
+    return _oil_temperature_rate(y[S.oil_temperature], loss, p[P.heat_capacity], p[P.cooling_conductance],
+                                 p[P.ambient_temperature])
+
+
+@jit
+def _shafts(y, p, drive, current, clutch, shaft, brake, dwm, dw1, dw2, loss, dydt, obs):
+    """The shafts' and the relay's derivatives and the observed torques, the pump-to-turbine torque
+    being ``shaft``."""
+    wm, w1, w2 = y[S.motor_speed], y[S.pump_speed], y[S.turbine_speed]
+    dydt[S.motor_speed] = dwm
+    dydt[S.pump_speed] = dw1
+    dydt[S.turbine_speed] = dw2
+    dydt[S.energy_motor] = drive * wm
+    dydt[S.energy_brake] = brake * w2
+    dydt[S.energy_clutch_loss] = clutch * (wm - w1)
+    if relay_on(p):
+        dydt[S.relay_heat] = _relay_heating_rate(y[S.relay_heat], current, p[P.relay_current], p[P.relay_time_constant])
+    else:
+        dydt[S.relay_heat] = 0.0
+    obs[OBS.motor_torque] = drive
+    obs[OBS.pump_torque] = clutch
+    obs[OBS.fluid_torque] = shaft
+    obs[OBS.brake_torque] = brake
+    obs[OBS.turbine_torque] = shaft - (p[P.J2] - p[P.J_flywheel]) * dw2
+    obs[OBS.loss_power] = loss
+    obs[OBS.motor_current] = current
+
+
+@jit
+def _evaluate_rigid(y, p, m, drive, current, dydt, obs):
+    """``evaluate`` with a rigid shaft in place of the coupling: pump and turbine turn as one body, and
+    the torque between them (reported as the fluid torque) is the shaft's reaction.  No oil moves."""
+    j_motor, j_pump, j_turbine = p[P.J_motor], p[P.J1], p[P.J2]
+    clutch_open = m[M.clutch_engaged] == 0
+    clutch_stuck = m[M.clutch_engaged] == 1 and m[M.clutch_slip] == 0
+    if m[M.brake_slip] == 0:
+        # The brake holds the whole line: the pump stands with the turbine, and with it a stuck clutch's motor.
+        dw1 = dw2 = 0.0
+        if clutch_open:
+            clutch, dwm = 0.0, drive / j_motor
+        elif clutch_stuck:
+            clutch, dwm = drive, 0.0
+        else:
+            clutch = m[M.clutch_slip] * p[P.clutch_capacity]
+            dwm = (drive - clutch) / j_motor
+        shaft = brake = clutch
+    else:
+        brake = m[M.brake_slip] * brake_capacity(p, m)
+        if clutch_open:
+            clutch, dwm = 0.0, drive / j_motor
+            dw1 = -brake / (j_pump + j_turbine)
+        elif clutch_stuck:
+            dwm = (drive - brake) / (j_motor + j_pump + j_turbine)
+            dw1 = dwm
+            clutch = drive - j_motor * dwm
+        else:
+            clutch = m[M.clutch_slip] * p[P.clutch_capacity]
+            dwm = (drive - clutch) / j_motor
+            dw1 = (clutch - brake) / (j_pump + j_turbine)
+        dw2 = dw1
+        shaft = clutch - j_pump * dw1
+    dydt[S.fluid_velocity] = 0.0
+    dydt[S.oil_temperature] = _oil_rate(y, 0.0, p)
+    dydt[S.fill] = 0.0
+    dydt[S.energy_hydraulic_loss] = 0.0
+    _shafts(y, p, drive, current, clutch, shaft, brake, dwm, dw1, dw2, 0.0, dydt, obs)
+
+
+@jit
+def event_values(y, p, m, g):
+    """Fill ``g`` with the switching functions; an armed event fires when its value turns negative.
+
+    A stuck element breaks away when its required torque exceeds its
+    capacity; a slipping one ends when its relative speed reaches zero.
+    """
+    dydt = np.empty(N_STATE)
+    obs = np.empty(N_OBS)
+    evaluate(y, p, m, dydt, obs)
+    g[:] = 1.0
+    if m[M.clutch_engaged] == 1:
+        if m[M.clutch_slip] == 0:
+            g[EV.clutch] = p[P.clutch_capacity] - abs(obs[OBS.pump_torque])
+        else:
+            g[EV.clutch] = m[M.clutch_slip] * (y[S.motor_speed] - y[S.pump_speed])
+    if m[M.brake_slip] == 0:
+        g[EV.brake] = brake_capacity(p, m) - abs(obs[OBS.fluid_torque])
+    else:
+        g[EV.brake] = m[M.brake_slip] * y[S.turbine_speed]
+    if m[M.plug_melted] == 0:
+        g[EV.plug] = p[P.plug_temperature] - y[S.oil_temperature]
+    elif m[M.drained] == 0:
+        g[EV.drain] = y[S.fill] - EMPTY_FILL
+    if relay_on(p) and m[M.motor_on] == 1:
+        g[EV.relay] = _RELAY_TRIP - y[S.relay_heat]
+
+
+@jit
+def record(y, p, m, row):
+    """Fill ``row`` with the state and the observed torques."""
+    dydt = np.empty(N_STATE)
+    obs = np.empty(N_OBS)
+    evaluate(y, p, m, dydt, obs)
+    row[:N_STATE] = y
+    row[N_STATE:] = obs
