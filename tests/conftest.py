@@ -7,10 +7,16 @@ import pytest
 DATA = Path(__file__).parent / "data"
 
 
+def reference_table(kind):
+    """A table of the reference runs in tests/data by case: their ``parameters``, their ``scenarios`` (tables
+    for ``model.simulate``) or their located ``events``."""
+    return json.loads((DATA / f"reference_{kind}.json").read_text())
+
+
 @pytest.fixture(scope="session")
 def reference_parameters():
     """The parameter sets of the reference runs in tests/data, by case."""
-    return json.loads((DATA / "reference_parameters.json").read_text())
+    return reference_table("parameters")
 
 
 def read_reference(name):

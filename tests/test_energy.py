@@ -1,10 +1,22 @@
-"""Energy closes in every mode: motor = brake + hydraulic + clutch losses + kinetic gained."""
+"""Energy closes in every mode: motor = brake + hydraulic + clutch losses + kinetic gained.
+
+The residual is taken relative to the larger of the motor's work and the bench's kinetic energy.  With the
+default adaptive method it stays below 2.3e-8 in every run with the motor (mode4 the largest) and is 2.8e-7
+in the motorless reverse-flow coast, most of it from the coast's violent first 0.2 s; each tolerance is about
+ten times that.  A lost term of the bookkeeping, such as the kinetic energy carried out through the melted
+plug or the mixing loss of a fill increase, leaves 1e-5 to 1e-4.
+"""
 
 import numpy as np
 import pytest
 
 from model import BUILTIN_NAMES, Simulator, simulate
-from tests.conftest import DATA
+from tests.conftest import DATA, reference_table
+
+TOLERANCE = 3e-7
+COAST_TOLERANCE = 3e-6
+"""For the reverse-flow coast, whose scale is only the flywheel's 3.8 kJ."""
+SCENARIOS = reference_table("scenarios")
 
 
 def relative_residual(result):
@@ -12,18 +24,29 @@ def relative_residual(result):
     return np.max(np.abs(result.energy_residual())) / scale
 
 
-@pytest.mark.parametrize("mode", BUILTIN_NAMES)
-def test_energy_closes_in_every_mode(mode):
-    result = simulate(mode)
-    assert relative_residual(result) < 5e-4
+def assert_energy_closes(result, tolerance=TOLERANCE):
+    residual = relative_residual(result)
+    assert residual < tolerance, f"relative energy residual {residual:.2e}"
     for column in ("energy_brake_J", "energy_hydraulic_loss_J", "energy_clutch_loss_J"):
         assert np.all(np.diff(result[column]) >= -1e-9), f"{column} must never decrease"
+
+
+@pytest.mark.parametrize("mode", BUILTIN_NAMES)
+def test_energy_closes_in_every_mode(mode):
+    assert_energy_closes(simulate(mode))
+
+
+@pytest.mark.parametrize("name", [name for name in SCENARIOS if name != "reverse_flow"])
+def test_energy_closes_in_the_reference_cases(name, reference_parameters):
+    """Clutch slip and break-away, a brake lock, a fill lowered and raised mid-run, the plug melting and the oil
+    draining (the reverse flow is the test below)."""
+    assert_energy_closes(simulate(SCENARIOS[name], **reference_parameters[name]))
 
 
 def test_energy_closes_in_reverse_flow():
     result = simulate(str(DATA / "reverse_flow.toml"))
     assert result["fluid_velocity_m_s"].min() < 0.0
-    assert relative_residual(result) < 5e-4
+    assert_energy_closes(result, COAST_TOLERANCE)
 
 
 def test_angular_momentum_is_conserved_without_drive_or_load():
@@ -41,8 +64,7 @@ def test_fill_changes_during_a_run_keep_energy_closed():
     simulator.advance(6.0)
     simulator.apply("set", fill=0.75)
     simulator.advance(9.0)
-    result = simulator.result()
-    assert relative_residual(result) < 5e-4
+    assert_energy_closes(simulator.result())
 
 
 def test_long_stall_melts_the_plug_and_saves_the_motor():
@@ -57,4 +79,4 @@ def test_long_stall_melts_the_plug_and_saves_the_motor():
     assert end["fill"] == 0.0 and end["turbine_torque_Nm"] == 0.0
     assert end["motor_speed_rpm"] == pytest.approx(1500.0, abs=0.01)
     assert any("plug melted" in warning for warning in result.warnings)
-    assert relative_residual(result) < 5e-4
+    assert_energy_closes(result)
