@@ -13,7 +13,7 @@ import param
 from model import ModelInputError
 from model.compare import align, metrics
 from model.fit import fit
-from model.importer import MAX_BYTES, import_csv
+from model.importer import MAX_BYTES, RecordingError, import_csv
 from model.schema import COLUMN_NAMES
 
 from .state import FIELDS, BenchSession
@@ -34,6 +34,18 @@ def parse_mapping(text):
             raise ModelInputError(f"mapping line {number}: write SOURCE_COLUMN=channel, not {line.strip()!r}")
         mapping[source.strip()] = channel.strip()
     return mapping
+
+
+def _as_mapping_line(source, channel):
+    return f"write the line {source}={channel} under Column mapping and press Apply mapping"
+
+
+def read_upload(data, mapping, name):
+    """``import_csv`` of an upload, a mapping it suggests worded for this card's Column mapping (in a worker)."""
+    try:
+        return import_csv(data, mapping, name=name)
+    except RecordingError as error:
+        raise ModelInputError(error.worded(_as_mapping_line)) from None
 
 
 class MeasuredSession(param.Parameterized):
@@ -87,7 +99,7 @@ class MeasuredSession(param.Parameterized):
             mapping = parse_mapping(self.mapping)
             if self._reader is not None:
                 self._reader.cancel()
-            self._reader = Job(import_csv, data, mapping, name=filename)
+            self._reader = Job(read_upload, data, mapping, name=filename)
         except ModelInputError as error:
             self.error = f"{filename}: {error}"
             return

@@ -5,12 +5,13 @@ Every error is one line on stderr, exit status 2, never a traceback.
 
 import argparse
 import json
+import shlex
 import sys
 
 from .compare import align, metrics, torques_from_speeds
 from .errors import ModelInputError
 from .fit import fit
-from .importer import read_recording
+from .importer import RecordingError, read_recording
 from .parameters import describe, make_parameters, parameter_names
 from .scenario import BUILTIN_NAMES, load_scenario
 from .simulator import METHODS, simulate
@@ -76,6 +77,18 @@ def _mapping(args):
     return dict(_parse_assignment(text, "--map", "--map 'Drehzahl [U/min]=turbine_speed_rpm'") for text in args.map)
 
 
+def _as_option(source, channel):
+    return "add --map " + shlex.quote(f"{source}={channel}")
+
+
+def _recording(path, args):
+    """The recording at ``path`` read with the --map options; a mapping it suggests is worded as one."""
+    try:
+        return read_recording(path, _mapping(args))
+    except RecordingError as error:
+        raise ModelInputError(error.worded(_as_option)) from None
+
+
 def _metrics_lines(table):
     lines = [f"  {'channel':20} {'RMSE':>10} {'max error':>10} {'R^2':>8} {'samples':>8}"]
     for channel, row in table.items():
@@ -91,7 +104,7 @@ def _offset(args, recording, result):
 
 
 def _import(args):
-    recording = read_recording(args.input, _mapping(args))
+    recording = _recording(args.input, args)
     try:
         recording.to_csv(args.out)
     except OSError as error:
@@ -102,7 +115,7 @@ def _import(args):
 
 
 def _compare(args):
-    recording = read_recording(args.measured, _mapping(args))
+    recording = _recording(args.measured, args)
     overrides = dict(_parse_assignment(text) for text in args.set)
     result = simulate(args.mode or args.scenario, sample_interval=0.005, **overrides)
     offset = _offset(args, recording, result)
@@ -122,7 +135,7 @@ def _compare(args):
 
 
 def _fit(args):
-    recording = read_recording(args.measured, _mapping(args))
+    recording = _recording(args.measured, args)
     overrides = dict(_parse_assignment(text) for text in args.set)
     names = [name.strip() for name in args.fit.split(",") if name.strip()]
     scenario = args.mode or args.scenario

@@ -11,41 +11,32 @@ Recorders write CSV in many ways; this reads:
 
 English channel names are recognised; any other column maps with
 ``mapping={"source header": "channel"}``.  Units are converted with pint.
-Every problem raises RecordingError with the row and column where it has one;
-skipped rows (blank, or with a different number of cells) are counted and
-reported, and empty cells are read as missing values.
+
+``import_csv`` runs five stages, each taking what the one before returns:
+``read_lines`` (bytes to the file's lines), ``find_table`` (the header, a units
+row and the data rows, as the recorder's ``recorders.Dialect`` writes them),
+``map_columns`` (headers to channels), ``convert`` (cells to numbers in the
+schema's units) and ``check`` (time increases).  Every problem raises
+RecordingError with the row, as an editor numbers the file's lines, and the
+column where it has them; skipped rows (blank, or with a different number of
+cells) are counted and reported, and empty cells are read as missing values.
 """
 
 import codecs
 import dataclasses
-import math
+import functools
 import re
+import typing
 
 import numpy as np
 import pint
 
+from . import recorders
 from .errors import ModelInputError
 from .schema import COLUMN_NAMES, UNITS
 
 MAX_BYTES = 20 * 1024 * 1024
 """Largest file accepted [bytes]."""
-
-CHANNELS = {
-    "time_s": ("time", "t", "timestamp", "time stamp", "elapsed time"),
-    "motor_speed_rpm": ("motor speed", "motor rpm", "n motor", "speed motor", "tachometer a", "tacho a",
-                        "motor"),
-    "pump_speed_rpm": ("pump speed", "n pump", "np", "n p", "n1", "input speed", "primary speed", "speed pump"),
-    "turbine_speed_rpm": ("turbine speed", "n turbine", "nt", "n t", "n2", "output speed", "secondary speed",
-                          "speed turbine"),
-    "fluid_velocity_m_s": ("fluid velocity", "c2", "meridian velocity"),
-    "motor_torque_Nm": ("motor torque", "torque motor", "m motor"),
-    "pump_torque_Nm": ("pump torque", "mp", "m p", "m1", "input torque", "torque pump", "torque meter 4"),
-    "turbine_torque_Nm": ("turbine torque", "mt", "m t", "m2", "output torque", "torque turbine",
-                          "torque meter 7"),
-    "brake_torque_Nm": ("brake torque", "torque brake", "m brake"),
-    "oil_temperature_C": ("oil temperature", "oil temp", "temperature", "temp"),
-}
-"""Channel -> recognised header names, compared without units, case or punctuation."""
 
 KINDS = {"s": "time", "rpm": "speed", "N m": "torque", "degC": "temperature", "m/s": "velocity", "J": "energy",
          "W": "power", "-": "ratio", "A": "current"}
@@ -73,18 +64,37 @@ _SPELLINGS = {
     "ratio": {"-": "dimensionless", "": "dimensionless", "%": "percent", "1": "dimensionless"},
 }
 _UNIT_IN_HEADER = re.compile(r"^(?P<name>.*?)\s*[\[(](?P<unit>[^\])]*)[\])]\s*$")
-_NUMBER_TEXT = r"[+-]?(\d+([.,]\d*)?|[.,]\d+)([eE][+-]?\d+)?"
-_NUMBER = re.compile(rf"^{_NUMBER_TEXT}$")
-_NUMBERS_OR_EMPTY = re.compile(rf"(?>{_NUMBER_TEXT})?(?:\n(?>{_NUMBER_TEXT})?)*+")
-"""A column of cells joined by newlines, each a number or empty: checked in one pass."""
 _CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f]")
 _SNIFF_LINES = 2000
 """Lines read to find the table; a file whose first data row lies further down is read whole for it."""
 _UNITS = pint.UnitRegistry()
 
 
+def _as_argument(source, channel):
+    return f"pass mapping={{{source!r}: {channel!r}}}"
+
+
 class RecordingError(ModelInputError):
-    """A recording that cannot be read; the message names the row and column where it can."""
+    """A recording that cannot be read.
+
+    ``problem`` says what is wrong; ``row`` (the file's line, from 1), ``column``
+    (its header) and ``value`` (the offending text or number) say where, when
+    known.  Where mapping a column would help, ``remedy`` says so with ``{map}``
+    for the mapping ``suggested``, ``(source, channel)``: ``worded`` phrases it
+    in the caller's terms, ``str`` as ``import_csv``'s ``mapping`` argument.
+    """
+
+    def __init__(self, problem, row=None, column=None, value=None, remedy="", suggested=None):
+        self.problem, self.row, self.column, self.value = problem, row, column, value
+        self.remedy, self.suggested = remedy, suggested
+        super().__init__(self.worded(_as_argument))
+
+    def worded(self, how_to_map):
+        """The message, ``how_to_map(source, channel)`` telling how to map the suggested column."""
+        where = ", ".join(([f"row {self.row}"] if self.row is not None else [])
+                          + ([f"column {self.column!r}"] if self.column is not None else []))
+        text = f"{where}: {self.problem}" if where else self.problem
+        return f"{text}; {self.remedy.format(map=how_to_map(*self.suggested))}" if self.remedy else text
 
 
 @dataclasses.dataclass
@@ -128,10 +138,6 @@ def _normalise(text):
     return " ".join(re.sub(r"[^0-9a-z]+", " ", text.lower()).split())
 
 
-_KNOWN = {_normalise(alias): channel for channel, aliases in CHANNELS.items() for alias in aliases}
-_KNOWN.update({_normalise(name): name for name in COLUMN_NAMES})
-
-
 def decode(data):
     """Text from the bytes of a recorder file: BOMs, UTF-8, else Latin-1; binary data is refused."""
     if not data:
@@ -157,68 +163,206 @@ def decode(data):
     return text
 
 
+def _lines(text):
+    """The lines of ``text``, split at LF, CRLF and CR only, as an editor numbers them.
+
+    ``str.splitlines`` splits at form feeds and NEL too, and NEL is byte 0x85
+    of a Latin-1 file (an ellipsis in Windows-1252): every row below one would
+    be misnumbered.
+    """
+    lines = text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
+    return lines[:-1] if lines[-1] == "" else lines
+
+
+def read_lines(data, max_bytes=MAX_BYTES):
+    """The lines of a recorder file's ``data`` (bytes or text), refused when too large, binary or empty."""
+    if isinstance(data, str):
+        data = data.encode("utf-8")
+    if len(data) > max_bytes:
+        raise RecordingError(f"the file is {len(data) / 2**20:.1f} MiB, over the {max_bytes / 2**20:.0f} MiB limit")
+    lines = _lines(decode(data))
+    if not any(line.strip() for line in lines):
+        raise RecordingError("the file is empty")
+    return lines
+
+
+class _Syntax(typing.NamedTuple):
+    """A table's separator, the patterns of a cell's number and of a column's, and its decimal marks."""
+
+    separator: str
+    number: re.Pattern
+    column: re.Pattern
+    marks: str
+
+
+@functools.cache
+def _syntax(separator, decimals):
+    marks = "".join(mark for mark in decimals if mark != separator)
+    mark = f"[{re.escape(marks)}]" if marks else "(?!)"
+    number = rf"[+-]?(\d+({mark}\d*)?|{mark}\d+)([eE][+-]?\d+)?"
+    # A column is its cells joined by newlines, each a number or empty: checked in one pass.
+    return _Syntax(separator, re.compile(number), re.compile(rf"(?>{number})?(?:\n(?>{number})?)*+"), marks)
+
+
 def _split(line, separator):
-    return [cell.strip().strip('"').strip() for cell in line.split(separator)]
+    cells = line.split(separator)
+    if '"' in line:
+        return [cell.strip().strip('"').strip() for cell in cells]
+    return [cell.strip() for cell in cells]
 
 
-def _is_number(cell, separator):
-    return bool(_NUMBER.match(cell)) and ("," not in cell or separator != ",")
+def _is_number(cell, syntax):
+    return bool(syntax.number.fullmatch(cell))
 
 
-def _is_data(cells, separator):
+def _is_data(cells, syntax):
     """A row is data when at least half of its filled cells are numbers (a timestamp is not)."""
     filled = [cell for cell in cells if cell]
-    return bool(filled) and 2 * sum(_is_number(cell, separator) for cell in filled) >= len(filled)
+    return bool(filled) and 2 * sum(_is_number(cell, syntax) for cell in filled) >= len(filled)
 
 
-def _find_table(lines):
-    """Separator and header line index of the table with the most numeric cells, from the file's head."""
+@dataclasses.dataclass
+class Table:
+    """A file's table, found past any preamble.
+
+    ``header`` and ``units`` are cells (``units`` None without a units row);
+    ``cells`` are the data rows' cells and ``rows`` their numbers in the file,
+    from 1; ``skipped`` rows were blank or of another width.
+    """
+
+    syntax: _Syntax
+    header: list
+    units: list | None
+    rows: list
+    cells: list
+    skipped: int
+
+
+def find_table(lines, dialect=recorders.GENERIC):
+    """The table in a file's ``lines`` as ``dialect`` writes it, past any preamble."""
+    syntax, start = _locate(lines, dialect)
+    header = _split(lines[start], syntax.separator)
+    trailing = len(header) > 1 and header[-1] == ""
+    if trailing:  # many recorders end every line with a separator
+        header = header[:-1]
+    first, units = start + 1, None
+    if dialect.units_row and first < len(lines):
+        candidate = _split(lines[first], syntax.separator)[:len(header)]
+        if len(candidate) == len(header) and not any(_is_number(cell, syntax) for cell in candidate if cell):
+            first, units = first + 1, candidate
+    rows, cells = [], []
+    for number, line in enumerate(lines[first:], start=first + 1):  # as an editor numbers the lines
+        row = _split(line, syntax.separator)
+        if trailing and row and row[-1] == "":
+            row = row[:-1]
+        if line.strip() and len(row) == len(header):
+            rows.append(number)
+            cells.append(row)
+    if not cells:
+        raise RecordingError("the file has a header but no data rows")
+    return Table(syntax, header, units, rows, cells, len(lines) - first - len(rows))
+
+
+def _locate(lines, dialect):
+    """The syntax and header line index of the table, looked for in the file's head first."""
     try:
-        return _find_table_in(lines[:_SNIFF_LINES])
+        return _locate_in(lines[:_SNIFF_LINES], dialect)
     except RecordingError:
         if len(lines) <= _SNIFF_LINES:
             raise
-    return _find_table_in(lines)
+    return _locate_in(lines, dialect)
 
 
-def _find_table_in(lines):
-    """Separator and header line index of the table with the most numeric cells.
+def _locate_in(lines, dialect):
+    """The syntax and header line index of the table with the most numeric cells.
 
     The table's width is the commonest field count; its header is the row of
-    that width just above the first data row (or the one above that, when a
-    units row sits between them).
+    that width just above the first data row (or the one above that, when the
+    dialect lets a units row sit between them).
     """
     best, header_only = None, False
-    for separator in (";", "\t", ","):
+    for separator in dialect.separators:
+        syntax = _syntax(separator, dialect.decimals)
         split = [_split(line, separator) if line.strip() else [] for line in lines]
         widths = [len(cells) for cells in split if len(cells) >= 2]
         if not widths:
             continue
-        header_only = header_only or not any(_is_data(cells, separator) for cells in split)
+        header_only = header_only or not any(_is_data(cells, syntax) for cells in split)
         width = max(sorted(set(widths)), key=widths.count)
-        data = [i for i, cells in enumerate(split) if len(cells) == width and _is_data(cells, separator)]
+        data = [i for i, cells in enumerate(split) if len(cells) == width and _is_data(cells, syntax)]
         above = [i for i in range(data[0]) if len(split[i]) == width] if data else []
         if not above:
             continue
         header = above[-1]
-        if len(above) > 1 and above[-2] == header - 1:
+        if dialect.units_row and len(above) > 1 and above[-2] == header - 1:
             header = above[-2]  # the row just above the data is a units row
-        numeric = sum(_is_number(cell, separator) for i in data if i > header for cell in split[i])
+        numeric = sum(_is_number(cell, syntax) for i in data if i > header for cell in split[i])
         if best is None or numeric > best[0]:
-            best = (numeric, separator, header)
+            best = (numeric, syntax, header)
     if best is None and header_only:
         raise RecordingError("the file has a header but no data rows")
     if best is None:
-        raise RecordingError("no table found: a CSV needs a header row naming its columns, and columns "
-                             "separated by ',', ';' or tab")
+        separators = ", ".join("tab" if separator == "\t" else repr(separator) for separator in dialect.separators)
+        raise RecordingError("no table found: a CSV needs a header row naming its columns, and columns separated "
+                             f"by one of {separators}")
     return best[1], best[2]
 
 
-def _parse_unit(kind, text):
+class Column(typing.NamedTuple):
+    """A column of the table: its index, header, the channel it is read as (None: ignored) and its unit."""
+
+    index: int
+    source: str
+    channel: str | None
+    unit: str | None
+
+
+def map_columns(table, mapping=None, dialect=recorders.GENERIC):
+    """The table's columns, each read as a channel or ignored (channel None).
+
+    ``mapping`` (source header -> channel) comes first, then a header that is
+    a schema name, then one that is an alias of ``dialect``'s.
+    """
+    mapping = dict(mapping or {})
+    for source, channel in mapping.items():
+        if channel not in COLUMN_NAMES:
+            raise RecordingError(f"the mapping reads column {source!r} as {channel!r}, which is not a channel; "
+                                 f"channels: {', '.join(COLUMN_NAMES)}", value=channel)
+        if source not in table.header:
+            raise RecordingError(f"the mapping names column {source!r}, which the file does not have; its columns: "
+                                 + ", ".join(repr(cell) for cell in table.header), value=source)
+    known = {_normalise(alias): channel for aliases in (recorders.CHANNELS, dialect.aliases)
+             for channel, names in aliases.items() for alias in names}
+    known.update({_normalise(name): name for name in COLUMN_NAMES})
+    columns = []
+    for index, cell in enumerate(table.header):
+        match = _UNIT_IN_HEADER.match(cell)
+        label, unit = (match["name"], match["unit"]) if match else (cell, None)
+        if unit is None and table.units is not None and table.units[index]:
+            unit = table.units[index]
+        channel = mapping.get(cell) or (cell if cell in COLUMN_NAMES else known.get(_normalise(label)))
+        columns.append(Column(index, cell, channel, unit))
+    used = {}
+    for column in columns:
+        if column.channel in used:
+            raise RecordingError(f"columns {used[column.channel]!r} and {column.source!r} are both {column.channel}: "
+                                 "duplicated channel", remedy="to read one of them as another channel, {map}",
+                                 suggested=(column.source, "CHANNEL"))
+        if column.channel is not None:
+            used[column.channel] = column.source
+    if "time_s" not in used:
+        raise RecordingError("no time column: none of " + ", ".join(repr(cell) for cell in table.header)
+                             + " is recognised as time", remedy="name it 'Time [s]' or {map}",
+                             suggested=("COLUMN", "time_s"))
+    return columns
+
+
+def _parse_unit(kind, text, column):
     unit = _SPELLINGS[kind].get(text.strip().lower())
     if unit is None:
         known = ", ".join(sorted(key for key in _SPELLINGS[kind] if key))
-        raise RecordingError(f"unit {text!r} is not a {kind} unit this importer knows ({known})")
+        raise RecordingError(f"unit {text!r} is not a {kind} unit this importer knows ({known})", column=column,
+                             value=text)
     return unit
 
 
@@ -237,7 +381,7 @@ def _convert(values, kind, unit, channel):
     return converted, f"{channel}: {unit} -> {UNITS[channel]}"
 
 
-def _timestamps(cells, rows, header):
+def _timestamps(cells, rows, column):
     import pandas as pd
 
     try:
@@ -247,130 +391,85 @@ def _timestamps(cells, rows, header):
             try:
                 pd.to_datetime(cell)
             except (ValueError, TypeError):
-                raise RecordingError(f"row {row}, column {header!r}: {cell!r} is neither a number nor a "
-                                   "timestamp") from None
-        raise RecordingError(f"column {header!r}: the timestamps cannot be read") from None
+                raise RecordingError(f"{cell!r} is neither a number nor a timestamp", row, column, cell) from None
+        raise RecordingError("the timestamps cannot be read", column=column) from None
     return (stamps - stamps.iloc[0]).dt.total_seconds().to_numpy()
 
 
-def _numbers(cells, rows, header, separator, allow_empty):
+def _are_numbers(cells, syntax):
+    return "" not in cells and bool(syntax.column.fullmatch("\n".join(cells)))
+
+
+def _numbers(cells, rows, column, syntax, allow_empty):
     """The cells of a column as floats (NaN for empty ones where allowed), and how many were empty."""
-    empty = sum(1 for text in cells if not text)
-    if not (_NUMBERS_OR_EMPTY.fullmatch("\n".join(cells)) and (allow_empty or not empty)):
-        for position, text in enumerate(cells):  # the slow way, to name the cell at fault
-            if (text or not allow_empty) and not _is_number(text, separator):
-                raise RecordingError(f"row {rows[position]}, column {header!r}: {text!r} is not a number")
-    return np.array([text.replace(",", ".") if text else "nan" for text in cells], dtype=float), empty
+    joined = "\n".join(cells)
+    empty = cells.count("")
+    if not (syntax.column.fullmatch(joined) and (allow_empty or not empty)):
+        for cell, row in zip(cells, rows, strict=True):  # the slow way, to name the cell at fault
+            if (cell or not allow_empty) and not _is_number(cell, syntax):
+                raise RecordingError(f"{cell!r} is not a number", row, column, cell)
+    for mark in syntax.marks.replace(".", ""):
+        joined = joined.replace(mark, ".")
+    texts = joined.split("\n")
+    return np.array([text or "nan" for text in texts] if empty else texts, dtype=float), empty
 
 
-def import_csv(data, mapping=None, max_bytes=MAX_BYTES, name=""):
-    """Read recorder CSV ``data`` (bytes or text) into a Recording in the schema.
-
-    ``mapping`` maps a source header, exactly as the file has it, to a schema
-    channel; other columns are recognised by name or ignored.  Raises
-    RecordingError for every unreadable file, naming the problem, the row and
-    the column.
-    """
-    mapping = dict(mapping or {})
-    if isinstance(data, str):
-        data = data.encode("utf-8")
-    if len(data) > max_bytes:
-        raise RecordingError(f"the file is {len(data) / 2**20:.1f} MiB, over the {max_bytes / 2**20:.0f} MiB limit")
-    for channel in mapping.values():
-        if channel not in COLUMN_NAMES:
-            raise RecordingError(f"--map target {channel!r} is not a channel; channels: {', '.join(COLUMN_NAMES)}")
-    lines = decode(data).splitlines()
-    if not any(line.strip() for line in lines):
-        raise RecordingError("the file is empty")
-    separator, start = _find_table(lines)
-    header = _split(lines[start], separator)
-    trailing = len(header) > 1 and header[-1] == ""
-    if trailing:  # many recorders end every line with a separator
-        header = header[:-1]
-    first_data = start + 1
-    units_row = None
-    if first_data < len(lines):
-        candidate = _split(lines[first_data], separator)[:len(header)]
-        if len(candidate) == len(header) and not any(_is_number(c, separator) for c in candidate if c):
-            units_row = candidate
-            first_data += 1
-
-    columns = {}
-    for index, cell in enumerate(header):
-        match = _UNIT_IN_HEADER.match(cell)
-        label, unit = (match["name"], match["unit"]) if match else (cell, None)
-        if units_row is not None and units_row[index]:
-            unit = units_row[index] if unit is None else unit
-        if cell in mapping:
-            channel = mapping[cell]
-        elif cell in COLUMN_NAMES:
-            channel = cell
-        else:
-            channel = _KNOWN.get(_normalise(label))
-        columns[index] = (cell, channel, unit)
-    for source in mapping:
-        if source not in header:
-            raise RecordingError(f"--map source {source!r} is not a column of the file; columns: "
-                               + ", ".join(repr(h) for h in header))
-    used = {}
-    for cell, channel, _ in columns.values():
-        if channel is None:
+def convert(table, columns):
+    """A Recording of the mapped ``columns`` of ``table`` as numbers in the schema's units."""
+    values, sources, conversions, missing = {}, {}, [], 0
+    for column in columns:
+        if column.channel is None:
             continue
-        if channel in used:
-            raise RecordingError(f"columns {used[channel]!r} and {cell!r} are both {channel}: duplicated channel; "
-                               "map one of them elsewhere")
-        used[channel] = cell
-    if "time_s" not in used:
-        raise RecordingError("no time column: none of " + ", ".join(repr(h) for h in header)
-                           + " is recognised as time; name it 'Time [s]' or map it with --map COLUMN=time_s")
-
-    rows, raw, skipped = [], [], 0
-    for number, line in enumerate(lines[first_data:], start=first_data + 1):
-        cells = _split(line, separator)
-        if trailing and cells and cells[-1] == "":
-            cells = cells[:-1]
-        if not line.strip() or len(cells) != len(header):
-            skipped += 1
-            continue
-        rows.append(number)
-        raw.append(cells)
-    if not raw:
-        raise RecordingError("the file has a header but no data rows")
-
-    result, sources, conversions, missing = {}, {}, [], 0
-    for index, (cell, channel, unit) in columns.items():
-        if channel is None:
-            continue
-        cells = [row[index] for row in raw]
-        if channel == "time_s" and not all(_is_number(c, separator) for c in cells):
-            values = _timestamps(cells, rows, cell)
+        cells = [row[column.index] for row in table.cells]
+        if column.channel == "time_s" and not _are_numbers(cells, table.syntax):
+            values[column.channel] = _timestamps(cells, table.rows, column.source)
             conversions.append(f"time: timestamps -> s from {cells[0]}")
         else:
-            values, empty = _numbers(cells, rows, cell, separator, allow_empty=channel != "time_s")
+            numbers, empty = _numbers(cells, table.rows, column.source, table.syntax,
+                                      allow_empty=column.channel != "time_s")
             missing += empty
-            kind = KINDS[UNITS[channel]]
-            try:
-                parsed = _parse_unit(kind, unit if unit is not None else UNITS[channel])
-            except RecordingError as error:
-                raise RecordingError(f"column {cell!r}: {error}") from None
-            values, note = _convert(values, kind, parsed, channel)
+            kind = KINDS[UNITS[column.channel]]
+            unit = _parse_unit(kind, column.unit if column.unit is not None else UNITS[column.channel], column.source)
+            values[column.channel], note = _convert(numbers, kind, unit, column.channel)
             if note:
                 conversions.append(note)
-        result[channel] = values
-        sources[channel] = cell
-    time = result["time_s"]
+        sources[column.channel] = column.source
+    if missing:
+        conversions.append(f"{missing} empty cells read as missing values")
+    ordered = [name for name in COLUMN_NAMES if name in values]
+    ignored = [column.source for column in columns if column.channel is None]
+    return Recording({name: values[name] for name in ordered}, {name: sources[name] for name in ordered},
+                     conversions, table.skipped, ignored)
+
+
+def check(recording, rows):
+    """``recording``, once its time is seen to increase and be finite; ``rows`` are its rows' numbers in the file."""
+    time, column = recording["time_s"], recording.source_columns["time_s"]
     steps = np.diff(time)
     if np.any(steps <= 0):
         bad = int(np.argmax(steps <= 0)) + 1
-        raise RecordingError(f"row {rows[bad]}, column {sources['time_s']!r}: time {time[bad]:g} s does not increase "
-                           f"(previous {time[bad - 1]:g} s)")
-    if not all(math.isfinite(v) for v in time):
-        raise RecordingError(f"column {sources['time_s']!r}: time holds values that are not finite")
-    ordered = {name: result[name] for name in COLUMN_NAMES if name in result}
-    ignored = [cell for cell, channel, _ in columns.values() if channel is None]
-    if missing:
-        conversions.append(f"{missing} empty cells read as missing values")
-    return Recording(ordered, {name: sources[name] for name in ordered}, conversions, skipped, ignored, name)
+        raise RecordingError(f"time {time[bad]:g} s does not increase (previous {time[bad - 1]:g} s)", rows[bad],
+                             column, time[bad])
+    if not np.all(np.isfinite(time)):
+        raise RecordingError("time holds values that are not finite", column=column)
+    return recording
+
+
+def import_csv(data, mapping=None, max_bytes=MAX_BYTES, name="", dialect=None):
+    """Read recorder CSV ``data`` (bytes or text) into a Recording in the schema.
+
+    ``mapping`` maps a source header, exactly as the file has it, to a schema
+    channel; other columns are recognised by name or ignored.  ``dialect`` is
+    the recorder's; by default the first of ``recorders.DIALECTS`` that
+    recognises the file.  Raises RecordingError for every unreadable file,
+    naming the problem, the row and the column.
+    """
+    lines = read_lines(data, max_bytes)
+    dialect = dialect or recorders.recognise(lines)
+    table = find_table(lines, dialect)
+    recording = convert(table, map_columns(table, mapping, dialect))
+    recording.name = name
+    return check(recording, table.rows)
 
 
 def read_recording(path, mapping=None, max_bytes=MAX_BYTES):

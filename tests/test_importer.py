@@ -1,4 +1,4 @@
-"""Recorder CSV import: every format variant, every bad file, the round trip, and a fuzzer."""
+"""Recorder CSV import: every format variant, every bad file, the round trip, dialects, messages and a fuzzer."""
 
 import codecs
 import io
@@ -8,7 +8,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from model import simulate
+from app.measured import read_upload
+from model import ModelInputError, recorders, simulate
+from model.cli import main
 from model.importer import RecordingError, import_csv, read_recording
 from model.schema import COLUMN_NAMES
 from tests.conftest import DATA
@@ -153,9 +155,9 @@ def test_size_limit():
 
 
 def test_bad_mapping():
-    with pytest.raises(RecordingError, match="--map target 'speed' is not a channel"):
+    with pytest.raises(RecordingError, match="the mapping reads column 'a' as 'speed', which is not a channel"):
         import_csv("Time [s],a\n0,1\n", mapping={"a": "speed"})
-    with pytest.raises(RecordingError, match="--map source 'b' is not a column of the file"):
+    with pytest.raises(RecordingError, match="the mapping names column 'b', which the file does not have"):
         import_csv("Time [s],a\n0,1\n", mapping={"b": "turbine_speed_rpm"})
 
 
@@ -186,3 +188,63 @@ def test_fuzzed_files_never_raise_anything_but_a_clear_error(rows, separator, he
         assert str(error)
     else:
         assert np.all(np.diff(recording["time_s"]) > 0)
+
+
+ROWS_WITH_AN_ERROR = [
+    (("0;1", "0,5;2", "1;fast", "2;3"), r"'fast' is not a number"),
+    (("0;1", "0,5;2", "0;5", "2;3"), r"time 0 s does not increase"),
+    (("2014-01-28 10:00:00;1", "2014-01-28 10:00:01;2", "noon;3", "2014-01-28 10:00:03;4"),
+     r"'noon' is neither a number nor a timestamp"),
+]
+
+
+@pytest.mark.parametrize("units_row", [False, True])
+@pytest.mark.parametrize("ending", ["\n", "\r\n"])
+@pytest.mark.parametrize("rows, message", ROWS_WITH_AN_ERROR)
+def test_an_error_names_the_row_as_the_file_numbers_its_lines(units_row, ending, rows, message):
+    good, bad = rows[:2], rows[2]
+    lines = ["Recorder;GDI 2000 …", "", "Time;Turbine speed", *(["s;rpm"] if units_row else []), *good, "", "x",
+             bad, rows[3]]
+    data = ending.join(lines).encode("cp1252")  # "…" is byte 0x85, a line break to str.splitlines in Latin-1
+    row = data.split(ending.encode()).index(bad.encode()) + 1  # as an editor numbers the file's lines
+    with pytest.raises(RecordingError, match=message) as raised:
+        import_csv(data)
+    assert raised.value.row == row and str(raised.value).startswith(f"row {row}, column ")
+
+
+NO_TIME = b"Zeit;Drehzahl T [U/min]\n0;1386\n1;1386\n"
+TWO_TURBINE_SPEEDS = b"Time [s],Turbine speed [rpm],n_t [rpm]\n0,1,1\n1,2,2\n"
+
+
+@pytest.mark.parametrize("data, api, cli, dashboard", [
+    (NO_TIME, "or pass mapping={'COLUMN': 'time_s'}", "or add --map COLUMN=time_s",
+     "or write the line COLUMN=time_s under Column mapping and press Apply mapping"),
+    (TWO_TURBINE_SPEEDS, "another channel, pass mapping={'n_t [rpm]': 'CHANNEL'}",
+     "another channel, add --map 'n_t [rpm]=CHANNEL'",
+     "another channel, write the line n_t [rpm]=CHANNEL under Column mapping and press Apply mapping"),
+])
+def test_a_remedy_is_worded_for_where_the_message_is_shown(tmp_path, capsys, data, api, cli, dashboard):
+    with pytest.raises(RecordingError) as raised:
+        import_csv(data)
+    assert str(raised.value).endswith(api) and "--map" not in str(raised.value)
+    (tmp_path / "bench.csv").write_bytes(data)
+    assert main(["import-csv", str(tmp_path / "bench.csv"), "--out", str(tmp_path / "out.csv")]) == 2
+    assert capsys.readouterr().err.strip().endswith(cli)
+    with pytest.raises(ModelInputError) as raised:
+        read_upload(data, {}, "bench.csv")
+    assert str(raised.value).endswith(dashboard) and "--map" not in str(raised.value)
+
+
+LOGGER = recorders.Dialect("bench logger", signature=r"^Messschrieb", separators=("|",), decimals=",",
+                           aliases={"time_s": ("zeit",), "turbine_speed_rpm": ("drehzahl abtrieb",)})
+
+
+def test_a_new_recorder_dialect_is_one_entry(monkeypatch):
+    text = "Messschrieb|Prüfstand 3\nZeit|Drehzahl Abtrieb|Bemerkung\ns|U/min|\n0|0|\n0,5|600|Start\n1|1300|\n"
+    with pytest.raises(RecordingError, match="no table found"):
+        import_csv(text)
+    monkeypatch.setattr(recorders, "DIALECTS", (LOGGER, *recorders.DIALECTS))
+    recording = import_csv(text)
+    np.testing.assert_allclose(recording["turbine_speed_rpm"], [0.0, 600.0, 1300.0])
+    assert recording.ignored_columns == ["Bemerkung"]
+    check(import_csv(table_text(";", ",")))  # a file without the signature is read as before
