@@ -175,10 +175,11 @@ class _Builder:
         scale = self.transforms["torque"][DEFAULT_UNITS["torque"]]
         curve = ColumnDataSource({"slip": [], "torque_Nm": []}, name="characteristic_curve")
         point = ColumnDataSource({"slip": [], "torque_Nm": []}, name="operating_point")
-        fig.line("slip", transform("torque_Nm", scale), source=curve, line_width=2, color="#333333",
-                 legend_label="steady torque", tags=["torque"])
-        fig.scatter("slip", transform("torque_Nm", scale), source=point, size=11, color="#d62728",
-                    legend_label="operating point now", tags=["torque"])
+        for renderer in (fig.line("slip", transform("torque_Nm", scale), source=curve, line_width=2, color="#333333",
+                                  legend_label="steady torque"),
+                         fig.scatter("slip", transform("torque_Nm", scale), source=point, size=11,
+                                     color="#d62728", legend_label="operating point now")):
+            renderer.tags = ["torque"]  # the unit toggle's mark; given to fig.line, tags would land on the glyph
         fig.legend.visible = False
         fig.legend.name = "characteristic-legend"
         return fig
