@@ -96,15 +96,22 @@ def test_fit_in_the_background_and_apply(measured):
     assert measured.table["turbine_speed_rpm"]["rmse"] < 5.0, "the recomputed run fits the recording"
 
 
+CANCEL_BOUND_S = 1.0
+"""Cancelling kills the worker at once; the fit below takes about 3 s on its own here."""
+
+
 def test_fit_can_be_cancelled(measured):
     upload(measured)
     measured.fit_names = ["L", "Phi", "J2", "fill"]
     measured.start_fit()
     worker = measured._fitter
+    assert worker.state == "running" and worker._process.is_alive()
+    start = time.monotonic()
     measured.cancel_fit()
+    assert time.monotonic() - start < CANCEL_BOUND_S, "the cancel waited for the fit"
     assert measured.fit_status == "cancelled" and "cancelled after" in measured.fit_message
-    assert measured.fit_result is None and not measured.busy
-    assert worker._process is None or not worker._process.is_alive(), "the worker is gone"
+    assert measured.fit_result is None and not measured.busy and not measured.poll()
+    assert not worker._process.is_alive() and worker._process.exitcode < 0, "the worker was killed, not finished"
 
 
 def test_sessions_do_not_share_uploads():

@@ -6,11 +6,12 @@ import io
 import numpy as np
 import pandas as pd
 import pytest
+from scipy.integrate import cumulative_trapezoid
 
 from app.state import CHECKPOINT_INTERVAL, MANUAL_HORIZON, BenchSession, scenario_for
 from model import characteristic, simulate
 from model.scenario import Event
-from model.schema import REQUIRED_COLUMNS
+from model.schema import REQUIRED_COLUMNS, RPM
 
 RTOL = 1e-6
 """The integrator's relative tolerance: acting mid-run stops a step at the action, a run from scratch does not."""
@@ -90,15 +91,30 @@ def test_a_change_held_by_a_paused_browser_recomputes_the_whole_run():
     assert_run_matches(session.run, simulate("runup", fill=0.6))
 
 
-def test_an_inertia_change_while_playing_takes_effect(session):
+def pump_momentum_error(run, j1):
+    """How far the pump's speeds miss (J_motor + J1) dw/dt = M_motor - M_fluid of the stuck motor-and-pump body,
+    integrated from the run's torques, as a share of the largest change of speed."""
+    time, speed = run["time_s"], run["pump_speed_rpm"] / RPM
+    rate = (run["motor_torque_Nm"] - run["fluid_torque_Nm"]) / (run.parameters["J_motor"] + j1)
+    predicted = speed[0] + cumulative_trapezoid(rate, time, initial=0.0)
+    assert np.all(run["motor_speed_rpm"] == run["pump_speed_rpm"]), "the clutch stays stuck"
+    return np.max(np.abs(speed - predicted)) / np.max(np.abs(speed - speed[0]))
+
+
+def test_an_inertia_change_while_playing_recomputes_the_run_with_it(session):
+    """J1 is not live: the browser is asked where it is, then the whole run is computed anew with the new J1."""
     session.play(0.0)
-    before = session.run
+    before, hold, revision = session.run, session.hold, session.revision
+    assert pump_momentum_error(before, 0.06) < 1e-3
     session.J1 = 0.08
+    assert session.hold == hold + 1 and session.revision == revision, "nothing is computed before the time"
     session.held("playing", 0.5)
-    assert session.status == "finished" and session.run.parameters["J1"] == 0.08
-    expected = simulate("braking", J1=0.08)
-    assert_run_matches(session.run, expected, "pump_speed_rpm")
-    assert not np.allclose(session.run["pump_speed_rpm"], before["pump_speed_rpm"]), "the new J1 changed the run"
+    assert session.status == "finished" and session.revision == revision + 1
+    assert session.run.parameters["J1"] == 0.08 and session.keep_until is None
+    # The pump slows after the brake locks as the new inertia says, not as the old one did.
+    assert pump_momentum_error(session.run, 0.08) < 1e-3
+    assert pump_momentum_error(session.run, 0.06) > 0.1
+    assert_run_matches(session.run, simulate("braking", J1=0.08), "pump_speed_rpm")
     assert session.ghost, "the browser keeps what it showed as the ghost"
 
 

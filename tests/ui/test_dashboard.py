@@ -1,5 +1,9 @@
 """The dashboard in headless Chromium against a real server."""
 
+import json
+import math
+
+import numpy as np
 import pandas as pd
 from playwright.sync_api import expect
 
@@ -111,13 +115,38 @@ def test_bad_url_value_shows_a_message(page, server):
     expect(page.get_by_text("could not be used", exact=False)).to_be_visible()
 
 
-def test_unit_toggles_change_the_axes_not_the_data(dashboard):
+DRAWN = f"""() => {ALL_MODELS}.filter((m) => m.type === 'GlyphRenderer' && m.tags.length > 0
+    && m.data_source.data[m.glyph.y.field].length > 0).map((renderer) => {{
+  const figure = {ALL_MODELS}.find((m) => m.type === 'Figure' && m.renderers.includes(renderer));
+  return {{kind: renderer.tags[0], field: renderer.glyph.y.field, data: Array.from(renderer.data_source.data[
+             renderer.glyph.y.field]), drawn: Array.from(window.Bokeh.index.find_one(renderer).glyph.y),
+           range: [figure.y_range.start, figure.y_range.end]}}; }})"""
+"""Every unit-scaled line that has data: its column, the values its glyph draws, and its plot's y range."""
+
+
+def test_unit_toggles_scale_the_drawn_lines_and_axes_not_the_data(dashboard):
     torques = column(dashboard, "turbine_torque_Nm")
     dashboard.get_by_role("button", name="daN·m").click()
     dashboard.get_by_role("button", name="rad/s").click()
     labels = f"() => {ALL_MODELS}.filter((m) => m.type === 'LinearAxis').map((m) => m.axis_label)"
     dashboard.wait_for_function(f"() => ({labels})().includes('torque [daN·m]')")
     dashboard.wait_for_function(f"() => ({labels})().includes('speed [rad/s]')")
+    factors = {"torque": 0.1, "speed": math.pi / 30.0}  # 1 daN m = 10 N m; 1 rpm = 2 pi / 60 rad/s
+    scaled = f"""() => ({DRAWN})().every((line) => line.drawn.every((y, i) =>
+      Math.abs(y - line.data[i] * {json.dumps(factors)}[line.kind]) <= 1e-9 * Math.max(1, Math.abs(y))))"""
+    dashboard.wait_for_function(scaled)
+    lines = dashboard.evaluate(DRAWN)
+    assert {line["field"] for line in lines} >= {"turbine_torque_Nm", "pump_torque_Nm", "motor_speed_rpm",
+                                                 "turbine_speed_rpm", "torque_Nm"}, "the live lines and the curve"
+    plots = {}
+    for line in lines:
+        drawn = np.array(line["drawn"])
+        np.testing.assert_allclose(drawn, np.array(line["data"]) * factors[line["kind"]], rtol=1e-12)
+        if line["field"] != "torque_Nm":  # the characteristic keeps the range it was given
+            plots.setdefault(tuple(line["range"]), []).append(drawn)
+    for (start, end), drawn in plots.items():  # each run plot's y range fits what it draws, in the new unit
+        low, high = min(d.min() for d in drawn), max(d.max() for d in drawn)
+        assert start <= low and high <= end and end - start < 1.5 * (high - low), (start, end, low, high)
     assert column(dashboard, "turbine_torque_Nm") == torques, "the data stay in the schema's N m"
 
 
@@ -146,7 +175,12 @@ def test_a_change_reaches_the_browser_as_one_message(page, server):
     fill.fill("60")
     fill.press("Enter")
     page.wait_for_function(f"() => {LIVE}.data.turbine_torque_Nm.at(-1) !== {before}")
-    page.wait_for_timeout(500)
+    # A barrier: the server handles a page's messages in order, so its answer to a later change (the playback
+    # speed, which sends no data) comes after everything the fill change sent.
+    speed = page.get_by_label("Playback speed [× real time]")
+    speed.fill("2")
+    speed.press("Enter")
+    page.wait_for_function("""() => window.__patches.some((patch) => patch.includes('"attr":"speed"'))""")
     patches = page.evaluate("() => window.__patches")
     with_data = [patch for patch in patches if "ColumnDataChanged" in patch]
     assert len(with_data) == 1, patches
