@@ -515,10 +515,14 @@ class BenchPlayer {
     const pump = this.buffer.pump_speed_rpm[row];
     const reference = this.model.characteristic.data;
     const scale = (pump / this.model.directive.characteristic_speed) ** 2;
-    this.curve.data = {slip: reference.slip, torque_Nm: Array.from(reference.torque_Nm, (m) => m * scale)};
+    this.curve.data = {slip: reference.slip, torque_Nm: Array.from(reference.torque_Nm, (m) => m * scale),
+                       compared_torque_Nm: Array.from(reference.compared_torque_Nm, (m) => m * scale)};
     const slip = this.buffer.slip[row];
     this.point.data = {slip: [Number.isNaN(slip) ? 1 : slip], torque_Nm: [this.buffer.fluid_torque_Nm[row]]};
-    const title = `Steady characteristic at ${pump.toFixed(0)} rpm pump speed`;
+    const [chosen, compared] = (this.model.directive.characteristic_names ?? []).map(
+      (name) => (name === "paper" ? "paper's loop" : `table '${name}'`));
+    const names = chosen ? `: ${chosen} (dashed: ${compared})` : "";
+    const title = `Steady characteristic at ${pump.toFixed(0)} rpm pump speed${names}`;
     if (this.characteristicFigure.title.text !== title) this.characteristicFigure.title.text = title;
   }
 }

@@ -65,9 +65,11 @@ class BenchView(pn.viewable.Viewer):
             run=ColumnDataSource(run_data(), name="run_rows"),
             run_events=ColumnDataSource(event_data([]), name="run_events"),
             measured=ColumnDataSource(run_data(columns=PLOTTED), name="measured_rows"),
-            characteristic=ColumnDataSource({"slip": [], "torque_Nm": []}, name="characteristic_rows"),
+            characteristic=ColumnDataSource({"slip": [], "torque_Nm": [], "compared_torque_Nm": []},
+                                            name="characteristic_rows"),
             sizing_mode="stretch_width")
         self._characteristic_key = None
+        self._characteristic_names = ()
         self.canvas.param.watch(self._on_request, "request")
         self.publish()
         self.set_speed()
@@ -82,16 +84,18 @@ class BenchView(pn.viewable.Viewer):
         canvas.run.data = {name: values[first:] for name, values in run_data(run).items()}
         canvas.run_events.data = event_data(run.events)
         params = run.parameters
-        key = (params["fill"], params["L"])
+        key = (params["fill"], params["L"], params["characteristic"])
         if key != self._characteristic_key:
             self._characteristic_key = key
-            curve = s.characteristic(slips=np.linspace(0.0, 1.0, 101))
-            canvas.characteristic.data = {"slip": curve["slip"], "torque_Nm": curve["torque_Nm"]}
+            curves = s.steady_curves(slips=np.linspace(0.0, 1.0, 101))
+            self._characteristic_names = curves["names"]
+            canvas.characteristic.data = {name: curves[name] for name in ("slip", "torque_Nm", "compared_torque_Nm")}
         canvas.directive = {
             "revision": s.revision, "keep": keep, "status": s.status, "time": s.time, "ghost": s.ghost,
             "end": s.end_time, "manual": s.is_manual, "title": s.scenario.title,
             "user_actions": s.user_actions, "plug_temperature": s.plug_temperature,
             "brake_setting": params["brake_torque"], "characteristic_speed": CHARACTERISTIC_SPEED_RPM,
+            "characteristic_names": self._characteristic_names,
             "initial": {name: s.initial_bench[name] for name in BENCH_STATE}}
 
     def ask_hold(self):

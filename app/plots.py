@@ -173,10 +173,12 @@ class _Builder:
                      tools="pan,wheel_zoom,reset", name="characteristic")
         fig.yaxis[0].name = "characteristic-axis"
         scale = self.transforms["torque"][DEFAULT_UNITS["torque"]]
-        curve = ColumnDataSource({"slip": [], "torque_Nm": []}, name="characteristic_curve")
+        curve = ColumnDataSource({"slip": [], "torque_Nm": [], "compared_torque_Nm": []}, name="characteristic_curve")
         point = ColumnDataSource({"slip": [], "torque_Nm": []}, name="operating_point")
         for renderer in (fig.line("slip", transform("torque_Nm", scale), source=curve, line_width=2, color="#333333",
                                   legend_label="steady torque"),
+                         fig.line("slip", transform("compared_torque_Nm", scale), source=curve, line_width=1.5,
+                                  color="#1f77b4", line_dash="dashed", legend_label="the other characteristic"),
                          fig.scatter("slip", transform("torque_Nm", scale), source=point, size=11,
                                      color="#d62728", legend_label="operating point now")):
             renderer.tags = ["torque"]  # the unit toggle's mark; given to fig.line, tags would land on the glyph

@@ -26,7 +26,9 @@ import math
 import param
 
 from model import ModelInputError, Simulator
-from model.parameters import check_parameters, describe, is_live
+from model.characteristic import CHOICES as CHARACTERISTICS
+from model.characteristic import PAPER
+from model.parameters import check_parameters, describe, is_live, make_parameters
 from model.scenario import Event, InitialState, Scenario, load_scenario
 from model.steady import characteristic
 
@@ -52,6 +54,7 @@ FIELDS = {
     "J2": ("J2", 1.0, "J2", "kg m^2"),
     "L": ("L", 1.0, "Loss coefficient L", ""),
     "Phi": ("Phi", 1.0, "Inertance length Phi", "m"),
+    "characteristic": ("characteristic", None, "Characteristic", ""),
     "motor_model": ("motor_model", None, "Motor", ""),
     "motor_torque": ("motor_torque", 1.0, "Motor torque", "N m"),
     "brake_torque": ("brake_torque", 1.0, "Brake torque", "N m"),
@@ -145,6 +148,8 @@ class BenchSession(param.Parameterized):
     J2 = param.Number(default=_default("J2"), doc="Turbine-side inertia with flywheel [kg m^2].")
     L = param.Number(default=_default("L"), doc="Loss coefficient of the circulation, Eq. (9) [-].")
     Phi = param.Number(default=_default("Phi"), doc="Inertance length of the stream, Eq. (11) [m].")
+    characteristic = param.Selector(default=PAPER, objects=list(CHARACTERISTICS),
+                                    doc="Steady characteristic: the paper's loop, or a capacity-factor table.")
     motor_model = param.Selector(default="induction", objects=["induction", "constant"], doc="Motor torque model.")
     motor_torque = param.Number(default=_default("motor_torque"), doc="Constant motor torque [N m].")
     brake_torque = param.Number(default=_default("brake_torque"), doc="Brake friction torque [N m].")
@@ -225,10 +230,16 @@ class BenchSession(param.Parameterized):
     def csv_filename(self):
         return f"{MODES[self.mode]}-run.csv"
 
-    def characteristic(self, slips=None):
-        """Torque against slip at the present fill, at ``CHARACTERISTIC_SPEED_RPM`` pump speed."""
+    def steady_curves(self, slips=None):
+        """Torque against slip at the present fill and ``CHARACTERISTIC_SPEED_RPM`` pump speed, with the chosen
+        characteristic (``torque_Nm``) and, to compare, the other (``compared_torque_Nm``: the first table
+        beside the paper's loop, the paper's beside a table); ``names`` are the two characteristics'."""
         params = self._simulator.params
-        return characteristic(params, pump_speed_rpm=CHARACTERISTIC_SPEED_RPM, fill=params.fill, slips=slips)
+        other = CHARACTERISTICS[1] if params.characteristic == PAPER else PAPER
+        curve = characteristic(params, pump_speed_rpm=CHARACTERISTIC_SPEED_RPM, fill=params.fill, slips=slips)
+        compared = characteristic(make_parameters(params, characteristic=other),
+                                  pump_speed_rpm=CHARACTERISTIC_SPEED_RPM, fill=params.fill, slips=slips)
+        return {**curve, "compared_torque_Nm": compared["torque_Nm"], "names": (params.characteristic, other)}
 
     # --- runs -------------------------------------------------------------
 

@@ -9,6 +9,8 @@ import panel as pn
 import param
 from panel.io import unlocked
 
+from model.characteristic import CHOICES as CHARACTERISTICS
+from model.characteristic import PAPER
 from model.importer import MAX_BYTES
 
 from .bench_view import BenchView
@@ -26,7 +28,7 @@ _DASHBOARDS = weakref.WeakKeyDictionary()
 ALIVE = weakref.WeakSet()
 """Every Dashboard not yet freed, closed or not: /status counts them, so that a leak shows."""
 URL_FIELDS = {"mode": "mode", "fill_percent": "fill", "J1": "J1", "J2": "J2", "L": "L", "Phi": "Phi",
-              "motor_model": "motor",
+              "characteristic": "characteristic", "motor_model": "motor",
               "motor_torque": "motor_torque", "brake_torque": "brake_torque", "playback": "speed",
               "torque_unit": "torque_unit", "speed_unit": "speed_unit"}
 
@@ -63,6 +65,9 @@ class Controls(pn.viewable.Viewer):
         self.j2 = number_input(s.param.J2, "J2, turbine side with flywheel [kg·m²]", 0.05)
         self.loss = number_input(s.param.L, "Loss coefficient L [-]", 0.1)
         self.phi = number_input(s.param.Phi, "Inertance length Φ [m]", 0.01)
+        self.characteristic = Choice.from_param(
+            s.param.characteristic, name="Characteristic", description=None,
+            options={"Paper's loop (L)" if name == PAPER else f"Table: {name}": name for name in CHARACTERISTICS})
         self.motor_model = Choice.from_param(s.param.motor_model, name="Motor", description=None,
                                              options={"Induction curve": "induction", "Constant torque": "constant"})
         self.motor_torque = number_input(s.param.motor_torque, "Motor torque, constant [N·m]", 1.0)
@@ -78,7 +83,8 @@ class Controls(pn.viewable.Viewer):
 
     def __panel__(self):
         return pn.Column(
-            self.mode, self.fill, self.j1, self.j2, self.loss, self.phi, self.motor_model, self.motor_torque,
+            self.mode, self.fill, self.j1, self.j2, self.loss, self.phi, self.characteristic, self.motor_model,
+            self.motor_torque,
             self.brake_torque, self.playback,
             pn.pane.Markdown("**Units**", margin=(10, 5, 0, 5)), self.torque_unit, self.speed_unit,
             self.download, width=310)

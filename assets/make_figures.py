@@ -1,4 +1,5 @@
-"""Draw ``assets/modes.png``: speeds and torques of the six built-in scenarios.
+"""Draw ``assets/modes.png`` (speeds and torques of the built-in scenarios) and
+``assets/characteristics.png`` (the paper's characteristic beside the example table).
 
     python -m pip install -e '.[docs]' && python assets/make_figures.py
 """
@@ -6,18 +7,22 @@
 from pathlib import Path
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from model import BUILTIN_NAMES, load_scenario, simulate  # noqa: E402
+from model import BUILTIN_NAMES, characteristic, load_scenario, make_parameters, simulate  # noqa: E402
 
 HERE = Path(__file__).parent
+CHARACTERISTICS = {"paper": "paper's loop (L = 2)", "example": "table 'example' (derived)"}
 
 
-def main():
-    figure, axes = plt.subplots(2, 3, figsize=(15, 8), sharex=False, constrained_layout=True)
-    for ax, name in zip(axes.flat, BUILTIN_NAMES, strict=True):
+def modes():
+    figure, axes = plt.subplots(2, 4, figsize=(19, 8), sharex=False, constrained_layout=True)
+    for ax in axes.flat[len(BUILTIN_NAMES):]:
+        ax.set_visible(False)
+    for ax, name in zip(axes.flat, BUILTIN_NAMES, strict=False):
         result = simulate(name)
         t = result["time_s"]
         for column, label in (("motor_speed_rpm", "motor"), ("pump_speed_rpm", "pump"),
@@ -39,5 +44,28 @@ def main():
     figure.savefig(HERE / "modes.png", dpi=80)
 
 
+def characteristics():
+    figure, (steady, start) = plt.subplots(1, 2, figsize=(13, 4.5), constrained_layout=True)
+    slips = np.linspace(0.0, 1.0, 201)
+    current = start.twinx()
+    for (name, label), colour in zip(CHARACTERISTICS.items(), ("k", "tab:blue"), strict=True):
+        curve = characteristic(make_parameters(characteristic=name), pump_speed_rpm=1436.0, slips=slips)
+        steady.plot(curve["slip"], curve["torque_Nm"], color=colour, label=label)
+        run = simulate("locked_start", characteristic=name, duration=120.0, sample_interval=0.1)
+        start.plot(run["time_s"], run["motor_speed_rpm"], color=colour, label=f"motor speed, {label}")
+        current.plot(run["time_s"], run["motor_current_A"], color=colour, ls="--", label=f"current, {label}")
+        for event in run.events:
+            if event["label"] == "relay tripped":
+                start.axvline(event["time_s"], color=colour, lw=0.8, ls=":")
+    steady.axhline(26.6, color="0.6", lw=0.8, ls=":")
+    steady.set(xlabel="slip [-]", ylabel="steady torque [N m]", title="Steady characteristic at 1436 rpm, 80 % fill")
+    steady.legend(fontsize=9)
+    start.set(xlabel="time [s]", ylabel="motor speed [rpm]",
+              title="Locked start: motor speed (solid), current (dashed), relay trip (dotted)")
+    current.set_ylabel("motor current [A]")
+    figure.savefig(HERE / "characteristics.png", dpi=80)
+
+
 if __name__ == "__main__":
-    main()
+    modes()
+    characteristics()

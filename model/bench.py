@@ -19,7 +19,7 @@ import collections
 
 import numpy as np
 
-from . import coupling, motor, relay, thermal
+from . import characteristic, coupling, motor, relay, thermal
 from .compiled import jit
 
 _circulating_area = jit(coupling.circulating_area)
@@ -32,6 +32,7 @@ _constant_torque = jit(motor.constant_torque)
 _relay_heating_rate = jit(relay.heating_rate)
 _oil_temperature_rate = jit(thermal.oil_temperature_rate)
 _drain_rate = jit(thermal.drain_rate)
+_table_loss_coefficient = jit(characteristic.table_loss_coefficient)
 
 
 def layout(names):
@@ -49,8 +50,14 @@ PACKED_PARAMETERS = ("rho", "r1", "r2", "A2", "Phi", "L", "J1", "J2", "J_flywhee
                      "motor_pole_pairs", "Rs", "Rr", "Ls", "Lr", "Lm", "clutch_capacity",
                      "brake_torque", "brake_lock_torque", "heat_capacity", "cooling_conductance",
                      "ambient_temperature", "plug_temperature", "drain_time", "relay_time_constant", "relay_current",
-                     "coupling")
+                     "coupling", "characteristic", "table_service_fill", "table_fill_exponent", "table_points")
 P = layout(PACKED_PARAMETERS)
+TABLE_SLIPS = len(PACKED_PARAMETERS)
+"""Where the packed characteristic table starts: ``MAX_POINTS`` slips, then as many capacity factors."""
+TABLE_FACTORS = TABLE_SLIPS + characteristic.MAX_POINTS
+N_PACKED = TABLE_FACTORS + characteristic.MAX_POINTS
+CHARACTERISTIC_TABLE = 1.0
+"""``characteristic`` packed: 1 for a capacity-factor table, 0 for the paper's loop."""
 COUPLING_RIGID = 1.0
 """``coupling`` packed: 1 for a rigid shaft in place of the fluid coupling, 0 for the fluid."""
 RELAY_OFF = 0.0
@@ -94,6 +101,17 @@ def relay_on(p):
 
 
 @jit
+def loss_coefficient(w1, w2, r1e_sq, area, fill, p):
+    """Loss coefficient [-] of Eq. (16): ``L``, or the packed table's (``characteristic``)."""
+    if p[P.characteristic] != CHARACTERISTIC_TABLE:
+        return p[P.L]
+    n = int(p[P.table_points])
+    return _table_loss_coefficient(w1, w2, r1e_sq, p[P.r2], area, fill, p[TABLE_SLIPS:TABLE_SLIPS + n],
+                                   p[TABLE_FACTORS:TABLE_FACTORS + n], p[P.table_service_fill],
+                                   p[P.table_fill_exponent], p[P.L])
+
+
+@jit
 def brake_capacity(p, m):
     """Friction torque [N m] the brake can exert in its present mode."""
     return p[P.brake_lock_torque] if m[M.brake_locked] else p[P.brake_torque]
@@ -119,7 +137,8 @@ def evaluate(y, p, m, dydt, obs):
         _evaluate_rigid(y, p, m, drive, current, dydt, obs)
         return
     fluid = _fluid_torque(c2, w1, w2, rho, area, r1e_sq, r2)
-    loss = _loss_power(c2, w1, w2, rho, area, r1e_sq, r2, p[P.L])
+    loss_coefficient_now = loss_coefficient(w1, w2, r1e_sq, area, fill, p)
+    loss = _loss_power(c2, w1, w2, rho, area, r1e_sq, r2, loss_coefficient_now)
     j_motor, j_pump, j_turbine = p[P.J_motor], p[P.J1], p[P.J2]
 
     if m[M.clutch_engaged] == 0:
@@ -147,7 +166,7 @@ def evaluate(y, p, m, dydt, obs):
     else:
         dfill = 0.0
 
-    dydt[S.fluid_velocity] = _fluid_acceleration(c2, w1, w2, r1e_sq, r2, p[P.Phi], p[P.L])
+    dydt[S.fluid_velocity] = _fluid_acceleration(c2, w1, w2, r1e_sq, r2, p[P.Phi], loss_coefficient_now)
     dydt[S.oil_temperature] = _oil_rate(y, loss, p)
     dydt[S.fill] = dfill
     # Oil leaving through the plug carries its share of the circulation's kinetic energy.

@@ -5,8 +5,10 @@ import math
 import numpy as np
 
 from . import coupling
+from .characteristic import loss_coefficient
 from .errors import ModelInputError
 from .schema import RPM
+from .steady import steady_velocity
 
 COMPARED = ("motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm", "fluid_velocity_m_s", "motor_torque_Nm",
             "pump_torque_Nm", "turbine_torque_Nm", "brake_torque_Nm", "oil_temperature_C")
@@ -96,16 +98,18 @@ def smoothing_window(noise, dt, inertia, torque_noise=TORQUE_NOISE_NM):
 
 def _fluid_velocity(time_s, w1, w2, params, r1e_sq, c0):
     """``c2`` [m/s] from the fluid line of Eq. (16) with the measured speeds, by the implicit trapezoidal
-    rule: each step solves ``c + k c|c| = rhs`` in closed form, stable for any sample interval."""
+    rule: each step solves ``c + k c|c| = rhs`` in closed form, stable for any sample interval.  The loss
+    coefficient is ``params.characteristic``'s at each sample."""
     drive = 0.5 * (params.r2 ** 2 - r1e_sq) * (w1 * w1 - w2 * w2) / params.Phi
-    damping = 0.5 * params.L / params.Phi
+    damping = np.array([loss_coefficient(a, b, params.fill, params) for a, b in zip(w1, w2, strict=True)])
+    damping *= 0.5 / params.Phi
     c2 = np.empty_like(w1)
     c2[0] = c0
     for i in range(len(w1) - 1):
         h = time_s[i + 1] - time_s[i]
         c = c2[i]
-        rhs = c + 0.5 * h * (drive[i] - damping * c * abs(c) + drive[i + 1])
-        k = 0.5 * h * damping
+        rhs = c + 0.5 * h * (drive[i] - damping[i] * c * abs(c) + drive[i + 1])
+        k = 0.5 * h * damping[i + 1]
         c2[i + 1] = math.copysign((math.sqrt(1.0 + 4.0 * k * abs(rhs)) - 1.0) / (2.0 * k), rhs) if k > 0 else rhs
     return c2
 
@@ -141,8 +145,7 @@ def torques_from_speeds(time_s, pump_speed_rpm, turbine_speed_rpm, params, fluid
     rates = [savgol_filter(w, window, order, deriv=1, delta=dt) for w in (w1, w2)]
     r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, params.fill)
     if fluid_velocity_m_s is None:
-        fluid_velocity_m_s = coupling.steady_fluid_velocity(smooth[0][0], smooth[1][0], r1e_sq, params.r2,
-                                                            params.L)
+        fluid_velocity_m_s = steady_velocity(smooth[0][0], smooth[1][0], params)
     c2 = _fluid_velocity(time_s, *smooth, params, r1e_sq, fluid_velocity_m_s)
     area = coupling.circulating_area(params.A2, params.fill)
     fluid = np.array([coupling.fluid_torque(c, a, b, params.rho, area, r1e_sq, params.r2)

@@ -12,7 +12,7 @@ import pathlib
 
 import numba
 
-COMPILED_MODULES = ("coupling", "motor", "relay", "thermal", "bench", "integrators", "compiled")
+COMPILED_MODULES = ("characteristic", "coupling", "motor", "relay", "thermal", "bench", "integrators", "compiled")
 """The modules of this package whose functions are compiled, directly or as callees."""
 
 

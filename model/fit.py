@@ -88,6 +88,9 @@ def fit(recording, scenario, names, *, offset=0.0, fit_offset=False, channels=No
     _check_names(names)
     scenario = load_scenario(scenario)
     base = make_parameters(scenario.parameters, **fixed).as_dict()
+    if "L" in names and base["characteristic"] != "paper":
+        raise ModelInputError(f"L has no effect with the characteristic table {base['characteristic']!r}, which "
+                              "sets the loss coefficient itself; fit Phi, or use characteristic = 'paper'")
     channels = [c for c in (channels or COMPARED) if c in recording.columns]
     if not channels:
         raise ModelInputError("the recording has no channel to fit: it needs a speed, torque or temperature")

@@ -19,6 +19,7 @@ import math
 
 import param
 
+from .characteristic import CHOICES as CHARACTERISTICS
 from .errors import ParameterError
 from .relay import TRIP_CLASSES
 
@@ -30,7 +31,7 @@ MAX_RECOMMENDED_FILL = 0.8
 
 MOTOR_MODELS = ("induction", "constant")
 COUPLINGS = ("fluid", "rigid")
-SELECTORS = ("motor_model", "coupling", "relay_class")
+SELECTORS = ("motor_model", "coupling", "relay_class", "characteristic")
 """Parameters that take one of a few names."""
 WHOLE_NUMBERS = ("motor_pole_pairs",)
 """Parameters that count something."""
@@ -63,6 +64,9 @@ class BenchParameters(param.Parameterized):
                    doc="Inertance length, integral of A2/A along the stream; about 2.3 dm^3 / A2.")
     L = Quantity(2.0, bounds=(0.01, 100.0), unit="-",
                  doc="Total friction coefficient of one full circulation (Eq. 9).")
+    characteristic = param.Selector(default="paper", objects=list(CHARACTERISTICS),
+                                    doc="Steady torque-slip curve: the 'paper' loop with L, or a capacity-factor "
+                                        "table (model/characteristics), with Phi's lag kept.")
     J1 = Quantity(0.06, bounds=(1e-4, 100.0), unit="kg m^2",
                   doc="Pump side with oil, without the motor rotor: wheel, shaft, clutch armature.")
     J2 = Quantity(0.35, bounds=(1e-4, 100.0), unit="kg m^2",

@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from . import bench, integrators, relay
+from . import bench, characteristic, integrators, relay
 from .bench import EV, OBS, M, P, S
 from .coupling import circulating_area, fluid_kinetic_energy
 from .errors import ModelInputError, ParameterError
@@ -73,7 +73,18 @@ def pack(params):
     trip_class = values["relay_class"]
     values["relay_time_constant"] = bench.RELAY_OFF if trip_class == "off" else relay.time_constant(float(trip_class))
     values["coupling"] = bench.COUPLING_RIGID if values["coupling"] == "rigid" else 0.0
-    return np.array([float(values[name]) for name in bench.PACKED_PARAMETERS])
+    table = characteristic.TABLES.get(values["characteristic"])
+    packed = np.zeros(bench.N_PACKED)
+    if table is None:
+        values.update(characteristic=0.0, table_service_fill=1.0, table_fill_exponent=0.0, table_points=0)
+    else:
+        n = table.slip.size
+        values.update(characteristic=bench.CHARACTERISTIC_TABLE, table_service_fill=table.service_fill,
+                      table_fill_exponent=table.fill_exponent, table_points=n)
+        packed[bench.TABLE_SLIPS:bench.TABLE_SLIPS + n] = table.slip
+        packed[bench.TABLE_FACTORS:bench.TABLE_FACTORS + n] = table.capacity_factor
+    packed[:bench.TABLE_SLIPS] = [float(values[name]) for name in bench.PACKED_PARAMETERS]
+    return packed
 
 
 def _check_option(name, value, low, high):

@@ -14,6 +14,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from . import coupling, motor
+from .characteristic import loss_coefficient
 from .errors import ScenarioError
 from .parameters import make_parameters
 from .schema import RPM
@@ -24,6 +25,15 @@ def _plain(params):
     return SimpleNamespace(**params.as_dict()) if hasattr(params, "as_dict") else params
 
 
+def steady_velocity(w1, w2, params, fill=None):
+    """Steady meridian velocity [m/s] at pump and turbine speeds ``w1``, ``w2`` [rad/s], with the loss
+    coefficient of ``params.characteristic``; ``params`` and ``fill`` as in ``steady_torque``."""
+    fill = params.fill if fill is None else fill
+    r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, fill)
+    return coupling.steady_fluid_velocity(w1, w2, r1e_sq, params.r2,
+                                          loss_coefficient(w1, w2, fill, params))
+
+
 def steady_torque(w1, w2, params, fill=None):
     """Steady coupling torque [N m] at pump and turbine speeds ``w1``, ``w2`` [rad/s].
 
@@ -32,9 +42,9 @@ def steady_torque(w1, w2, params, fill=None):
     """
     fill = params.fill if fill is None else fill
     r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, fill)
-    c2 = coupling.steady_fluid_velocity(w1, w2, r1e_sq, params.r2, params.L)
     area = coupling.circulating_area(params.A2, fill)
-    return coupling.fluid_torque(c2, w1, w2, params.rho, area, r1e_sq, params.r2)
+    return coupling.fluid_torque(steady_velocity(w1, w2, params, fill), w1, w2, params.rho, area, r1e_sq,
+                                 params.r2)
 
 
 def capacity_factor(torque, rho, speed, diameter):
@@ -99,11 +109,10 @@ def _operating_point(items, brake):
     drive = _motor_curve(params)
     capacity = params.brake_lock_torque if brake == "locked" else params.brake_torque
     w_top = motor.synchronous_speed(params.motor_frequency, params.motor_pole_pairs)
-    r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, params.fill)
     w_stall = _highest_root(lambda w: drive(w) - steady_torque(w, 0.0, params), w_top)
     if w_stall is not None and steady_torque(w_stall, 0.0, params) <= capacity:
         return {"motor_speed": w_stall, "turbine_speed": 0.0, "torque": steady_torque(w_stall, 0.0, params),
-                "fluid_velocity": coupling.steady_fluid_velocity(w_stall, 0.0, r1e_sq, params.r2, params.L)}
+                "fluid_velocity": steady_velocity(w_stall, 0.0, params)}
     w1 = _highest_root(lambda w: drive(w) - capacity, w_top)
     if w1 is None:
         name = "brake_lock_torque" if brake == "locked" else "brake_torque"
@@ -113,4 +122,4 @@ def _operating_point(items, brake):
                             "motor, or give the initial speeds instead")
     w2 = brentq(lambda w: steady_torque(w1, w, params) - capacity, 0.0, w1, xtol=1e-13, rtol=1e-14)
     return {"motor_speed": w1, "turbine_speed": w2, "torque": capacity,
-            "fluid_velocity": coupling.steady_fluid_velocity(w1, w2, r1e_sq, params.r2, params.L)}
+            "fluid_velocity": steady_velocity(w1, w2, params)}

@@ -244,7 +244,7 @@ def test_acting_on_a_finished_run_explains(session):
 
 def test_characteristic_scales_with_the_pump_speed_squared(session):
     slips = np.linspace(0.0, 1.0, 11)
-    curve = session.characteristic(slips)
+    curve = session.steady_curves(slips)
     at_stall = characteristic(pump_speed_rpm=1089.0, slips=slips)
     np.testing.assert_allclose(curve["torque_Nm"] * (1089.0 / 1000.0) ** 2, at_stall["torque_Nm"], rtol=1e-12)
 

@@ -60,11 +60,13 @@ def test_alignment_finds_the_event_onset(shift):
     assert align(recording, simulate("mode2")) == pytest.approx(shift, abs=0.011)
 
 
-def test_torques_from_speeds_follow_the_model():
-    """Eq. (18) backwards on simulated speeds gives back the simulated meter torques."""
-    result = simulate("mode2", sample_interval=0.002)
+@pytest.mark.parametrize("characteristic", ["paper", "example"])
+def test_torques_from_speeds_follow_the_model(characteristic):
+    """Eq. (18) backwards on simulated speeds gives back the simulated meter torques, with either
+    characteristic."""
+    result = simulate("mode2", sample_interval=0.002, characteristic=characteristic)
     torques = torques_from_speeds(result["time_s"], result["pump_speed_rpm"], result["turbine_speed_rpm"],
-                                  make_parameters())
+                                  make_parameters(characteristic=characteristic))
     late = result["time_s"] > 1.3
     for channel in ("pump_torque_Nm", "turbine_torque_Nm"):
         assert np.max(np.abs(torques[channel][late] - result[channel][late])) < 0.05

@@ -1,0 +1,117 @@
+"""A steady characteristic given as a table, kept dynamic through Eq. (16) of [1].
+
+The paper's loop fixes the shape of the torque-slip curve: with the default
+geometry the stall torque is about 5.8 times the rated one whatever ``L`` is.
+A powertrain engineer describes a coupling instead by its steady capacity
+factor ``lambda(s) = M / (rho w1^2 D^5)`` against slip ``s``, with ``D = 2 r2``
+(a catalogue curve; Simscape's couplings take the same table).
+
+To keep the fluid's dynamics, the table does not replace the torque: it sets
+the loss coefficient of Eq. (16).  With ``dc2/dt = 0``, Eq. (16) gives
+``c2 = sqrt(h / L)`` and Eq. (14) the torque, so the steady torque equals the
+table's when
+
+    L(s) = h / c2^2,   c2 = lambda D^5 w1 / (A (r2^2 - r1e^2 (1 - s))),
+
+which does not depend on the speed (``h`` is the head of Eq. 11).  The fluid
+inertia ``Phi`` then lags the transmitted torque as in the paper's model, and
+the energy identity of ``coupling`` holds for any ``L``, so the bench's
+energy balance stays closed.  Reverse flow mirrors the table, the faster
+shaft driving.  Below ``SLIP_FLOOR`` the coefficient is held at its value
+there, so that it stays finite at synchronism.
+
+A table file (``characteristics/*.toml``) holds ``slip`` from 0 to 1,
+``capacity_factor`` at ``service_fill`` (0 at no slip, positive beyond), the
+``fill_exponent`` of the fill scaling ``lambda (fill / service_fill)^n`` and
+its ``source``.
+
+[1] T. Khatir, M. Bouchetara, D. Boutchicha, Mechanika 20(4), 2014.
+"""
+
+import tomllib
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+
+from . import coupling
+from .errors import ModelInputError
+
+PAPER = "paper"
+"""The characteristic of the paper's loop, Eq. (16) with the constant ``L``."""
+SLIP_FLOOR = 0.002
+MAX_POINTS = 32
+TABLE_FOLDER = Path(__file__).with_name("characteristics")
+
+
+class Table(NamedTuple):
+    """A steady capacity-factor table (module docstring)."""
+
+    source: str
+    service_fill: float
+    fill_exponent: float
+    slip: np.ndarray
+    capacity_factor: np.ndarray
+
+
+def table_loss_coefficient(w1, w2, r1e_sq, r2, area, fill, slips, factors, service_fill, fill_exponent, empty):
+    """Loss coefficient [-] with which Eq. (16)'s steady torque at pump and turbine speeds ``w1``, ``w2``
+    [rad/s] is the table's (module docstring).
+
+    The slip is the faster shaft's, at least ``SLIP_FLOOR``; the capacity factor is ``factors`` [-]
+    interpolated at it in ``slips`` [-], scaled by ``(fill / service_fill) ** fill_exponent`` (``fill``,
+    ``service_fill`` [-]).  ``r1e_sq`` [m^2], ``r2`` [m] and ``area`` [m^2] as in ``coupling``; ``empty``
+    is returned without oil, where no coefficient gives a torque.
+    """
+    fast = max(abs(w1), abs(w2))
+    slip = max(1.0 - min(abs(w1), abs(w2)) / fast if fast > 0.0 else 0.0, SLIP_FLOOR)
+    capacity = np.interp(slip, slips, factors) * (fill / service_fill) ** fill_exponent
+    if not capacity > 0.0 or not area > 0.0:
+        return empty
+    # Inline, not a helper: numba compiles this function alone.
+    c2_per_speed = capacity * (2.0 * r2) ** 5 / (area * (r2 * r2 - r1e_sq * (1.0 - slip)))
+    return (r2 * r2 - r1e_sq) * slip * (2.0 - slip) / (c2_per_speed * c2_per_speed)
+
+
+def read_table(path):
+    """The Table in the TOML file ``path``; ModelInputError naming the file and what is wrong."""
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+        slip = np.asarray(data["slip"], dtype=float)
+        factors = np.asarray(data["capacity_factor"], dtype=float)
+        table = Table(str(data["source"]), float(data["service_fill"]), float(data["fill_exponent"]),
+                      slip, factors)
+    except (OSError, tomllib.TOMLDecodeError, KeyError, TypeError, ValueError) as error:
+        raise ModelInputError(f"characteristic table {path.name}: {error}; it needs source, service_fill, "
+                              "fill_exponent, slip and capacity_factor") from None
+    problems = []
+    if slip.ndim != 1 or slip.shape != factors.shape or not 3 <= slip.size <= MAX_POINTS:
+        problems.append(f"slip and capacity_factor must be two lists of 3 to {MAX_POINTS} numbers")
+    elif not (slip[0] == 0.0 and slip[-1] == 1.0 and np.all(np.diff(slip) > 0.0)):
+        problems.append("slip must rise strictly from 0 to 1")
+    elif not (factors[0] == 0.0 and np.all(factors[1:] > 0.0) and np.all(np.isfinite(factors))):
+        problems.append("capacity_factor must be 0 at no slip and positive beyond")
+    if not 0.0 < table.service_fill <= 1.0:
+        problems.append("service_fill must be in (0, 1]")
+    if not 0.0 <= table.fill_exponent <= 5.0:
+        problems.append("fill_exponent must be in [0, 5]")
+    if problems:
+        raise ModelInputError(f"characteristic table {path.name}: " + "; ".join(problems))
+    return table
+
+
+TABLES = {path.stem: read_table(path) for path in sorted(TABLE_FOLDER.glob("*.toml"))}
+"""The shipped tables by name."""
+CHOICES = (PAPER, *TABLES)
+
+
+def loss_coefficient(w1, w2, fill, params):
+    """Loss coefficient [-] of Eq. (16) at speeds ``w1``, ``w2`` [rad/s] and ``fill`` [-] with the
+    characteristic ``params.characteristic``: ``params.L``, or the table's (``table_loss_coefficient``)."""
+    if params.characteristic == PAPER:
+        return params.L
+    table = TABLES[params.characteristic]
+    return table_loss_coefficient(w1, w2, coupling.inner_radius_sq(params.r1, params.r2, fill), params.r2,
+                                  coupling.circulating_area(params.A2, fill), fill, table.slip,
+                                  table.capacity_factor, table.service_fill, table.fill_exponent, params.L)
