@@ -28,6 +28,7 @@ its ``source``.
 [1] T. Khatir, M. Bouchetara, D. Boutchicha, Mechanika 20(4), 2014.
 """
 
+import math
 import tomllib
 from pathlib import Path
 from typing import NamedTuple
@@ -70,7 +71,10 @@ def table_loss_coefficient(w1, w2, r1e_sq, r2, area, fill, slips, factors, servi
         return empty
     # Inline, not a helper: numba compiles this function alone.
     c2_per_speed = capacity * (2.0 * r2) ** 5 / (area * (r2 * r2 - r1e_sq * (1.0 - slip)))
-    return (r2 * r2 - r1e_sq) * slip * (2.0 - slip) / (c2_per_speed * c2_per_speed)
+    if not c2_per_speed * c2_per_speed > 0.0:
+        return empty  # a trace of oil, whose squares underflow
+    coefficient = (r2 * r2 - r1e_sq) * slip * (2.0 - slip) / (c2_per_speed * c2_per_speed)
+    return coefficient if 0.0 < coefficient < math.inf else empty
 
 
 def read_table(path):

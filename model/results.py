@@ -16,7 +16,7 @@ def _columns(rows, params):
     state = rows[:, 1:1 + bench.N_STATE]
     obs = rows[:, 1 + bench.N_STATE:]
     c2, wm, w1, w2, fill = (state[:, i] for i in (S.fluid_velocity, S.motor_speed, S.pump_speed, S.turbine_speed,
-                                                   S.fill))
+                                                  S.fill))
     kinetic = (0.5 * (params.J_motor * wm ** 2 + params.J1 * w1 ** 2 + params.J2 * w2 ** 2)
                + fluid_kinetic_energy(c2, params.rho, circulating_area(params.A2, fill), params.Phi))
     with np.errstate(divide="ignore", invalid="ignore"):

@@ -40,7 +40,7 @@ MAX_EVENTS = 5_000
 """Discrete events in one run beyond which the bench is taken to chatter between stick and slip."""
 _STIFFNESS = {
     S.motor_speed: ("the motor", "J_motor, Rr, motor_pole_pairs, motor_frequency",
-           "raise J_motor or Rr, or use fewer pole pairs or a higher supply frequency"),
+                    "raise J_motor or Rr, or use fewer pole pairs or a higher supply frequency"),
     S.fluid_velocity: ("the fluid", "Phi, L, fill", "raise Phi or lower L"),
     S.pump_speed: ("the pump shaft", "J1", "raise J1"),
     S.turbine_speed: ("the turbine shaft", "J2", "raise J2"),
@@ -148,7 +148,7 @@ class Simulator:
             y[S.fluid_velocity] = point["fluid_velocity"]
         else:
             y[S.motor_speed] = (synchronous_speed(self.params.motor_frequency, self.params.motor_pole_pairs)
-                       if initial.motor_speed_rpm == NO_LOAD else initial.motor_speed_rpm / RPM)
+                                if initial.motor_speed_rpm == NO_LOAD else initial.motor_speed_rpm / RPM)
             y[S.pump_speed] = initial.pump_speed_rpm / RPM
             y[S.turbine_speed] = initial.turbine_speed_rpm / RPM
             y[S.fluid_velocity] = initial.fluid_velocity_m_s
