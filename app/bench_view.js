@@ -82,8 +82,10 @@ class BenchPlayer {
     this.statusLine = document.createElement("p");
     this.statusLine.className = "bench-status";
     this.statusLine.setAttribute("aria-live", "polite");
+    this.powerLine = document.createElement("p");
+    this.powerLine.className = "bench-status bench-power";
     const plots = document.createElement("div");
-    this.el.append(style, bar, actions, this.schematic, this.statusLine, plots);
+    this.el.append(style, bar, actions, this.schematic, this.statusLine, this.powerLine, plots);
 
     this.views = await window.Bokeh.embed.embed_item(JSON.parse(this.model.spec), plots);
     this.doc = [...this.views][0].model.document;
@@ -279,8 +281,10 @@ class BenchPlayer {
       const items = legend.items.map((item, index) => {
         if (!item.visible) return "";
         const glyph = item.renderers[0].glyph;
-        const colour = (glyph.line_color?.value ?? glyph.line_color) || "#000";
-        const dot = glyph.type === "Scatter";
+        const area = glyph.type === "VArea";
+        const colour = (area ? glyph.fill_color?.value ?? glyph.fill_color :
+          glyph.line_color?.value ?? glyph.line_color) || "#000";
+        const dot = glyph.type === "Scatter" || area;
         const fill = (glyph.fill_color?.value ?? glyph.fill_color) || colour;
         const dash = (glyph.line_dash?.value ?? glyph.line_dash)?.length ? "dashed" : "solid";
         const swatch = dot ? `<span class="dot" style="background:${fill}"></span>` :
@@ -322,7 +326,9 @@ class BenchPlayer {
         }
         bounds.set(renderer.y_range_name, [min, max]);
       }
-      for (const [name, [min, max]] of bounds) {
+      for (const [name, [lowest, max]] of bounds) {
+        // A stacked figure's areas rise from zero, below its lowest line.
+        const min = figure.tags.includes("from-zero") ? Math.min(0, lowest) : lowest;
         if (!(min <= max)) continue;
         const pad = max > min ? 0.05 * (max - min) : Math.max(1, Math.abs(max)) * 0.05;
         const range = name === "default" ? figure.y_range : figure.extra_y_ranges.get?.(name) ??
@@ -467,6 +473,7 @@ class BenchPlayer {
     this.drawSchematic();
     if (force || now - this.lastCharacteristic > CHARACTERISTIC_EVERY_MS) {
       this.drawCharacteristic();
+      this.drawPowerFlow();
       this.lastCharacteristic = now;
     }
   }
@@ -507,6 +514,26 @@ class BenchPlayer {
     this.statusLine.textContent = `Motor ${motorState} · clutch ${clutch ? "engaged" : "released"} · ` +
       `brake ${locked ? "locked" : "released"} · plug ${melted ? "melted, oil drained" : "intact"} · ` +
       `fill ${(100 * fill).toFixed(0)} %`;
+  }
+
+  drawPowerFlow() {
+    // The power now along the line of Fig. 4, from the torques and speeds of the row on show.  The one
+    // fluid torque acts on both wheels, so the coupling's efficiency is w2 / w1 = 1 - slip at every instant.
+    if (this.shown === 0) return;
+    const row = this.shown - 1;
+    const b = this.buffer;
+    const w = (column) => b[column][row] * Math.PI / 30;
+    const fluid = b.fluid_torque_Nm[row];
+    const turbine = fluid * w("turbine_speed_rpm");
+    const pump = fluid * w("pump_speed_rpm");
+    const brake = b.brake_torque_Nm[row] * w("turbine_speed_rpm");
+    const power = (watts) => (Math.abs(watts) >= 1000 ? `${(watts / 1000).toFixed(2)} kW` : `${watts.toFixed(0)} W`);
+    const efficiency = pump > 0 && turbine >= 0 ? `${(100 * turbine / pump).toFixed(1)} %` : "–";
+    this.powerLine.textContent = `Power now: motor ${power(b.motor_torque_Nm[row] * w("motor_speed_rpm"))} → ` +
+      `clutch loss ${power(b.pump_torque_Nm[row] * (w("motor_speed_rpm") - w("pump_speed_rpm")))} → ` +
+      `pump to oil ${power(pump)} → hydraulic loss ${power(b.hydraulic_loss_W[row])} → ` +
+      `turbine ${power(turbine)} → brake ${power(brake)}, flywheel ${power(turbine - brake)} · ` +
+      `coupling efficiency ${efficiency}`;
   }
 
   drawCharacteristic() {

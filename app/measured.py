@@ -16,11 +16,9 @@ from model.fit import fit
 from model.importer import MAX_BYTES, RecordingError, import_csv
 from model.schema import COLUMN_NAMES
 
-from .state import FIELDS, BenchSession
+from .inputs import BY_PARAMETER, FIT_CHOICES
+from .state import BenchSession
 from .workers import Job
-
-FIT_CHOICES = ("L", "Phi", "J1", "J2", "fill")
-"""Parameters a user may fit, each with a control to take the fitted value."""
 
 
 def parse_mapping(text):
@@ -215,8 +213,7 @@ class MeasuredSession(param.Parameterized):
         if self.fit_result is None:
             self.error = "run a fit first"
             return
-        fields = {name: field for field, (name, *_) in FIELDS.items()}
-        self.bench.param.update(**{fields[name]: value * FIELDS[fields[name]][1]
+        self.bench.param.update(**{BY_PARAMETER[name].key: value * BY_PARAMETER[name].scale
                                    for name, value in self.fit_result.values.items()})
 
     def stop(self):

@@ -48,8 +48,15 @@ from model.schema import RPM
 PLOTTED = ("time_s", "motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm", "fluid_velocity_m_s",
            "motor_torque_Nm", "pump_torque_Nm", "turbine_torque_Nm", "brake_torque_Nm", "oil_temperature_C",
            "slip")
-SENT = (*PLOTTED, "fill", "fluid_torque_Nm")
-"""The columns a page receives: the plotted ones, and what the schematic and the operating point show."""
+ENERGY_SPLIT = (("energy_brake_J", "brake work", "#8c564b"), ("energy_hydraulic_loss_J", "hydraulic loss", "#9467bd"),
+                ("energy_clutch_loss_J", "clutch loss", "#bcbd22"), ("energy_kinetic_J", "kinetic energy", "#aec7e8"))
+"""Where the energy goes, stacked: (column, legend, colour)."""
+ENERGY_IN = "energy_in_J"
+"""Motor work plus the kinetic energy at the start: what the stack adds up to while energy closes."""
+SENT = (*PLOTTED, "fill", "fluid_torque_Nm", "hydraulic_loss_W", *(column for column, _, _ in ENERGY_SPLIT),
+        ENERGY_IN)
+"""The columns a page receives: the plotted ones, and what the energy plot, the power flow, the schematic and
+the operating point show."""
 UNITS = {"speed": {"rpm": 1.0, "rad/s": 1.0 / RPM}, "torque": {"N m": 1.0, "daN m": 0.1}}
 """Unit kind -> {unit: factor from the schema's unit}."""
 UNIT_LABELS = {"rpm": "rpm", "rad/s": "rad/s", "N m": "N·m", "daN m": "daN·m"}
@@ -93,10 +100,11 @@ RUN_PLOTS = (
 
 
 def run_data(result=None, columns=SENT):
-    """``columns`` of a model Result or a dict of columns (empty without one)."""
+    """``columns`` of a model Result or a dict of columns (empty without one), ``ENERGY_IN`` computed."""
     if result is None:
         return {name: [] for name in columns}
-    return {name: result[name] for name in columns}
+    derived = {ENERGY_IN: lambda: result["energy_motor_J"] + result["energy_kinetic_J"][0]}
+    return {name: derived[name]() if name in derived else result[name] for name in columns}
 
 
 def event_data(events):
@@ -117,8 +125,8 @@ class _Builder:
     def __init__(self, height):
         self.height = height
         self.transforms = {kind: {unit: _scale(kind, unit) for unit in units} for kind, units in UNITS.items()}
-        self.sources = {name: ColumnDataSource({name: [] for name in PLOTTED}, name=name)
-                        for name in ("live", "ghost", "measured")}
+        self.sources = {name: ColumnDataSource({column: [] for column in columns}, name=name)
+                        for name, columns in (("live", SENT), ("ghost", PLOTTED), ("measured", PLOTTED))}
         self.events = ColumnDataSource({"time_s": [], "label": []}, name="events")
         self.x_range = Range1d(0.0, 6.0, name="time_range")
 
@@ -167,6 +175,26 @@ class _Builder:
         fig.add_layout(Legend(items=items, visible=False, name=f"{plot.key}-legend"))
         return fig
 
+    def energy_figure(self):
+        """The energy split of the run so far, stacked, under the motor work plus the kinetic energy at the
+        start: the stack meets that line while the energy balance closes."""
+        fig = figure(title="Where the energy goes", height=self.height, sizing_mode="stretch_width",
+                     x_range=self.x_range, y_range=Range1d(0.0, 1.0), tools="xpan,xwheel_zoom,reset",
+                     x_axis_label="time [s]", y_axis_label="energy [J]", name="energy", tags=["from-zero"])
+        fig.yaxis[0].name = "energy-axis"
+        live = self.sources["live"]
+        columns = [column for column, _, _ in ENERGY_SPLIT]
+        areas = fig.varea_stack(stackers=columns, x="time_s", source=live, color=[c for _, _, c in ENERGY_SPLIT],
+                                fill_alpha=0.8)
+        supplied = fig.add_glyph(live, Line(x="time_s", y=ENERGY_IN, line_color="#111111", line_width=2,
+                                            line_dash="dashed"))
+        supplied.name = ENERGY_IN
+        items = [LegendItem(label=legend, renderers=[area]) for area, (_, legend, _) in zip(areas, ENERGY_SPLIT,
+                                                                                           strict=True)]
+        items.append(LegendItem(label="motor work + kinetic energy at the start", renderers=[supplied]))
+        fig.add_layout(Legend(items=items, visible=False, name="energy-legend"))
+        return fig
+
     def characteristic_figure(self):
         fig = figure(title="Steady characteristic", height=260, sizing_mode="stretch_width",
                      x_axis_label="slip [-]", y_axis_label="torque [N·m]", x_range=(0, 1),
@@ -199,6 +227,8 @@ class _Builder:
         temperature.legend.items.insert(-1, LegendItem(label="fusible plug", renderers=[limit]))
         # Every transform is in the document, so that the browser can swap them.
         figures["speeds"].tags = [transform for units in self.transforms.values() for transform in units.values()]
+        figures["energy"] = self.energy_figure()
+        figures["energy"].add_glyph(self.events, VSpan(x="time_s", line_color="#888888", line_dash="dotted"))
         figures["characteristic"] = self.characteristic_figure()
         rows = []
         for key, fig in figures.items():

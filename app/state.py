@@ -28,13 +28,12 @@ import param
 from model import ModelInputError, Simulator
 from model.characteristic import CHOICES as CHARACTERISTICS
 from model.characteristic import PAPER
-from model.parameters import check_parameters, describe, is_live, make_parameters
+from model.parameters import check_parameters, is_live, make_parameters
 from model.scenario import Event, InitialState, Scenario, load_scenario
 from model.steady import characteristic
 
-MANUAL = "manual"
-MODES = {"Mode 1": "mode1", "Mode 2": "mode2", "Mode 3": "mode3", "Mode 4": "mode4", "Braking": "braking",
-         "Run-up": "runup", "Locked start": "locked_start", "Manual bench": MANUAL}
+from .inputs import BY_KEY, INPUTS, MANUAL, PARAMETER_INPUTS, is_number
+
 MANUAL_DURATION = 600.0
 """Longest manual session [s]."""
 MANUAL_HORIZON = 60.0
@@ -43,24 +42,9 @@ CHECKPOINT_INTERVAL = 10.0
 """Simulated time [s] between the checkpoints of a manual run, so that acting costs at most this much."""
 SAMPLE_INTERVAL = {"scripted": 0.01, MANUAL: 0.05}
 STATUSES = ("ready", "playing", "paused", "finished")
-PLAYBACK_RANGE = (0.1, 10.0)
 BENCH_ACTIONS = ("motor_on", "motor_off", "clutch_engage", "clutch_release", "brake_lock", "brake_release")
 CHARACTERISTIC_SPEED_RPM = 1000.0
 """Pump speed of the published characteristic; the steady torque scales with the pump speed squared."""
-
-FIELDS = {
-    "fill_percent": ("fill", 100.0, "Oil fill", "%"),
-    "J1": ("J1", 1.0, "J1", "kg m^2"),
-    "J2": ("J2", 1.0, "J2", "kg m^2"),
-    "L": ("L", 1.0, "Loss coefficient L", ""),
-    "Phi": ("Phi", 1.0, "Inertance length Phi", "m"),
-    "characteristic": ("characteristic", None, "Characteristic", ""),
-    "motor_model": ("motor_model", None, "Motor", ""),
-    "motor_torque": ("motor_torque", 1.0, "Motor torque", "N m"),
-    "brake_torque": ("brake_torque", 1.0, "Brake torque", "N m"),
-}
-"""Input -> (model parameter, input units per model unit, label, input unit)."""
-
 
 def manual_scenario():
     """The bench at rest, motor off, clutch open, brake released, with no script."""
@@ -70,92 +54,37 @@ def manual_scenario():
 
 @functools.cache
 def scenario_for(mode):
-    """The scenario behind a mode label of ``MODES`` (scenarios are immutable, so one serves every session)."""
-    name = MODES[mode]
-    return manual_scenario() if name == MANUAL else load_scenario(name)
-
-
-def _default(field):
-    name, scale, _, _ = FIELDS[field]
-    value = describe(name)["value"]
-    return value if scale is None else value * scale
-
-
-def _is_number(value):
-    return not isinstance(value, bool) and isinstance(value, (int, float)) and math.isfinite(value)
-
-
-def _input_range(field):
-    """``(low, high, unit)`` a numeric input accepts, in the input's units."""
-    if field == "playback":
-        return (*PLAYBACK_RANGE, "x")
-    name, scale, _, unit = FIELDS[field]
-    info = describe(name)
-    return info["min"] * scale, info["max"] * scale, unit
-
-
-def _in_range(field, value):
-    low, high, _ = _input_range(field)
-    return _is_number(value) and low <= value <= high
-
-
-def _range_text(field):
-    low, high, unit = _input_range(field)
-    return f"[{low:g}, {high:g}] {unit}".rstrip()
+    """The scenario of a mode (scenarios are immutable, so one serves every session)."""
+    return manual_scenario() if mode == MANUAL else load_scenario(mode)
 
 
 def _check_input(field, value):
     """A message if ``value`` is not a number inside the input's range, else None (a choice is checked by param)."""
-    is_choice = field in FIELDS and FIELDS[field][1] is None
-    if is_choice or _in_range(field, value):
+    spec = BY_KEY[field]
+    if spec.is_choice or spec.accepts(value):
         return None
-    label = "Playback speed" if field == "playback" else FIELDS[field][2]
-    return f"{label} = {value!r} is outside its valid range {_range_text(field)}"
+    return f"{spec.label['en']} = {value!r} is outside its valid range {spec.range_text()}"
 
 
 def model_values(fields):
     """Model parameters (fill as a fraction) from input values ``{field: value}``."""
-    values = {}
-    for field, value in fields.items():
-        name, scale, _, _ = FIELDS[field]
-        values[name] = value if scale is None else value / scale
-    return values
+    return {BY_KEY[field].parameter: value if BY_KEY[field].is_choice else value / BY_KEY[field].scale
+            for field, value in fields.items()}
 
 
-def _link_value(field, text):
-    """The value that a link's ``text`` stands for in ``field``; a ValueError says why it stands for none."""
-    spec = BenchSession.param[field]
-    if isinstance(spec, param.Selector):
-        if text not in spec.objects:
-            raise ValueError("not one of " + ", ".join(map(str, spec.objects)))
-        return text
-    try:
-        value = float(text)
-    except ValueError:
-        raise ValueError("not a number") from None
-    if not _in_range(field, value):
-        raise ValueError(f"outside its valid range {_range_text(field)}")
-    return value
+def _declaration(spec):
+    # Numbers are unbounded on purpose: the model checks them and answers with a message.
+    if spec.is_choice:
+        return param.Selector(default=spec.initial, objects=list(spec.choices), doc=spec.label["en"])
+    return param.Number(default=spec.initial, doc=spec.text())
 
 
-class BenchSession(param.Parameterized):
+_Inputs = type("_Inputs", (param.Parameterized,), {spec.key: _declaration(spec) for spec in INPUTS})
+"""One parameter per input of ``inputs.INPUTS``."""
+
+
+class BenchSession(_Inputs):
     """One user's bench: choices, the computed run, the browser's playback, the messages."""
-
-    mode = param.Selector(default="Braking", objects=list(MODES), doc="Operating mode of the paper, or Manual.")
-    # Inputs are unbounded on purpose: the model checks them and answers with a message.
-    fill_percent = param.Number(default=_default("fill_percent"), doc="Oil fill [%] of the working space.")
-    J1 = param.Number(default=_default("J1"), doc="Pump-side inertia [kg m^2].")
-    J2 = param.Number(default=_default("J2"), doc="Turbine-side inertia with flywheel [kg m^2].")
-    L = param.Number(default=_default("L"), doc="Loss coefficient of the circulation, Eq. (9) [-].")
-    Phi = param.Number(default=_default("Phi"), doc="Inertance length of the stream, Eq. (11) [m].")
-    characteristic = param.Selector(default=PAPER, objects=list(CHARACTERISTICS),
-                                    doc="Steady characteristic: the paper's loop, or a capacity-factor table.")
-    motor_model = param.Selector(default="induction", objects=["induction", "constant"], doc="Motor torque model.")
-    motor_torque = param.Number(default=_default("motor_torque"), doc="Constant motor torque [N m].")
-    brake_torque = param.Number(default=_default("brake_torque"), doc="Brake friction torque [N m].")
-    playback = param.Number(default=1.0, doc="Playback speed [x real time], 0.1 to 10.")
-    torque_unit = param.Selector(default="N m", objects=["N m", "daN m"], doc="Torque unit of the plots.")
-    speed_unit = param.Selector(default="rpm", objects=["rpm", "rad/s"], doc="Speed unit of the plots.")
 
     status = param.Selector(default="ready", objects=list(STATUSES), constant=True,
                             doc="The browser's playback, as it last reported it.")
@@ -166,7 +95,7 @@ class BenchSession(param.Parameterized):
 
     def __init__(self, **params):
         super().__init__(**params)
-        self._good = {field: getattr(self, field) for field in (*FIELDS, "playback")}
+        self._good = {field: getattr(self, field) for field in (*PARAMETER_INPUTS, "playback")}
         self._user_events = []
         self._pending = set()
         self._result = (None, None)
@@ -183,7 +112,7 @@ class BenchSession(param.Parameterized):
 
     @property
     def is_manual(self):
-        return MODES[self.mode] == MANUAL
+        return self.mode == MANUAL
 
     @property
     def run(self):
@@ -212,7 +141,7 @@ class BenchSession(param.Parameterized):
 
     def model_parameters(self):
         """The chosen values as model parameters (fill as a fraction)."""
-        return model_values({field: getattr(self, field) for field in FIELDS})
+        return model_values({field: getattr(self, field) for field in PARAMETER_INPUTS})
 
     def shown_run(self):
         """The run as far as the browser has played it: all of it once finished."""
@@ -228,7 +157,7 @@ class BenchSession(param.Parameterized):
         return buffer.getvalue()
 
     def csv_filename(self):
-        return f"{MODES[self.mode]}-run.csv"
+        return f"{self.mode}-run.csv"
 
     def steady_curves(self, slips=None):
         """Torque against slip at the present fill and ``CHARACTERISTIC_SPEED_RPM`` pump speed, with the chosen
@@ -316,7 +245,7 @@ class BenchSession(param.Parameterized):
 
     def _playback_time(self, time):
         """A reported playback time, checked: a number inside the run computed so far."""
-        if not _is_number(time) or not 0.0 <= time <= self.computed_until + 1e-9:
+        if not is_number(time) or not 0.0 <= time <= self.computed_until + 1e-9:
             raise ModelInputError(f"playback time {time!r} s is outside the run [0, {self.computed_until:g}] s")
         return float(time)
 
@@ -394,9 +323,10 @@ class BenchSession(param.Parameterized):
 
     # --- parameter changes ------------------------------------------------
 
-    @param.depends(*FIELDS, watch=True)
+    @param.depends(*PARAMETER_INPUTS, watch=True)
     def _on_parameter(self):
-        changed = {field: getattr(self, field) for field in FIELDS if getattr(self, field) != self._good[field]}
+        changed = {field: getattr(self, field) for field in PARAMETER_INPUTS
+                   if getattr(self, field) != self._good[field]}
         if not changed:
             return
         problems = [message for field, value in changed.items() if (message := _check_input(field, value))]
@@ -413,7 +343,7 @@ class BenchSession(param.Parameterized):
         self.error = ""
         if self.status == "playing":
             # The browser plays on while this is computed: ask it where it is, act there (``held``).
-            self._pending.update(FIELDS[field][0] for field in changed)
+            self._pending.update(BY_KEY[field].parameter for field in changed)
             self.hold += 1
         else:
             self._recompute(status="finished", time=None)
@@ -445,15 +375,15 @@ class BenchSession(param.Parameterized):
         values, problems = {}, []
         for field, text in texts.items():
             try:
-                values[field] = _link_value(field, text)
+                values[field] = BY_KEY[field].from_link(text)
             except ValueError as reason:
                 problems.append(f"{names.get(field, field)} = {text!r} is {reason}")
-        inputs = {field: values.get(field, _default(field)) for field in FIELDS}
+        inputs = {field: values.get(field, BY_KEY[field].initial) for field in PARAMETER_INPUTS}
         try:
             check_parameters(**model_values(inputs))
         except ModelInputError as error:
             problems.append(str(error))
-            values = {field: value for field, value in values.items() if field not in FIELDS}
+            values = {field: value for field, value in values.items() if field not in PARAMETER_INPUTS}
         session = cls(**values)
         if problems:
             session.error = "The link holds values that could not be used: " + "; ".join(problems)

@@ -9,12 +9,11 @@ import panel as pn
 import param
 from panel.io import unlocked
 
-from model.characteristic import CHOICES as CHARACTERISTICS
-from model.characteristic import PAPER
 from model.importer import MAX_BYTES
 
 from .bench_view import BenchView
 from .collector import COLLECTOR
+from .inputs import INPUTS
 from .measured import MeasuredSession
 from .state import BenchSession
 
@@ -27,10 +26,7 @@ _DASHBOARDS = weakref.WeakKeyDictionary()
 """Document -> its Dashboard, so that a failure can be told to the session it happened in."""
 ALIVE = weakref.WeakSet()
 """Every Dashboard not yet freed, closed or not: /status counts them, so that a leak shows."""
-URL_FIELDS = {"mode": "mode", "fill_percent": "fill", "J1": "J1", "J2": "J2", "L": "L", "Phi": "Phi",
-              "characteristic": "characteristic", "motor_model": "motor",
-              "motor_torque": "motor_torque", "brake_torque": "brake_torque", "playback": "speed",
-              "torque_unit": "torque_unit", "speed_unit": "speed_unit"}
+URL_FIELDS = {spec.key: spec.link_key for spec in INPUTS}
 
 
 class NumberInput(pn.widgets.FloatInput):
@@ -45,10 +41,37 @@ class Choice(pn.widgets.Select):
     _debounce = 0
 
 
+class Slider(pn.widgets.FloatSlider):
+    """A slider whose value is sent as it is dragged, not only on release.
+
+    Panel merges the changes that reach the server within ``_debounce`` ms into the latest, so values
+    that queued while a run was being computed cost one run.
+    """
+
+    _debounce = 10
+
+
 def number_input(parameter, label, step, **options):
     """A number box for ``parameter``. Its label says what it is: the param's doc as a hover tooltip would
     add two models to every page."""
     return NumberInput.from_param(parameter, name=label, step=step, description=None, **options)
+
+
+def input_widgets(state, spec, language="en"):
+    """The widgets of input ``spec`` (``inputs.INPUTS``) on ``state``: a choice, or a number box with its
+    slider, if it has one."""
+    parameter = state.param[spec.key]
+    label = spec.text(language)
+    if spec.buttons:
+        return [pn.widgets.RadioButtonGroup.from_param(parameter, name=label, options=spec.options(language))]
+    if spec.is_choice:
+        return [Choice.from_param(parameter, name=label, options=spec.options(language), description=None)]
+    box = number_input(parameter, label, spec.step)
+    if spec.slider is None:
+        return [box]
+    low, high = spec.slider
+    return [box, Slider.from_param(parameter, name="", start=low, end=high, step=(high - low) / 200,
+                                   show_value=False, margin=(0, 10, 8, 10))]
 
 
 class Controls(pn.viewable.Viewer):
@@ -59,35 +82,16 @@ class Controls(pn.viewable.Viewer):
     def __init__(self, **params):
         super().__init__(**params)
         s = self.state
-        self.mode = Choice.from_param(s.param.mode, name="Mode", description=None)
-        self.fill = number_input(s.param.fill_percent, "Oil fill [%]", 5.0)
-        self.j1 = number_input(s.param.J1, "J1, pump side [kg·m²]", 0.01)
-        self.j2 = number_input(s.param.J2, "J2, turbine side with flywheel [kg·m²]", 0.05)
-        self.loss = number_input(s.param.L, "Loss coefficient L [-]", 0.1)
-        self.phi = number_input(s.param.Phi, "Inertance length Φ [m]", 0.01)
-        self.characteristic = Choice.from_param(
-            s.param.characteristic, name="Characteristic", description=None,
-            options={"Paper's loop (L)" if name == PAPER else f"Table: {name}": name for name in CHARACTERISTICS})
-        self.motor_model = Choice.from_param(s.param.motor_model, name="Motor", description=None,
-                                             options={"Induction curve": "induction", "Constant torque": "constant"})
-        self.motor_torque = number_input(s.param.motor_torque, "Motor torque, constant [N·m]", 1.0)
-        self.brake_torque = number_input(s.param.brake_torque, "Brake torque [N·m]", 1.0)
-        self.playback = number_input(s.param.playback, "Playback speed [× real time]", 0.5)
-        self.torque_unit = pn.widgets.RadioButtonGroup.from_param(s.param.torque_unit, name="Torque unit",
-                                                                  options={"N·m": "N m", "daN·m": "daN m"})
-        self.speed_unit = pn.widgets.RadioButtonGroup.from_param(s.param.speed_unit, name="Speed unit",
-                                                                 options={"rpm": "rpm", "rad/s": "rad/s"})
+        self.widgets = {spec.key: input_widgets(s, spec) for spec in INPUTS}
         self.download = pn.widgets.FileDownload(callback=lambda: io.StringIO(s.csv()), filename=s.csv_filename(),
                                                 label="Download run (CSV)", button_type="light")
         s.param.watch(lambda _: setattr(self.download, "filename", s.csv_filename()), "mode")
 
     def __panel__(self):
-        return pn.Column(
-            self.mode, self.fill, self.j1, self.j2, self.loss, self.phi, self.characteristic, self.motor_model,
-            self.motor_torque,
-            self.brake_torque, self.playback,
-            pn.pane.Markdown("**Units**", margin=(10, 5, 0, 5)), self.torque_unit, self.speed_unit,
-            self.download, width=310)
+        inputs = [widget for spec in INPUTS if not spec.buttons for widget in self.widgets[spec.key]]
+        buttons = [widget for spec in INPUTS if spec.buttons for widget in self.widgets[spec.key]]
+        return pn.Column(*inputs, pn.pane.Markdown("**Units**", margin=(10, 5, 0, 5)), *buttons, self.download,
+                         width=310)
 
 
 class MeasuredPanel(pn.viewable.Viewer):
@@ -254,7 +258,9 @@ class Dashboard(pn.viewable.Viewer):
             location.update_query(**{URL_FIELDS[event.name]: event.new for event in events})
 
         self.state.param.watch(update, list(URL_FIELDS))
-        location.update_query(**{key: getattr(self.state, field) for field, key in URL_FIELDS.items()})
+        # Once loaded, or the page's own query (an old link's labels, say) would overwrite it.
+        pn.state.onload(lambda: location.update_query(**{key: getattr(self.state, field)
+                                                          for field, key in URL_FIELDS.items()}))
 
     def __panel__(self):
         main = pn.Column(self.error, self.warning, self.bench, self.measured_slot, sizing_mode="stretch_width")

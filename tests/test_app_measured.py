@@ -80,7 +80,7 @@ def test_alignment_and_offset_rescore(measured):
 
 
 def test_fit_in_the_background_and_apply(measured):
-    measured.bench.mode = "Mode 2"
+    measured.bench.mode = "mode2"
     upload(measured, ROOT / "assets" / "synthetic-mode2-ms.csv")
     measured.fit_names = ["L", "J2", "fill"]
     measured.start_fit()

@@ -35,7 +35,7 @@ def session():
 
 def test_opens_on_the_whole_default_run(session):
     expected = simulate("braking", sample_interval=0.01)
-    assert session.mode == "Braking" and session.status == "finished" and session.keep_until is None
+    assert session.mode == "braking" and session.status == "finished" and session.keep_until is None
     np.testing.assert_array_equal(session.run["turbine_torque_Nm"], expected["turbine_torque_Nm"])
     assert session.error == "" and session.warnings == [] and session.time == 6.0
 
@@ -53,12 +53,12 @@ def test_the_browser_reports_its_playback(session):
 
 
 def test_acting_mid_run_equals_a_scenario_with_that_event():
-    session = BenchSession(mode="Run-up")
+    session = BenchSession(mode="runup")
     before = session.run
     session.play(0.0)
     session.act("brake_lock", 3.0)
     assert session.keep_until == 3.0 and session.status == "playing" and session.error == ""
-    expected = simulate(with_events("Run-up", Event(3.0, "brake_lock")))
+    expected = simulate(with_events("runup", Event(3.0, "brake_lock")))
     assert_run_matches(session.run, expected)
     shown = before["time_s"] <= 3.0
     np.testing.assert_allclose(session.run["turbine_speed_rpm"][shown], before["turbine_speed_rpm"][shown],
@@ -70,20 +70,20 @@ def test_acting_mid_run_equals_a_scenario_with_that_event():
 
 
 def test_a_live_change_waits_for_the_browsers_time_then_acts_there():
-    session = BenchSession(mode="Run-up")
+    session = BenchSession(mode="runup")
     session.play(0.0)
     hold, revision = session.hold, session.revision
     session.brake_torque = 15.0
     assert session.hold == hold + 1 and session.revision == revision, "nothing is computed before the time"
     session.held("playing", 0.3)
     assert session.keep_until == 0.3 and session.status == "playing"
-    expected = simulate(with_events("Run-up", Event(0.3, "set", {"brake_torque": 15.0})))
+    expected = simulate(with_events("runup", Event(0.3, "set", {"brake_torque": 15.0})))
     assert_run_matches(session.run, expected)
     assert session.run["turbine_torque_Nm"][-1] == pytest.approx(15.0, rel=1e-3)
 
 
 def test_a_change_held_by_a_paused_browser_recomputes_the_whole_run():
-    session = BenchSession(mode="Run-up")
+    session = BenchSession(mode="runup")
     session.play(0.0)
     session.fill_percent = 60.0
     session.held("paused", 1.2)
@@ -132,10 +132,10 @@ def test_parameter_change_recomputes_and_keeps_a_ghost(session):
     ("fill_percent", 150.0, "Oil fill = 150.0 is outside its valid range [0, 100] %"),
     ("fill_percent", -5.0, "Oil fill = -5.0 is outside its valid range [0, 100] %"),
     ("fill_percent", float("nan"), "Oil fill = nan is outside its valid range [0, 100] %"),
-    ("J1", -1.0, "J1 = -1.0 is outside its valid range [0.0001, 100] kg m^2"),
+    ("J1", -1.0, "J1, pump side = -1.0 is outside its valid range [0.0001, 100] kg·m²"),
     ("J2", 0.1, "J_flywheel = 0.25 kg m^2 must be smaller than J2 = 0.1 kg m^2"),
-    ("brake_torque", -3.0, "Brake torque = -3.0 is outside its valid range [0, 10000] N m"),
-    ("playback", 20.0, "Playback speed = 20.0 is outside its valid range [0.1, 10] x"),
+    ("brake_torque", -3.0, "Brake torque = -3.0 is outside its valid range [0, 10000] N·m"),
+    ("playback", 20.0, "Playback speed = 20.0 is outside its valid range [0.1, 10] × real time"),
 ])
 def test_bad_input_gets_a_message_and_keeps_the_last_good_run(session, field, value, message):
     good = getattr(session, field)
@@ -164,7 +164,7 @@ def test_over_fill_is_a_warning(session):
 
 
 def test_a_refused_live_change_leaves_the_run_and_says_why():
-    session = BenchSession(mode="Manual bench")
+    session = BenchSession(mode="manual")
     session.play(0.0)
     for action in ("motor_on", "clutch_engage", "brake_lock"):
         session.act(action, 0.0)
@@ -178,7 +178,7 @@ def test_a_refused_live_change_leaves_the_run_and_says_why():
 
 
 def test_manual_bench_is_computed_a_horizon_ahead_and_extended():
-    session = BenchSession(mode="Manual bench")
+    session = BenchSession(mode="manual")
     assert session.status == "paused" and session.time == 0.0 and session.computed_until == MANUAL_HORIZON
     session.play(0.0)
     session.act("motor_on", 0.0)
@@ -187,7 +187,7 @@ def test_manual_bench_is_computed_a_horizon_ahead_and_extended():
     session.extend(55.0)
     assert session.keep_until == 1.0 + MANUAL_HORIZON and session.computed_until == 55.0 + MANUAL_HORIZON
     session.act("brake_lock", 2.5 * CHECKPOINT_INTERVAL + 0.3)
-    expected = simulate(with_events("Manual bench", Event(0.0, "motor_on"), Event(1.0, "clutch_engage"),
+    expected = simulate(with_events("manual", Event(0.0, "motor_on"), Event(1.0, "clutch_engage"),
                                     Event(2.5 * CHECKPOINT_INTERVAL + 0.3, "brake_lock")),
                         duration=session.computed_until, sample_interval=0.05)
     assert_run_matches(session.run, expected, "pump_speed_rpm")
@@ -195,7 +195,7 @@ def test_manual_bench_is_computed_a_horizon_ahead_and_extended():
 
 
 def test_manual_bench_replays_its_actions_on_recompute():
-    session = BenchSession(mode="Manual bench")
+    session = BenchSession(mode="manual")
     session.play(0.0)
     session.act("motor_on", 0.0)
     session.act("clutch_engage", 1.0)
@@ -232,7 +232,7 @@ def test_csv_download_is_the_run_as_far_as_played(session):
 
 
 def test_mode_change(session):
-    session.mode = "Mode 2"
+    session.mode = "mode2"
     assert session.status == "finished" and session.run.scenario == "mode2"
     assert session.ghost
 
@@ -252,9 +252,9 @@ def test_characteristic_scales_with_the_pump_speed_squared(session):
 def test_a_link_is_checked_value_by_value():
     session = BenchSession.from_link({"mode": "Run-up", "fill_percent": "60", "J1": "lots", "playback": "1e999",
                                       "torque_unit": "kN"}, names={"fill_percent": "fill", "playback": "speed"})
-    assert session.mode == "Run-up" and session.fill_percent == 60.0 and session.J1 == 0.06
+    assert session.mode == "runup" and session.fill_percent == 60.0 and session.J1 == 0.06
     assert session.error == ("The link holds values that could not be used: J1 = 'lots' is not a number; "
-                             "speed = '1e999' is outside its valid range [0.1, 10] x; "
+                             "speed = '1e999' is outside its valid range [0.1, 10] × real time; "
                              "torque_unit = 'kN' is not one of N m, daN m")
     np.testing.assert_array_equal(session.run["turbine_speed_rpm"],
                                   simulate("runup", fill=0.6)["turbine_speed_rpm"])

@@ -62,4 +62,4 @@ def test_a_link_opens_and_evaluates_nothing(text):
     sessions = []
     events = watching(lambda: sessions.append(BenchSession.from_link(link)))
     assert [event for event in events if text in event[1] or event[0] != "open"] == []
-    assert sessions[0].mode == "Braking" and "could not be used" in sessions[0].error
+    assert sessions[0].mode == "braking" and "could not be used" in sessions[0].error

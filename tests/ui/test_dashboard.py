@@ -84,9 +84,11 @@ def test_csv_download_holds_the_schema(dashboard, tmp_path):
 
 
 def test_url_with_parameters_opens_that_setup(page, server):
+    """An old link, with the mode's display label, opens the setup and is rewritten with stable identifiers."""
     page.goto(server + "?mode=Run-up&fill=60.0&brake_torque=20.0")
     wait_for_data(page)
     expect(page.get_by_label("Mode")).to_have_value("Run-up")
+    page.wait_for_function("() => new URLSearchParams(window.location.search).get('mode') === 'runup'")
     expect(page.get_by_label("Oil fill [%]")).to_have_value("60")
     expect(page.get_by_label("Brake torque [N·m]")).to_have_value("20")
     page.wait_for_function(f"() => {LIVE}.data.time_s.length === 1001")
@@ -95,8 +97,7 @@ def test_url_with_parameters_opens_that_setup(page, server):
 
 def test_changing_a_control_updates_the_url(dashboard):
     dashboard.get_by_label("Mode").select_option("Mode 2")
-    dashboard.wait_for_function("() => window.location.search.includes('mode=Mode+2') "
-                                "|| window.location.search.includes('mode=Mode%202')")
+    dashboard.wait_for_function("() => new URLSearchParams(window.location.search).get('mode') === 'mode2'")
 
 
 def test_invalid_value_shows_a_message(dashboard):
@@ -120,7 +121,7 @@ DRAWN = f"""() => {ALL_MODELS}.filter((m) => m.type === 'GlyphRenderer' && m.tag
   const figure = {ALL_MODELS}.find((m) => m.type === 'Figure' && m.renderers.includes(renderer));
   return {{kind: renderer.tags[0], field: renderer.glyph.y.field, data: Array.from(renderer.data_source.data[
              renderer.glyph.y.field]), drawn: Array.from(window.Bokeh.index.find_one(renderer).glyph.y),
-           range: [figure.y_range.start, figure.y_range.end]}}; }})"""
+           range: [figure.y_range.start, figure.y_range.end], figure: figure.name}}; }})"""
 """Every unit-scaled line that has data: its column, the values its glyph draws, and its plot's y range."""
 
 
@@ -137,12 +138,13 @@ def test_unit_toggles_scale_the_drawn_lines_and_axes_not_the_data(dashboard):
     dashboard.wait_for_function(scaled)
     lines = dashboard.evaluate(DRAWN)
     assert {line["field"] for line in lines} >= {"turbine_torque_Nm", "pump_torque_Nm", "motor_speed_rpm",
-                                                 "turbine_speed_rpm", "torque_Nm"}, "the live lines and the curve"
+                                                 "turbine_speed_rpm", "torque_Nm", "compared_torque_Nm"}, \
+        "the live lines and the characteristics"
     plots = {}
     for line in lines:
         drawn = np.array(line["drawn"])
         np.testing.assert_allclose(drawn, np.array(line["data"]) * factors[line["kind"]], rtol=1e-12)
-        if line["field"] != "torque_Nm":  # the characteristic keeps the range it was given
+        if line["figure"] != "characteristic":  # it keeps the range it was given
             plots.setdefault(tuple(line["range"]), []).append(drawn)
     for (start, end), drawn in plots.items():  # each run plot's y range fits what it draws, in the new unit
         low, high = min(d.min() for d in drawn), max(d.max() for d in drawn)
@@ -204,7 +206,7 @@ def test_c2_and_slip_each_scale_their_own_axis(dashboard):
 
 
 def test_the_relay_trips_the_motor_on_the_plots_and_the_schematic(page, server):
-    page.goto(server + "?mode=Locked+start&speed=10")
+    page.goto(server + "?mode=locked_start&speed=10")
     wait_for_data(page)
     page.get_by_role("button", name="Play", exact=True).click()
     expect(page.get_by_text("Motor off, relay tripped", exact=False)).to_be_visible(timeout=20_000)
@@ -212,3 +214,26 @@ def test_the_relay_trips_the_motor_on_the_plots_and_the_schematic(page, server):
     assert "relay tripped" in labels
     assert page.locator("#motor-label").text_content() == "tripped"
     expect(page.get_by_text("overload relay (class 10, set at 7.8 A) tripped", exact=False)).to_be_visible()
+
+
+def test_dragging_a_slider_redraws_while_it_moves(dashboard):
+    """The fill slider, held down and moved in steps: each step is redrawn before the mouse is released,
+    and the run at the end is the model's at the fill the box shows."""
+    handle = dashboard.locator(".noUi-handle").first
+    box = handle.bounding_box()
+    y = box["y"] + box["height"] / 2
+    x = box["x"] + box["width"] / 2
+    dashboard.mouse.move(x, y)
+    dashboard.mouse.down()
+    drawn = [column(dashboard, "turbine_torque_Nm")[-1]]
+    for step in range(1, 5):
+        dashboard.mouse.move(x - 12 * step, y)
+        dashboard.wait_for_function(f"() => {LIVE}.data.turbine_torque_Nm.at(-1) !== {drawn[-1]}")
+        drawn.append(column(dashboard, "turbine_torque_Nm")[-1])
+    dashboard.mouse.up()
+    assert len(set(drawn)) == 5, "every step of the drag was redrawn while the mouse was down"
+    fill = float(dashboard.get_by_label("Oil fill [%]").input_value())
+    assert fill < 80.0
+    dashboard.wait_for_function(
+        f"() => Math.abs({LIVE}.data.turbine_torque_Nm.at(-1) - "
+        f"{simulate('braking', fill=fill / 100)['turbine_torque_Nm'][-1]}) < 1e-9")

@@ -79,7 +79,7 @@ def test_a_bench_button_mid_run_acts_exactly_at_its_time(dashboard):
     shown = dashboard.evaluate("() => window.__shown")
     acted = event_time(dashboard, "brake lock")
     assert shown["time_s"][-1] <= acted + 1e-9 and acted > 2.0, "nothing was shown past the action"
-    assert_shown_equals(dashboard, simulate(with_events("Run-up", Event(acted, "brake_lock"))), shown)
+    assert_shown_equals(dashboard, simulate(with_events("runup", Event(acted, "brake_lock"))), shown)
     assert column(dashboard, "turbine_speed_rpm")[-1] == 0.0
 
 
@@ -98,7 +98,7 @@ def test_a_live_change_mid_run_acts_exactly_at_the_browsers_time(dashboard):
     shown = dashboard.evaluate("() => window.__shown")
     acted = event_time(dashboard, "set brake_torque = 15")
     assert shown["time_s"][-1] <= acted + 1e-9, "nothing was shown past the change"
-    expected = simulate(with_events("Run-up", Event(acted, "set", {"brake_torque": 15.0})))
+    expected = simulate(with_events("runup", Event(acted, "set", {"brake_torque": 15.0})))
     assert_shown_equals(dashboard, expected, shown)
     assert abs(column(dashboard, "turbine_torque_Nm")[-1] - 15.0) < 0.05
 

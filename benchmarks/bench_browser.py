@@ -1,0 +1,112 @@
+"""Page ready, a change redrawn and a slider drag, in the browser, against the one-figure Panel app.
+
+    python benchmarks/bench_browser.py [--rounds 15]
+
+Serves the dashboard (``python -m app``) and the one-figure baseline app
+(``benchmarks/baseline_app.py``) side by side and, in one headless Chromium,
+alternates between them ``--rounds`` times:
+
+- page ready: a fresh page, from ``goto`` until its data are in the browser;
+- change redrawn: the oil fill (the baseline's one input) set in the page, until
+  the new run has arrived and a frame has been painted after it;
+- a drag: the fill slider moved in 20 steps, each as soon as the previous is drawn
+  (the dashboard only; it prints the time per step).
+
+It prints the medians, the dashboard's over the baseline's, and the load average.
+The budgets of the learning issue: page ready at most 1.5 times, a change at most
+1.3 times the baseline's.
+"""
+
+import argparse
+import statistics
+import sys
+import tempfile
+
+from load import ARGS, CHANGE, CHROMIUM, READY, ROOT, Server, free_port, load_average
+from playwright.sync_api import sync_playwright
+
+BASELINE_READY = "() => window.Bokeh?.documents[0]?.get_model_by_name('line')?.data.x.length > 0"
+BASELINE_CHANGE = """async (value) => {
+  const line = window.Bokeh.documents[0].get_model_by_name('line');
+  const input = [...window.Bokeh.documents[0].all_models].find((m) => m.title === 'a');
+  return await new Promise((resolve) => {
+    const start = performance.now();
+    const done = () => { line.change.disconnect(done); const arrived = performance.now() - start;
+      setTimeout(() => requestAnimationFrame(() => resolve([arrived, performance.now() - start])), 0); };
+    line.change.connect(done);
+    input.value = value;
+  });
+}"""
+"""As load.CHANGE, for the baseline app's input and line."""
+DRAG = """async (steps) => {
+  const rows = window.Bokeh.documents[0].get_model_by_name('run_rows');
+  const slider = [...window.Bokeh.documents[0].all_models].find((m) => m.type === 'Slider');
+  const times = [];
+  for (let step = 1; step <= steps; step++) {
+    await new Promise((resolve) => {
+      const start = performance.now();
+      const done = () => { rows.change.disconnect(done);
+        setTimeout(() => requestAnimationFrame(() => { times.push(performance.now() - start); resolve(); }), 0); };
+      rows.change.connect(done);
+      slider.value = 80 - step;
+    });
+  }
+  return times;
+}"""
+"""Move the fill slider down one percent at a time, each step once the previous is drawn [ms per step]."""
+
+
+def page_ready(browser, url, ready):
+    context = browser.new_context(viewport={"width": 1366, "height": 768})
+    page = context.new_page()
+    page.goto(url)
+    page.wait_for_function(ready, timeout=60_000)
+    seconds = page.evaluate("() => performance.now()") / 1000
+    return context, page, seconds
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rounds", type=int, default=15)
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as logs:
+        ports = free_port(), free_port()
+        dashboard = Server([sys.executable, "-m", "app", "--port", str(ports[0])], ports[0], logs)
+        baseline = Server([sys.executable, str(ROOT / "benchmarks" / "baseline_app.py"), str(ports[1])], ports[1],
+                          logs)
+        figures = {name: {"ready": [], "change": []} for name in ("dashboard", "baseline")}
+        drag = []
+        try:
+            with sync_playwright() as playwright:
+                browser = playwright.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+                for round_ in range(args.rounds + 1):
+                    for name, url, ready, change, values in (
+                            ("baseline", baseline.url, BASELINE_READY, BASELINE_CHANGE, (2.0, 3.0)),
+                            ("dashboard", dashboard.url, READY, CHANGE, (60.0, 70.0))):
+                        context, page, seconds = page_ready(browser, url, ready)
+                        page.wait_for_timeout(500)
+                        changes = [page.evaluate(change, value)[1] / 1000 for value in values]
+                        if name == "dashboard":
+                            steps = page.evaluate(DRAG, 20)
+                        context.close()
+                        if round_ == 0:
+                            continue  # the first round warms caches on both sides
+                        figures[name]["ready"].append(seconds)
+                        figures[name]["change"] += changes
+                        if name == "dashboard":
+                            drag += [step / 1000 for step in steps]
+                browser.close()
+        finally:
+            dashboard.stop()
+            baseline.stop()
+    print(f"{args.rounds} rounds, load average {load_average():.2f}")
+    for figure, budget in (("ready", 1.5), ("change", 1.3)):
+        ours, theirs = (statistics.median(figures[name][figure]) for name in ("dashboard", "baseline"))
+        print(f"  {'page ready' if figure == 'ready' else 'change redrawn':15} dashboard {1e3 * ours:7.0f} ms   "
+              f"baseline {1e3 * theirs:7.0f} ms   ratio {ours / theirs:5.2f}   budget {budget}")
+    print(f"  {'drag step':15} dashboard {1e3 * statistics.median(drag):7.0f} ms   (median of {len(drag)} steps, "
+          "each sent once the previous was drawn)")
+
+
+if __name__ == "__main__":
+    main()

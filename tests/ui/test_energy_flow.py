@@ -1,0 +1,41 @@
+"""Where the energy goes, and the power now, in a real browser."""
+
+import re
+
+import numpy as np
+import pytest
+
+from app.plots import ENERGY_SPLIT
+from model import simulate
+from tests.ui.conftest import LIVE, column, named, wait_for_data
+
+STACKED = [name for name, _, _ in ENERGY_SPLIT]
+
+
+def test_the_energy_stack_closes_with_the_motors_work(dashboard):
+    """The top of the drawn stack is the sum of the split, which meets the motor work plus the kinetic energy
+    at the start: the energy balance, 3e-7 of the energy turned over as the model's tests require."""
+    fields = dashboard.evaluate(f"""() => {{
+        const figure = {named('energy')};
+        return figure.renderers.filter((r) => r.glyph.type === 'VArea')
+          .map((r) => (r.glyph.y2.expr ?? r.glyph.y2).fields);
+    }}""")
+    assert fields[-1] == STACKED, "the top area stacks the whole split"
+    top = sum(np.asarray(column(dashboard, name)) for name in STACKED)
+    supplied = np.asarray(column(dashboard, "energy_in_J"))
+    expected = simulate("braking")
+    np.testing.assert_allclose(supplied, expected["energy_motor_J"] + expected["energy_kinetic_J"][0], rtol=1e-12)
+    assert np.max(np.abs(top - supplied)) < 3e-7 * np.max(supplied)
+
+
+def test_the_power_flow_and_the_efficiency_follow_the_run(page, server):
+    page.goto(server + "?mode=runup")
+    wait_for_data(page)
+    page.wait_for_function(f"() => {LIVE}.data.time_s.length === 1001")
+    text = page.locator(".bench-power").text_content()
+    end = simulate("runup").row(-1)
+    match = re.search(r"coupling efficiency ([\d.]+) %", text)
+    assert match and float(match.group(1)) == pytest.approx(100 * (1 - end["slip"]), abs=0.05)
+    brake = end["brake_torque_Nm"] * end["turbine_speed_rpm"] * np.pi / 30
+    assert f"brake {brake / 1000:.2f} kW" in text
+    assert text.startswith("Power now: motor ") and "clutch loss 0 W" in text
