@@ -24,6 +24,7 @@ const STYLE = `
   .bench-bar button.play { background: #2e7d32; color: #fff; border-color: #2e7d32; }
   .bench-bar button.pause { background: #f0ad4e; border-color: #d08a2a; }
   .bench-bar button.bench { background: #1565c0; color: #fff; border-color: #1565c0; }
+  .bench-bar button[aria-pressed="true"] { background: #555; color: #fff; }
   .bench-clock { margin-left: 8px; }
   .bench-status { margin: 2px 0 6px 0; color: #333; }
   .bench-schematic svg { width: 100%; height: auto; max-height: 200px; }
@@ -71,6 +72,9 @@ class BenchPlayer {
     style.textContent = STYLE;
     const bar = this.bar([["Play", "play", () => this.play()], ["Pause", "pause", () => this.pause()],
                           ["Reset", "", () => this.reset()]]);
+    this.energyButton = this.bar([["Energy plot", "", () => this.toggleEnergy()]]).firstChild;
+    this.energyButton.setAttribute("aria-pressed", "false");
+    bar.appendChild(this.energyButton);
     this.clock = document.createElement("span");
     this.clock.className = "bench-clock";
     bar.appendChild(this.clock);
@@ -91,6 +95,8 @@ class BenchPlayer {
     this.doc = [...this.views][0].model.document;
     const named = (name) => this.doc.get_model_by_name(name);
     this.live = named("live");
+    this.energySource = named("energy_live");
+    this.columns = new Map([this.live, this.energySource].map((source) => [source, Object.keys(source.data)]));
     this.ghost = named("ghost");
     this.measured = named("measured");
     this.events = named("events");
@@ -98,6 +104,8 @@ class BenchPlayer {
     this.curve = named("characteristic_curve");
     this.point = named("operating_point");
     this.timeRange = named("time_range");
+    this.energyRange = named("energy_time_range");
+    this.timeRange.change.connect(() => this.followTime());
     this.characteristicFigure = named("characteristic");
     this.runFigures = [...this.doc.all_models].filter((m) => m.type === "Figure" && m.name !== "characteristic");
     this.scaled = [...this.doc.all_models].filter((m) => m.type === "GlyphRenderer" && m.tags.length > 0);
@@ -145,6 +153,24 @@ class BenchPlayer {
       bar.appendChild(button);
     }
     return bar;
+  }
+
+  followTime() {
+    // The energy plot has a time axis of its own, which follows the others only while it is shown, so
+    // that a hidden plot has nothing to redraw.
+    if (this.energyShown()) this.energyRange.setv({start: this.timeRange.start, end: this.timeRange.end});
+  }
+
+  toggleEnergy() {
+    // Hidden until asked for: a figure not shown costs no repaint when a run changes.
+    const shown = this.energyButton.getAttribute("aria-pressed") !== "true";
+    this.energyButton.setAttribute("aria-pressed", String(shown));
+    for (const name of ["energy", "energy-legend-html"]) this.doc.get_model_by_name(name).visible = shown;
+    if (shown) {
+      this.setShown(this.shown);
+      this.followTime();
+      this.fitRanges();
+    }
   }
 
   // --- talking to the server -------------------------------------------------
@@ -233,19 +259,33 @@ class BenchPlayer {
     return this.length > 0 ? this.buffer.time_s[this.length - 1] : 0;
   }
 
+  shownSources() {
+    // Each source gets only its own columns, and the energy plot's only while it is shown: every column
+    // a source holds is copied and indexed again with each change of the run.
+    return this.energyShown() ? [this.live, this.energySource] : [this.live];
+  }
+
+  energyShown() {
+    return this.energyButton.getAttribute("aria-pressed") === "true";
+  }
+
   setShown(count) {
-    const data = {};
-    for (const [name, values] of Object.entries(this.buffer)) data[name] = values.slice(0, count);
-    this.live.data = data;
+    for (const source of this.shownSources()) {
+      const data = {};
+      for (const name of this.columns.get(source)) data[name] = (this.buffer[name] ?? []).slice(0, count);
+      source.data = data;
+    }
     this.shown = count;
   }
 
   reveal(time) {
     const count = rowsUpTo(this.buffer.time_s, time, this.shown);
     if (count <= this.shown) return;
-    const rows = {};
-    for (const [name, values] of Object.entries(this.buffer)) rows[name] = values.slice(this.shown, count);
-    this.live.stream(rows);
+    for (const source of this.shownSources()) {
+      const rows = {};
+      for (const name of this.columns.get(source)) rows[name] = this.buffer[name].slice(this.shown, count);
+      source.stream(rows);
+    }
     this.shown = count;
   }
 
@@ -309,12 +349,14 @@ class BenchPlayer {
     // Each y axis spans every line it shows, the whole run's (shown or still to come), the ghost's and the
     // recording's, in the units shown.
     for (const figure of this.runFigures) {
+      if (!figure.visible) continue;  // set when it is shown
       const bounds = new Map();
       for (const renderer of figure.renderers) {
         const field = renderer.glyph?.y?.field;
         if (field === undefined || !renderer.visible) continue;
         const source = renderer.data_source;
-        const values = source === this.live ? this.buffer[field] : source.data[field];
+        const played = source === this.live || source === this.energySource;
+        const values = played ? this.buffer[field] : source.data[field];
         const factor = renderer.glyph.y.transform ? renderer.glyph.y.transform.compute(1) : 1;
         const [low, high] = bounds.get(renderer.y_range_name) ?? [Infinity, -Infinity];
         let [min, max] = [low, high];

@@ -13,7 +13,7 @@ playback, about a tenth of the frame's cost.  Each figure's legend is
 therefore hidden, and the browser shows its items as HTML buttons in the Div
 above the figure; a click hides or shows their lines.
 
-Names are the browser's handles: sources ``live``, ``ghost``, ``measured``,
+Names are the browser's handles: sources ``live``, ``energy_live``, ``ghost``, ``measured``,
 ``events``, ``plug_limit``, ``characteristic_curve``, ``operating_point``;
 the live renderers carry their column's name; scaled renderers carry the
 tag of their unit kind; transforms are named ``kind:unit``.
@@ -125,8 +125,10 @@ class _Builder:
     def __init__(self, height):
         self.height = height
         self.transforms = {kind: {unit: _scale(kind, unit) for unit in units} for kind, units in UNITS.items()}
+        energy = ("time_s", *(column for column, _, _ in ENERGY_SPLIT), ENERGY_IN)
         self.sources = {name: ColumnDataSource({column: [] for column in columns}, name=name)
-                        for name, columns in (("live", SENT), ("ghost", PLOTTED), ("measured", PLOTTED))}
+                        for name, columns in (("live", PLOTTED), ("ghost", PLOTTED), ("measured", PLOTTED),
+                                              ("energy_live", energy))}
         self.events = ColumnDataSource({"time_s": [], "label": []}, name="events")
         self.x_range = Range1d(0.0, 6.0, name="time_range")
 
@@ -177,12 +179,16 @@ class _Builder:
 
     def energy_figure(self):
         """The energy split of the run so far, stacked, under the motor work plus the kinetic energy at the
-        start: the stack meets that line while the energy balance closes."""
+        start: the stack meets that line while the energy balance closes.  Hidden until the page's Energy plot
+        button shows it."""
+        # Its own time axis and no event marks: a hidden figure with an input that changes is redrawn too.
         fig = figure(title="Where the energy goes", height=self.height, sizing_mode="stretch_width",
-                     x_range=self.x_range, y_range=Range1d(0.0, 1.0), tools="xpan,xwheel_zoom,reset",
-                     x_axis_label="time [s]", y_axis_label="energy [J]", name="energy", tags=["from-zero"])
+                     x_range=Range1d(0.0, 6.0, name="energy_time_range"), y_range=Range1d(0.0, 1.0),
+                     tools="xpan,xwheel_zoom,reset",
+                     x_axis_label="time [s]", y_axis_label="energy [J]", name="energy", tags=["from-zero"],
+                     visible=False)
         fig.yaxis[0].name = "energy-axis"
-        live = self.sources["live"]
+        live = self.sources["energy_live"]
         columns = [column for column, _, _ in ENERGY_SPLIT]
         areas = fig.varea_stack(stackers=columns, x="time_s", source=live, color=[c for _, _, c in ENERGY_SPLIT],
                                 fill_alpha=0.8)
@@ -228,11 +234,11 @@ class _Builder:
         # Every transform is in the document, so that the browser can swap them.
         figures["speeds"].tags = [transform for units in self.transforms.values() for transform in units.values()]
         figures["energy"] = self.energy_figure()
-        figures["energy"].add_glyph(self.events, VSpan(x="time_s", line_color="#888888", line_dash="dotted"))
         figures["characteristic"] = self.characteristic_figure()
         rows = []
         for key, fig in figures.items():
-            rows += [Div(name=f"{key}-legend-html", sizing_mode="stretch_width", margin=(4, 5, 0, 50)), fig]
+            rows += [Div(name=f"{key}-legend-html", sizing_mode="stretch_width", margin=(4, 5, 0, 50),
+                         visible=fig.visible), fig]
         return column(*rows, sizing_mode="stretch_width")
 
 

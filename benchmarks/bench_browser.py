@@ -42,7 +42,7 @@ DRAG = """async (steps) => {
   const rows = window.Bokeh.documents[0].get_model_by_name('run_rows');
   const slider = [...window.Bokeh.documents[0].all_models].find((m) => m.type === 'Slider');
   const times = [];
-  for (let step = 1; step <= steps; step++) {
+  for (let step = 1; slider !== undefined && step <= steps; step++) {
     await new Promise((resolve) => {
       const start = performance.now();
       const done = () => { rows.change.disconnect(done);
@@ -104,8 +104,9 @@ def main():
         ours, theirs = (statistics.median(figures[name][figure]) for name in ("dashboard", "baseline"))
         print(f"  {'page ready' if figure == 'ready' else 'change redrawn':15} dashboard {1e3 * ours:7.0f} ms   "
               f"baseline {1e3 * theirs:7.0f} ms   ratio {ours / theirs:5.2f}   budget {budget}")
-    print(f"  {'drag step':15} dashboard {1e3 * statistics.median(drag):7.0f} ms   (median of {len(drag)} steps, "
-          "each sent once the previous was drawn)")
+    if drag:
+        print(f"  {'drag step':15} dashboard {1e3 * statistics.median(drag):7.0f} ms   (median of {len(drag)} "
+              "steps, each sent once the previous was drawn)")
 
 
 if __name__ == "__main__":

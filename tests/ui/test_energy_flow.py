@@ -4,6 +4,7 @@ import re
 
 import numpy as np
 import pytest
+from playwright.sync_api import expect
 
 from app.plots import ENERGY_SPLIT
 from model import simulate
@@ -15,14 +16,20 @@ STACKED = [name for name, _, _ in ENERGY_SPLIT]
 def test_the_energy_stack_closes_with_the_motors_work(dashboard):
     """The top of the drawn stack is the sum of the split, which meets the motor work plus the kinetic energy
     at the start: the energy balance, 3e-7 of the energy turned over as the model's tests require."""
+    assert not dashboard.evaluate(f"() => {named('energy')}.visible"), "hidden until asked for"
+    dashboard.get_by_role("button", name="Energy plot").click()
+    dashboard.wait_for_function(f"() => {named('energy')}.visible")
+    expect(dashboard.get_by_role("button", name="motor work + kinetic energy at the start")).to_be_visible()
     fields = dashboard.evaluate(f"""() => {{
         const figure = {named('energy')};
         return figure.renderers.filter((r) => r.glyph.type === 'VArea')
           .map((r) => (r.glyph.y2.expr ?? r.glyph.y2).fields);
     }}""")
     assert fields[-1] == STACKED, "the top area stacks the whole split"
-    top = sum(np.asarray(column(dashboard, name)) for name in STACKED)
-    supplied = np.asarray(column(dashboard, "energy_in_J"))
+    energy = named("energy_live")
+    top = sum(np.asarray(column(dashboard, name, source=energy)) for name in STACKED)
+    supplied = np.asarray(column(dashboard, "energy_in_J", source=energy))
+    assert len(supplied) == 601
     expected = simulate("braking")
     np.testing.assert_allclose(supplied, expected["energy_motor_J"] + expected["energy_kinetic_J"][0], rtol=1e-12)
     assert np.max(np.abs(top - supplied)) < 3e-7 * np.max(supplied)
