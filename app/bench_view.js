@@ -27,10 +27,12 @@ const STYLE = `
   .bench-bar button[aria-pressed="true"] { background: #555; color: #fff; }
   .bench-clock { margin-left: 8px; }
   .bench-status { margin: 2px 0 6px 0; color: #333; }
+  .presenting .bench-status, .presenting .bench-clock { font-size: 20px; color: #000; }
+  .presenting .bench-bar button { font-size: 18px; padding: 6px 12px; }
   .bench-schematic svg { width: 100%; height: auto; max-height: 200px; }
 `;
-const LEGEND_STYLE = `<style>
-  .legend { display: flex; flex-wrap: wrap; gap: 2px 12px; font: 12px sans-serif; }
+const legendStyle = (size) => `<style>
+  .legend { display: flex; flex-wrap: wrap; gap: 2px 12px; font: ${size}px sans-serif; }
   .legend button { border: none; background: none; padding: 1px 2px; cursor: pointer; font: inherit; color: #222; }
   .legend button[aria-pressed="false"] { opacity: 0.4; text-decoration: line-through; }
   .legend .swatch { display: inline-block; width: 18px; height: 0; margin: 0 4px 3px 0; vertical-align: middle;
@@ -120,6 +122,7 @@ class BenchPlayer {
     m.on("hold", () => this.onHold());
     m.on("speed", () => this.setSpeed(m.speed));
     m.on("units", () => this.setUnits());
+    m.on("present", () => this.setPresentation());
     m.measured.change.connect(() => this.copyMeasured());
     m.characteristic.change.connect(() => this.drawCharacteristic(true));
     this.legends = [...this.doc.all_models].filter((m) => m.type === "Legend");
@@ -131,6 +134,33 @@ class BenchPlayer {
     this.copyMeasured();
     this.applyDirective();
     this.setUnits();
+    this.setPresentation();
+  }
+
+  setPresentation() {
+    // For a projector: only the plots that matter for the mode, large type, thick dark lines.
+    const shown = this.model.present;
+    const on = shown.length > 0;
+    this.el.classList.toggle("presenting", on);
+    for (const figure of [...this.runFigures, this.characteristicFigure]) {
+      if (figure.name === "energy") continue;  // its own button
+      const visible = !on || shown.includes(figure.name);
+      figure.visible = visible;
+      this.doc.get_model_by_name(`${figure.name}-legend-html`).visible = visible;
+      figure.title.text_font_size = on ? "20px" : "13px";
+      for (const axis of [...figure.left, ...figure.below, ...figure.right]) {
+        axis.axis_label_text_font_size = on ? "18px" : "13px";
+        axis.major_label_text_font_size = on ? "16px" : "11px";
+        axis.axis_line_width = on ? 2 : 1;
+      }
+      for (const renderer of figure.renderers) {
+        const glyph = renderer.glyph;
+        if (glyph.type !== "Line" || renderer.data_source !== this.live) continue;
+        glyph.line_width = on ? 4 : 2;
+      }
+    }
+    this.drawLegends();
+    this.fitRanges();
   }
 
   stop() {
@@ -332,7 +362,8 @@ class BenchPlayer {
         const shown = item.renderers.some((renderer) => renderer.visible);
         return `<button type="button" data-item="${index}" aria-pressed="${shown}">${swatch}${item.label.value}</button>`;
       }).join("");
-      this.doc.get_model_by_name(`${legend.name}-html`).text = `${LEGEND_STYLE}<div class="legend">${items}</div>`;
+      const style = legendStyle(this.model.present.length > 0 ? 18 : 12);
+      this.doc.get_model_by_name(`${legend.name}-html`).text = `${style}<div class="legend">${items}</div>`;
     }
   }
 

@@ -18,7 +18,7 @@ from panel.custom import JSComponent
 from model import ModelInputError
 
 from . import asset
-from .plots import BENCH_STATE, PLOTTED, event_data, figures_spec, run_data
+from .plots import BENCH_STATE, PLOTTED, PRESENTED, PRESENTED_ELSE, event_data, figures_spec, run_data
 from .state import CHARACTERISTIC_SPEED_RPM, BenchSession
 
 
@@ -37,6 +37,7 @@ class BenchCanvas(JSComponent):
     request = param.Dict(default={}, doc="The browser's request: kind, seq, time, ...")
     speed = param.Number(default=1.0, doc="Playback speed [x real time].")
     units = param.Dict(default={"speed": "rpm", "torque": "N m"})
+    present = param.List(default=[], doc="The plots a projector shows: large fonts, thick lines; empty: off.")
 
     _esm = Path(__file__).with_name("bench_view.js")
     # Panel holds a browser's change back 50 ms by default to merge bursts; a request waits for its answer anyway.
@@ -74,6 +75,7 @@ class BenchView(pn.viewable.Viewer):
         self.publish()
         self.set_speed()
         self.set_units()
+        self.set_presentation()
 
     def publish(self):
         """Send the run the session has just published."""
@@ -106,6 +108,10 @@ class BenchView(pn.viewable.Viewer):
 
     def set_units(self):
         self.canvas.units = {"speed": self.state.speed_unit, "torque": self.state.torque_unit}
+
+    def set_presentation(self):
+        s = self.state
+        self.canvas.present = list(PRESENTED.get(s.mode, PRESENTED_ELSE)) if s.present == "1" else []
 
     def show_measured(self, columns):
         """Overlay a measured recording (schema columns, aligned), or clear it with None."""

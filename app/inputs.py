@@ -152,6 +152,9 @@ INPUTS = (
           choices={"N m": _same("N·m"), "daN m": _same("daN·m")}, default="N m", buttons=True),
     Input("speed_unit", {"en": "Speed unit", "fr": "Unité de vitesse"},
           choices={"rpm": {"en": "rpm", "fr": "tr/min"}, "rad/s": _same("rad/s")}, default="rpm", buttons=True),
+    Input("present", {"en": "Presentation", "fr": "Présentation"},
+          choices={"0": {"en": "Off", "fr": "Non"}, "1": {"en": "Projector", "fr": "Projecteur"}}, default="0",
+          buttons=True),
 )
 BY_KEY = {spec.key: spec for spec in INPUTS}
 PARAMETER_INPUTS = tuple(spec.key for spec in INPUTS if spec.parameter is not None)

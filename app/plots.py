@@ -61,6 +61,9 @@ UNITS = {"speed": {"rpm": 1.0, "rad/s": 1.0 / RPM}, "torque": {"N m": 1.0, "daN 
 """Unit kind -> {unit: factor from the schema's unit}."""
 UNIT_LABELS = {"rpm": "rpm", "rad/s": "rad/s", "N m": "N·m", "daN m": "daN·m"}
 DEFAULT_UNITS = {"speed": "rpm", "torque": "N m"}
+PRESENTED = {"braking": ("speeds", "torques", "temperature"), "locked_start": ("speeds", "torques")}
+"""The run plots a projector shows for a mode (``presentation mode``); the others show ``PRESENTED_ELSE``."""
+PRESENTED_ELSE = ("speeds", "torques")
 BENCH_STATE = ("motor_on", "clutch_engaged", "brake_locked", "plug_melted", "relay_tripped")
 """What the schematic shows of the bench's discrete state."""
 

@@ -90,8 +90,8 @@ class Controls(pn.viewable.Viewer):
     def __panel__(self):
         inputs = [widget for spec in INPUTS if not spec.buttons for widget in self.widgets[spec.key]]
         buttons = [widget for spec in INPUTS if spec.buttons for widget in self.widgets[spec.key]]
-        return pn.Column(*inputs, pn.pane.Markdown("**Units**", margin=(10, 5, 0, 5)), *buttons, self.download,
-                         width=310)
+        return pn.Column(*inputs, pn.pane.Markdown("**Units and view**", margin=(10, 5, 0, 5)), *buttons,
+                         self.download, width=310)
 
 
 class MeasuredPanel(pn.viewable.Viewer):
@@ -200,7 +200,7 @@ class Dashboard(pn.viewable.Viewer):
         self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
         self.warning = pn.pane.Alert("", alert_type="warning", visible=False, sizing_mode="stretch_width")
         s.param.watch(self._on_state, ["revision", "hold", "playback", "error", "warnings", "torque_unit",
-                                       "speed_unit"])
+                                       "speed_unit", "present", "mode"])
         self._on_messages()
 
     def _on_state(self, *events):
@@ -215,6 +215,8 @@ class Dashboard(pn.viewable.Viewer):
                 self.bench.set_speed()
             if changed & {"torque_unit", "speed_unit"}:
                 self.bench.set_units()
+            if changed & {"present", "mode"}:
+                self.bench.set_presentation()
             if changed & {"error", "warnings"}:
                 self._on_messages()
 
