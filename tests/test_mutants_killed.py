@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from model import ModelInputError, Simulator, bench, coupling, make_parameters, motor, relay
+from model import ModelInputError, Simulator, bench, coupling, make_parameters, motor, relay, simulate
 from model.characteristic import TABLES
 from model.steady import capacity_factor, steady_torque
 
@@ -93,3 +93,20 @@ def test_the_constant_torque_drive_fades_linearly_over_its_band_in_either_direct
         value = motor.constant_torque(sign * share * w_sync, torque, 50.0, 2.0)
         assert value == pytest.approx(expected, rel=1e-9, abs=1e-12), (share, value)
     assert motor.constant_torque(-sign * 1.1 * w_sync, torque, 50.0, 2.0) == torque, "driving against the motion"
+
+
+@pytest.mark.parametrize("trip_class", ["20", "30"])
+def test_every_trip_class_can_be_chosen_and_trips_a_stall_at_its_closed_form_time(trip_class):
+    """relay_class '20' and '30' are choices of the model (not only class 10, the default): a motor stalled on a
+    rigid shaft draws its locked-rotor current I (equivalent circuit at slip 1) and, from cold, trips at
+    tau ln(m^2 / (m^2 - 1.125^2)) with m = I / I_set and tau = 0.8 c / ln(7.2^2 / (7.2^2 - 1.125^2))."""
+    params = make_parameters()
+    w_e = 2.0 * math.pi * params.motor_frequency
+    rotor, magnetising = complex(params.Rr, w_e * (params.Lr - params.Lm)), complex(0.0, w_e * params.Lm)
+    stator = complex(params.Rs, w_e * (params.Ls - params.Lm))
+    locked = abs(params.motor_voltage / math.sqrt(3.0) / (stator + 1.0 / (1.0 / magnetising + 1.0 / rotor)))
+    m_sq, level, c = (locked / params.relay_current) ** 2, 1.125 ** 2, float(trip_class)
+    expected = 0.8 * c / math.log(7.2 ** 2 / (7.2 ** 2 - level)) * math.log(m_sq / (m_sq - level))
+    result = simulate("locked_start", coupling="rigid", relay_class=trip_class, duration=1.2 * c)
+    trip = next(e["time_s"] for e in result.events if e["label"] == "relay tripped")
+    assert trip == pytest.approx(expected, rel=1e-3)
