@@ -110,3 +110,20 @@ def test_every_trip_class_can_be_chosen_and_trips_a_stall_at_its_closed_form_tim
     result = simulate("locked_start", coupling="rigid", relay_class=trip_class, duration=1.2 * c)
     trip = next(e["time_s"] for e in result.events if e["label"] == "relay tripped")
     assert trip == pytest.approx(expected, rel=1e-3)
+
+
+# --- model/thermal.py --------------------------------------------------------------------------------------------
+
+def test_a_melted_plug_drains_the_oil_exponentially_with_its_drain_time():
+    """Once the plug melts the fill decays as fill0 exp(-(t - t_melt) / drain_time) (d fill/dt = -fill /
+    drain_time), so the coupling is taken as drained drain_time ln(fill0 / EMPTY_FILL) after the melt."""
+    result = simulate("braking", duration=240.0, sample_interval=0.5, relay_class="off")
+    fill0, drain_time = result.parameters["fill"], result.parameters["drain_time"]
+    melted = next(e["time_s"] for e in result.events if e["label"] == "fusible plug melted")
+    drained = next(e["time_s"] for e in result.events if e["label"] == "coupling drained")
+    assert drained - melted == pytest.approx(drain_time * math.log(fill0 / bench.EMPTY_FILL), rel=1e-3)
+    t = result["time_s"]
+    draining = (t > melted) & (t < drained)
+    assert draining.sum() >= 5
+    np.testing.assert_allclose(result["fill"][draining], fill0 * np.exp(-(t[draining] - melted) / drain_time),
+                               rtol=1e-3)

@@ -19,6 +19,16 @@ from tests.ui.test_measured import OVERLAY_ROWS, open_card, upload
 REDRAW_BOUND_S = 1.5
 """A change redrawn in another session, bounded wide for a loaded CI machine: parsing the 19 MiB file on the
 event loop would hold it about 4 s here, a fit far longer."""
+LOADED_FACTOR = 2.5
+"""On a machine so loaded that a quiet redraw takes more than REDRAW_BOUND_S / LOADED_FACTOR, the bound is this
+many times the quiet redraw measured in the same test."""
+
+
+def redraw_bound(page):
+    """The bound on a redraw of ``page`` while another session works: REDRAW_BOUND_S, or LOADED_FACTOR times
+    the median of three redraws of ``page`` with nothing else going on, if that is more."""
+    quiet = sorted(change_fill_and_time_the_redraw(page, percent) for percent in (70, 75, 80))[1]
+    return max(REDRAW_BOUND_S, LOADED_FACTOR * quiet)
 FAILING_MOTOR_OFF = """
 from app.state import BenchSession
 _act = BenchSession.act
@@ -117,19 +127,21 @@ def large_recording(tmp_path_factory):
 def test_a_large_upload_parsing_does_not_hold_up_another_session(browser, own_server, large_recording):
     server = own_server()
     uploading, other = open_page(browser, server.url), open_page(browser, server.url)
+    bound = redraw_bound(other)
     open_card(uploading)
     uploading.locator("input[type=file]").first.set_input_files(str(large_recording))
     reading = uploading.get_by_text("Reading large-braking.csv", exact=False)
     expect(reading).to_be_visible(timeout=60_000)
     redraw = change_fill_and_time_the_redraw(other, 60)
     assert reading.is_visible(), "the parse was still running while the other session redrew"
-    assert redraw < REDRAW_BOUND_S
+    assert redraw < bound
     uploading.wait_for_function(f"() => ({OVERLAY_ROWS})() > 300_000", timeout=60_000)
 
 
 def test_a_fit_does_not_hold_up_another_session(browser, own_server):
     server = own_server()
     fitting, other = open_page(browser, server.url), open_page(browser, server.url)
+    bound = redraw_bound(other)
     fitting.get_by_label("Mode").select_option("Mode 2")
     upload(fitting, "synthetic-mode2-ms.csv")
     fitting.wait_for_function(f"() => ({OVERLAY_ROWS})() === 1201")
@@ -145,7 +157,7 @@ def test_a_fit_does_not_hold_up_another_session(browser, own_server):
             break
         redraws.append(change_fill_and_time_the_redraw(other, percent))
     assert redraws, "the fit ended before the other session could change anything"
-    assert max(redraws) < REDRAW_BOUND_S, redraws
+    assert max(redraws) < bound, (redraws, bound)
     expect(fitting.get_by_text("RMSE before -> after:")).to_be_visible(timeout=60_000)
     assert "J1 = " in fitting.get_by_text("RMSE before -> after:").inner_text(), "the five-parameter fit ran"
 
