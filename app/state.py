@@ -46,6 +46,7 @@ BENCH_ACTIONS = ("motor_on", "motor_off", "clutch_engage", "clutch_release", "br
 CHARACTERISTIC_SPEED_RPM = 1000.0
 """Pump speed of the published characteristic; the steady torque scales with the pump speed squared."""
 
+
 def manual_scenario():
     """The bench at rest, motor off, clutch open, brake released, with no script."""
     return Scenario(MANUAL, MANUAL_DURATION, InitialState(), title="Manual bench",

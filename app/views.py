@@ -75,7 +75,7 @@ def input_widgets(state, spec, language="en"):
 
 
 class Controls(pn.viewable.Viewer):
-    """The sidebar: mode, parameters with units, playback speed, units, download."""
+    """The sidebar: every input of ``inputs.INPUTS`` (mode, parameters, playback, units, presentation), download."""
 
     state = param.ClassSelector(class_=BenchSession)
 
