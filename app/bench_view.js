@@ -619,8 +619,7 @@ class BenchPlayer {
                        compared_torque_Nm: Array.from(reference.compared_torque_Nm, (m) => m * scale)};
     const slip = this.buffer.slip[row];
     this.point.data = {slip: [Number.isNaN(slip) ? 1 : slip], torque_Nm: [this.buffer.fluid_torque_Nm[row]]};
-    const [chosen, compared] = (this.model.directive.characteristic_names ?? []).map(
-      (name) => (name === "paper" ? "paper's loop" : `table '${name}'`));
+    const [chosen, compared] = this.model.directive.characteristic_names ?? [];
     const names = chosen ? `: ${chosen} (dashed: ${compared})` : "";
     const title = `Steady characteristic at ${pump.toFixed(0)} rpm pump speed${names}`;
     if (this.characteristicFigure.title.text !== title) this.characteristicFigure.title.text = title;

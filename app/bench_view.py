@@ -18,6 +18,7 @@ from panel.custom import JSComponent
 from model import ModelInputError
 
 from . import asset
+from .inputs import BY_KEY
 from .plots import BENCH_STATE, PLOTTED, PRESENTED, PRESENTED_ELSE, event_data, figures_spec, run_data
 from .state import CHARACTERISTIC_SPEED_RPM, BenchSession
 
@@ -90,7 +91,8 @@ class BenchView(pn.viewable.Viewer):
         if key != self._characteristic_key:
             self._characteristic_key = key
             curves = s.steady_curves(slips=np.linspace(0.0, 1.0, 101))
-            self._characteristic_names = curves["names"]
+            labels = BY_KEY["characteristic"].choices
+            self._characteristic_names = [labels[name]["en"] for name in curves["names"]]
             canvas.characteristic.data = {name: curves[name] for name in ("slip", "torque_Nm", "compared_torque_Nm")}
         canvas.directive = {
             "revision": s.revision, "keep": keep, "status": s.status, "time": s.time, "ghost": s.ghost,

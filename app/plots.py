@@ -53,8 +53,8 @@ ENERGY_SPLIT = (("energy_brake_J", "brake work", "#8c564b"), ("energy_hydraulic_
 """Where the energy goes, stacked: (column, legend, colour)."""
 ENERGY_IN = "energy_in_J"
 """Motor work plus the kinetic energy at the start: what the stack adds up to while energy closes."""
-SENT = (*PLOTTED, "fill", "fluid_torque_Nm", "hydraulic_loss_W", *(column for column, _, _ in ENERGY_SPLIT),
-        ENERGY_IN)
+STACKED = tuple(column for column, _, _ in ENERGY_SPLIT)
+SENT = (*PLOTTED, "fill", "fluid_torque_Nm", "hydraulic_loss_W", *STACKED, ENERGY_IN)
 """The columns a page receives: the plotted ones, and what the energy plot, the power flow, the schematic and
 the operating point show."""
 UNITS = {"speed": {"rpm": 1.0, "rad/s": 1.0 / RPM}, "torque": {"N m": 1.0, "daN m": 0.1}}
@@ -128,7 +128,7 @@ class _Builder:
     def __init__(self, height):
         self.height = height
         self.transforms = {kind: {unit: _scale(kind, unit) for unit in units} for kind, units in UNITS.items()}
-        energy = ("time_s", *(column for column, _, _ in ENERGY_SPLIT), ENERGY_IN)
+        energy = ("time_s", *STACKED, ENERGY_IN)
         self.sources = {name: ColumnDataSource({column: [] for column in columns}, name=name)
                         for name, columns in (("live", PLOTTED), ("ghost", PLOTTED), ("measured", PLOTTED),
                                               ("energy_live", energy))}
@@ -192,9 +192,8 @@ class _Builder:
                      visible=False)
         fig.yaxis[0].name = "energy-axis"
         live = self.sources["energy_live"]
-        columns = [column for column, _, _ in ENERGY_SPLIT]
-        areas = fig.varea_stack(stackers=columns, x="time_s", source=live, color=[c for _, _, c in ENERGY_SPLIT],
-                                fill_alpha=0.8)
+        areas = fig.varea_stack(stackers=list(STACKED), x="time_s", source=live,
+                                color=[colour for _, _, colour in ENERGY_SPLIT], fill_alpha=0.8)
         supplied = fig.add_glyph(live, Line(x="time_s", y=ENERGY_IN, line_color="#111111", line_width=2,
                                             line_dash="dashed"))
         supplied.name = ENERGY_IN

@@ -6,11 +6,9 @@ import numpy as np
 import pytest
 from playwright.sync_api import expect
 
-from app.plots import ENERGY_SPLIT
+from app.plots import STACKED
 from model import simulate
 from tests.ui.conftest import LIVE, column, named, wait_for_data
-
-STACKED = [name for name, _, _ in ENERGY_SPLIT]
 
 
 def test_the_energy_stack_closes_with_the_motors_work(dashboard):
@@ -25,7 +23,7 @@ def test_the_energy_stack_closes_with_the_motors_work(dashboard):
         return figure.renderers.filter((r) => r.glyph.type === 'VArea')
           .map((r) => (r.glyph.y2.expr ?? r.glyph.y2).fields);
     }}""")
-    assert fields[-1] == STACKED, "the top area stacks the whole split"
+    assert fields[-1] == list(STACKED), "the top area stacks the whole split"
     energy = named("energy_live")
     top = sum(np.asarray(column(dashboard, name, source=energy)) for name in STACKED)
     supplied = np.asarray(column(dashboard, "energy_in_J", source=energy))
