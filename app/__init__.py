@@ -11,3 +11,12 @@ def asset(name):
         if (folder / name).is_file():
             return folder / name
     raise FileNotFoundError(f"asset {name!r} is in none of {', '.join(map(str, _ASSET_FOLDERS))}")
+
+
+def assets(folder, pattern):
+    """The files matching ``pattern`` in the assets' ``folder``, from the first place that has any."""
+    for place in _ASSET_FOLDERS:
+        found = sorted((place / folder).glob(pattern))
+        if found:
+            return found
+    raise FileNotFoundError(f"no {folder}/{pattern} in {', '.join(map(str, _ASSET_FOLDERS))}")

@@ -65,6 +65,16 @@ class BenchPlayer {
     this.frame = null;
     this.lastCharacteristic = -Infinity;
     this.drawn = {};
+    this.stopAt = null;
+    this.cueSeq = model.cue.seq;
+    this.onKey = (event) => this.keyDown(event);
+    this.english = new Map();
+  }
+
+  say(text, values) {
+    // The page's words in its language (`model.words`, keyed by the English text), `{name}` filled from `values`.
+    const words = this.model.words[text] ?? text;
+    return values ? words.replace(/\{(\w+)\}/g, (_, name) => values[name]) : words;
   }
 
   // --- page ------------------------------------------------------------------
@@ -81,6 +91,7 @@ class BenchPlayer {
     this.clock.className = "bench-clock";
     bar.appendChild(this.clock);
     const actions = this.bar(BENCH_ACTIONS.map(([action, label]) => [label, "bench", () => this.act(action)]));
+    actions.setAttribute("role", "group");
     actions.setAttribute("aria-label", "Bench");
     this.schematic = document.createElement("div");
     this.schematic.className = "bench-schematic";
@@ -105,6 +116,7 @@ class BenchPlayer {
     this.plug = named("plug_limit");
     this.curve = named("characteristic_curve");
     this.point = named("operating_point");
+    this.phaseSource = named("phases");
     this.timeRange = named("time_range");
     this.energyRange = named("energy_time_range");
     this.timeRange.change.connect(() => this.followTime());
@@ -123,6 +135,9 @@ class BenchPlayer {
     m.on("speed", () => this.setSpeed(m.speed));
     m.on("units", () => this.setUnits());
     m.on("present", () => this.setPresentation());
+    m.on("cue", () => this.onCue());
+    m.on("phases", () => this.showPhases());
+    m.on("words", () => this.applyWords());
     m.measured.change.connect(() => this.copyMeasured());
     m.characteristic.change.connect(() => this.drawCharacteristic(true));
     this.legends = [...this.doc.all_models].filter((m) => m.type === "Legend");
@@ -131,7 +146,11 @@ class BenchPlayer {
       view?.el.addEventListener("click", (event) => this.toggleLegendItem(legend, event));
     }
     m.run_events.change.connect(() => this.revealEvents(true));
+    document.addEventListener("keydown", this.onKey);
+    this.rememberEnglish();
+    this.applyWords();
     this.copyMeasured();
+    this.showPhases();
     this.applyDirective();
     this.setUnits();
     this.setPresentation();
@@ -163,7 +182,89 @@ class BenchPlayer {
     this.fitRanges();
   }
 
+  rememberEnglish() {
+    // What the figures and the schematic say in English, to translate from whatever they show.
+    const units = Object.keys(AXIS_LABELS);
+    for (const model of this.doc.all_models) {
+      if (model.type === "Title" && model.text) this.english.set(model, ["text", model.text]);
+      if (model.type?.endsWith("Axis") && model.axis_label && !units.includes(model.name)) {
+        this.english.set(model, ["axis_label", model.axis_label]);
+      }
+      if (model.type === "LegendItem") this.english.set(model, ["label", model.label.value]);
+    }
+    for (const node of this.schematic.querySelectorAll("text:not(.number):not([id])")) {
+      this.english.set(node, ["textContent", node.textContent]);
+    }
+  }
+
+  applyWords() {
+    for (const [model, [attribute, english]] of this.english) {
+      const text = this.say(english);
+      if (attribute === "label") model.label = {value: text};
+      else model[attribute] = text;
+    }
+    for (const button of this.el.querySelectorAll("button[data-english]")) {
+      button.textContent = this.say(button.dataset.english);
+    }
+    this.drawn = {};
+    this.labelControls();
+    this.drawLegends();
+    this.setUnits();
+    this.revealEvents(true);
+    if (this.buffer.time_s) this.draw(performance.now(), true);
+  }
+
+  labelControls() {
+    // Bokeh gives a slider's handle no accessible name: each takes its slider's title (app/views.py hides it
+    // from sight, the number box above says the same).  A number box's arrow buttons repeat its arrow keys:
+    // out of the tab order and the reader's.  The sidebar may render after this view: once more then.
+    const label = (root) => {
+      for (const host of root.querySelectorAll("*")) {
+        if (!host.shadowRoot) continue;
+        const title = host.shadowRoot.querySelector(".bk-slider-title");
+        const handle = host.shadowRoot.querySelector(".noUi-handle");
+        if (title && handle) handle.setAttribute("aria-label", title.textContent.trim());
+        for (const button of host.shadowRoot.querySelectorAll("button.bk-spin-btn")) {
+          button.setAttribute("tabindex", "-1");
+          button.setAttribute("aria-hidden", "true");
+        }
+        label(host.shadowRoot);
+      }
+    };
+    label(document);
+    if (!this.controlsLabelled) {
+      this.controlsLabelled = true;
+      setTimeout(() => this.labelControls(), 1000);
+    }
+  }
+
+  keyDown(event) {
+    // Space plays and pauses, unless it types into or presses a control.
+    if (event.key !== " " || event.repeat || event.ctrlKey || event.altKey || event.metaKey) return;
+    const target = event.composedPath()[0];
+    if (target instanceof HTMLElement && (target.isContentEditable || target.closest("[role=slider]") ||
+        ["INPUT", "TEXTAREA", "SELECT", "BUTTON"].includes(target.tagName))) return;
+    event.preventDefault();
+    if (this.status === "playing") this.pause();
+    else this.play();
+  }
+
+  onCue() {
+    // The server asks to play until a time (a lesson's next stop), from the start if `restart`.
+    const cue = this.model.cue;
+    if (cue.seq === this.cueSeq) return;
+    this.cueSeq = cue.seq;
+    this.stopAt = cue.until ?? null;
+    if (cue.restart) this.reset();
+    this.play();
+  }
+
+  showPhases() {
+    this.phaseSource.data = {...this.model.phases};
+  }
+
   stop() {
+    document.removeEventListener("keydown", this.onKey);
     if (this.frame !== null) cancelAnimationFrame(this.frame);
     this.frame = null;
     for (const view of this.views ?? []) view.remove();
@@ -177,7 +278,8 @@ class BenchPlayer {
     for (const [label, kind, action] of buttons) {
       const button = document.createElement("button");
       button.type = "button";
-      button.textContent = label;
+      button.dataset.english = label;
+      button.textContent = this.say(label);
       if (kind) button.className = kind;
       button.addEventListener("click", action);
       bar.appendChild(button);
@@ -324,8 +426,10 @@ class BenchPlayer {
     const shownTime = this.shown > 0 ? this.buffer.time_s[this.shown - 1] : 0;
     const count = rowsUpTo(events.time_s, Math.max(shownTime, this.t));
     if (!force && count === this.events.data.time_s.length) return;
+    // A setting's label, "set brake_torque = 10", keeps its identifier in every language.
+    const label = (text) => (text.startsWith("set ") ? this.say("set") + text.slice(3) : this.say(text));
     this.events.data = {time_s: Array.from(events.time_s).slice(0, count),
-                        label: Array.from(events.label).slice(0, count)};
+                        label: Array.from(events.label).slice(0, count).map(label)};
     this.eventCount = count;
   }
 
@@ -448,6 +552,12 @@ class BenchPlayer {
       time = Math.min(last, this.end);
       this.anchor(time, now);
     }
+    if (this.stopAt !== null && time >= this.stopAt) {
+      const stop = Math.max(this.stopAt, this.t);
+      this.stopAt = null;
+      this.pause(stop);
+      return;
+    }
     this.t = time;
     this.reveal(this.held ? Math.min(time, this.holdTime) : time);
     if (!this.held && time >= this.end - EPS && this.shown === this.length) {
@@ -482,9 +592,9 @@ class BenchPlayer {
     this.loop();
   }
 
-  pause() {
+  pause(time = this.now()) {
     if (this.status !== "playing") return;
-    this.t = this.held ? Math.min(this.now(), this.holdTime) : this.now();
+    this.t = this.held ? Math.min(time, this.holdTime) : time;
     this.reveal(this.t);
     this.status = "paused";
     this.send({kind: "pause", time: this.t});
@@ -518,7 +628,7 @@ class BenchPlayer {
       glyph.y = {field: glyph.y.field, transform};
     }
     for (const [name, [label, kind]] of Object.entries(AXIS_LABELS)) {
-      this.doc.get_model_by_name(name).axis_label = `${label} [${UNIT_LABELS[units[kind]]}]`;
+      this.doc.get_model_by_name(name).axis_label = `${this.say(label)} [${this.say(UNIT_LABELS[units[kind]])}]`;
     }
     this.fitRanges();
   }
@@ -533,8 +643,8 @@ class BenchPlayer {
   }
 
   draw(now, force = false) {
-    const total = this.manual ? "" : ` of ${+this.end.toFixed(6)} s`;
-    const clock = `${STATUS_TEXT[this.status]}|t = ${this.t.toFixed(2)} s${total} · ${this.title}`;
+    const total = this.manual ? "" : ` ${this.say("of")} ${+this.end.toFixed(6)} s`;
+    const clock = `${this.say(STATUS_TEXT[this.status])}|t = ${this.t.toFixed(2)} s${total} · ${this.say(this.title)}`;
     if (clock !== this.drawn.clock) {
       const [status, rest] = clock.split("|");
       this.clock.innerHTML = "";
@@ -556,7 +666,7 @@ class BenchPlayer {
     const fill = this.shown > 0 ? this.buffer.fill[this.shown - 1] : 0;
     const d = this.model.directive;
     const locked = bench.brake_locked === 1;
-    const brake = locked ? "locked" : `${+d.brake_setting.toFixed(6)} N·m`;
+    const brake = locked ? this.say("locked") : `${+d.brake_setting.toFixed(6)} N·m`;
     const key = [bench.motor_on, bench.clutch_engaged, locked, bench.plug_melted, bench.relay_tripped,
                  (100 * fill).toFixed(0), brake].join("|");
     if (key === this.drawn.schematic) return;
@@ -566,7 +676,7 @@ class BenchPlayer {
     const clutch = bench.clutch_engaged === 1;
     const melted = bench.plug_melted === 1;
     const tripped = bench.relay_tripped === 1;
-    const motorState = motor ? "on" : tripped ? "off, relay tripped" : "off";
+    const motorState = this.say(motor ? "on" : tripped ? "off, relay tripped" : "off");
     const set = (selector, property, value) => {
       const node = svg.querySelector(selector);
       if (node) node.style[property] = value;
@@ -582,11 +692,13 @@ class BenchPlayer {
       const node = svg.querySelector(selector);
       if (node) node.textContent = value;
     };
-    text("#motor-label", motor ? "on" : tripped ? "tripped" : "off");
+    text("#motor-label", this.say(motor ? "on" : tripped ? "tripped" : "off"));
     text("#brake-label", brake);
-    this.statusLine.textContent = `Motor ${motorState} · clutch ${clutch ? "engaged" : "released"} · ` +
-      `brake ${locked ? "locked" : "released"} · plug ${melted ? "melted, oil drained" : "intact"} · ` +
-      `fill ${(100 * fill).toFixed(0)} %`;
+    this.statusLine.textContent = this.say(
+      "Motor {motor} · {clutch} · {brake} · plug {plug} · fill {fill} %",
+      {motor: motorState, clutch: this.say(clutch ? "clutch engaged" : "clutch released"),
+       brake: this.say(locked ? "brake locked" : "brake released"),
+       plug: this.say(melted ? "melted, oil drained" : "intact"), fill: (100 * fill).toFixed(0)});
   }
 
   drawPowerFlow() {
@@ -602,11 +714,13 @@ class BenchPlayer {
     const brake = b.brake_torque_Nm[row] * w("turbine_speed_rpm");
     const power = (watts) => (Math.abs(watts) >= 1000 ? `${(watts / 1000).toFixed(2)} kW` : `${watts.toFixed(0)} W`);
     const efficiency = pump > 0 && turbine >= 0 ? `${(100 * turbine / pump).toFixed(1)} %` : "–";
-    this.powerLine.textContent = `Power now: motor ${power(b.motor_torque_Nm[row] * w("motor_speed_rpm"))} → ` +
-      `clutch loss ${power(b.pump_torque_Nm[row] * (w("motor_speed_rpm") - w("pump_speed_rpm")))} → ` +
-      `pump to oil ${power(pump)} → hydraulic loss ${power(b.hydraulic_loss_W[row])} → ` +
-      `turbine ${power(turbine)} → brake ${power(brake)}, flywheel ${power(turbine - brake)} · ` +
-      `coupling efficiency ${efficiency}`;
+    this.powerLine.textContent = this.say(
+      "Power now: motor {motor} → clutch loss {clutch} → pump to oil {pump} → " +
+      "hydraulic loss {loss} → turbine {turbine} → brake {brake}, flywheel {flywheel} · coupling efficiency " +
+      "{efficiency}", {motor: power(b.motor_torque_Nm[row] * w("motor_speed_rpm")),
+                       clutch: power(b.pump_torque_Nm[row] * (w("motor_speed_rpm") - w("pump_speed_rpm"))),
+                       pump: power(pump), loss: power(b.hydraulic_loss_W[row]), turbine: power(turbine),
+                       brake: power(brake), flywheel: power(turbine - brake), efficiency});
   }
 
   drawCharacteristic() {
@@ -620,8 +734,8 @@ class BenchPlayer {
     const slip = this.buffer.slip[row];
     this.point.data = {slip: [Number.isNaN(slip) ? 1 : slip], torque_Nm: [this.buffer.fluid_torque_Nm[row]]};
     const [chosen, compared] = this.model.directive.characteristic_names ?? [];
-    const names = chosen ? `: ${chosen} (dashed: ${compared})` : "";
-    const title = `Steady characteristic at ${pump.toFixed(0)} rpm pump speed${names}`;
+    const names = chosen ? this.say(": {chosen} (dashed: {compared})", {chosen, compared}) : "";
+    const title = this.say("Steady characteristic at {speed} rpm pump speed", {speed: pump.toFixed(0)}) + names;
     if (this.characteristicFigure.title.text !== title) this.characteristicFigure.title.text = title;
   }
 }

@@ -21,6 +21,7 @@ from . import asset
 from .inputs import BY_KEY
 from .plots import BENCH_STATE, PLOTTED, PRESENTED, PRESENTED_ELSE, event_data, figures_spec, run_data
 from .state import CHARACTERISTIC_SPEED_RPM, BenchSession
+from .texts import BROWSER_WORDS
 
 
 class BenchCanvas(JSComponent):
@@ -39,6 +40,9 @@ class BenchCanvas(JSComponent):
     speed = param.Number(default=1.0, doc="Playback speed [x real time].")
     units = param.Dict(default={"speed": "rpm", "torque": "N m"})
     present = param.List(default=[], doc="The plots a projector shows: large fonts, thick lines; empty: off.")
+    cue = param.Dict(default={"seq": 0}, doc="Play until a time: {seq, until, restart} (BenchSession.cue).")
+    phases = param.Dict(default={"start_s": [], "end_s": [], "label": []}, doc="A lesson's phases, shaded.")
+    words = param.Dict(default={}, doc="The page's words in its language, keyed by their English (texts.py).")
 
     _esm = Path(__file__).with_name("bench_view.js")
     # Panel holds a browser's change back 50 ms by default to merge bursts; a request waits for its answer anyway.
@@ -77,6 +81,7 @@ class BenchView(pn.viewable.Viewer):
         self.set_speed()
         self.set_units()
         self.set_presentation()
+        self.set_language()
 
     def publish(self):
         """Send the run the session has just published."""
@@ -91,19 +96,36 @@ class BenchView(pn.viewable.Viewer):
         if key != self._characteristic_key:
             self._characteristic_key = key
             curves = s.steady_curves(slips=np.linspace(0.0, 1.0, 101))
-            labels = BY_KEY["characteristic"].choices
-            self._characteristic_names = [labels[name]["en"] for name in curves["names"]]
+            self._characteristic_names = curves["names"]
             canvas.characteristic.data = {name: curves[name] for name in ("slip", "torque_Nm", "compared_torque_Nm")}
         canvas.directive = {
             "revision": s.revision, "keep": keep, "status": s.status, "time": s.time, "ghost": s.ghost,
             "end": s.end_time, "manual": s.is_manual, "title": s.scenario.title,
             "user_actions": s.user_actions, "plug_temperature": s.plug_temperature,
             "brake_setting": params["brake_torque"], "characteristic_speed": CHARACTERISTIC_SPEED_RPM,
-            "characteristic_names": self._characteristic_names,
+            "characteristic_names": self._named_characteristics(),
             "initial": {name: s.initial_bench[name] for name in BENCH_STATE}}
 
     def ask_hold(self):
         self.canvas.hold = self.state.hold
+
+    def set_cue(self):
+        self.canvas.cue = self.state.cue
+
+    def _named_characteristics(self):
+        return [BY_KEY["characteristic"].choices[name][self.state.language] for name in self._characteristic_names]
+
+    def set_language(self):
+        # The names first: the page redraws the characteristic's title when its words change.
+        self.canvas.directive = {**self.canvas.directive, "characteristic_names": self._named_characteristics()}
+        self.canvas.words = BROWSER_WORDS.get(self.state.language, {})
+
+    def show_phases(self, phases):
+        """Shade a lesson's ``phases`` ({start_s, end_s, label: {language: text}}) on the run's plots."""
+        language = self.state.language
+        self.canvas.phases = {"start_s": [phase["start_s"] for phase in phases],
+                              "end_s": [phase["end_s"] for phase in phases],
+                              "label": [phase["label"][language] for phase in phases]}
 
     def set_speed(self):
         self.canvas.speed = self.state.playback

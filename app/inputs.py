@@ -13,8 +13,8 @@ from model.characteristic import CHOICES as CHARACTERISTICS
 from model.characteristic import PAPER
 from model.parameters import describe
 
-LANGUAGES = ("en", "fr")
-MANUAL = "manual"
+from .lessons import NO_LESSON, check_settings, lesson_choices
+from .texts import MODE_LABELS, same
 
 
 @dataclasses.dataclass(frozen=True)
@@ -112,20 +112,9 @@ def translated(text, language):
     return text[language] if isinstance(text, dict) else text
 
 
-def _same(label):
-    return {language: label for language in LANGUAGES}
-
-
-MODE_LABELS = {
-    "mode1": _same("Mode 1"), "mode2": _same("Mode 2"), "mode3": _same("Mode 3"), "mode4": _same("Mode 4"),
-    "braking": {"en": "Braking", "fr": "Freinage"},
-    "runup": {"en": "Run-up", "fr": "Montée en vitesse"},
-    "locked_start": {"en": "Locked start", "fr": "Démarrage bloqué"},
-    MANUAL: {"en": "Manual bench", "fr": "Banc manuel"},
-}
-
 INPUTS = (
     Input("mode", {"en": "Mode", "fr": "Mode"}, choices=MODE_LABELS, default="braking"),
+    Input("lesson", {"en": "Lesson", "fr": "Leçon"}, choices=lesson_choices(), default=NO_LESSON),
     Input("fill_percent", {"en": "Oil fill", "fr": "Remplissage d'huile"}, "%", parameter="fill", scale=100.0,
           step=5.0, slider=(0.0, 100.0), fit=True, url="fill"),
     Input("J1", {"en": "J1, pump side", "fr": "J1, côté pompe"}, "kg·m²", parameter="J1", step=0.01,
@@ -148,15 +137,18 @@ INPUTS = (
           step=1.0, slider=(0.0, 100.0)),
     Input("playback", {"en": "Playback speed", "fr": "Vitesse de lecture"},
           {"en": "× real time", "fr": "× temps réel"}, step=0.5, bounds=(0.1, 10.0), default=1.0, url="speed"),
+    Input("language", {"en": "Language", "fr": "Langue"}, choices={"en": same("English"), "fr": same("Français")},
+          default="en", buttons=True, url="lang"),
     Input("torque_unit", {"en": "Torque unit", "fr": "Unité de couple"},
-          choices={"N m": _same("N·m"), "daN m": _same("daN·m")}, default="N m", buttons=True),
+          choices={"N m": same("N·m"), "daN m": same("daN·m")}, default="N m", buttons=True),
     Input("speed_unit", {"en": "Speed unit", "fr": "Unité de vitesse"},
-          choices={"rpm": {"en": "rpm", "fr": "tr/min"}, "rad/s": _same("rad/s")}, default="rpm", buttons=True),
+          choices={"rpm": {"en": "rpm", "fr": "tr/min"}, "rad/s": same("rad/s")}, default="rpm", buttons=True),
     Input("present", {"en": "Presentation", "fr": "Présentation"},
           choices={"0": {"en": "Off", "fr": "Non"}, "1": {"en": "Projector", "fr": "Projecteur"}}, default="0",
           buttons=True),
 )
 BY_KEY = {spec.key: spec for spec in INPUTS}
+check_settings(BY_KEY)
 PARAMETER_INPUTS = tuple(spec.key for spec in INPUTS if spec.parameter is not None)
 """The inputs that set a model parameter; a change recomputes the run."""
 FIT_CHOICES = tuple(spec.parameter for spec in INPUTS if spec.fit)

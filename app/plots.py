@@ -14,7 +14,7 @@ therefore hidden, and the browser shows its items as HTML buttons in the Div
 above the figure; a click hides or shows their lines.
 
 Names are the browser's handles: sources ``live``, ``energy_live``, ``ghost``, ``measured``,
-``events``, ``plug_limit``, ``characteristic_curve``, ``operating_point``;
+``events``, ``phases`` (a lesson's, shaded), ``plug_limit``, ``characteristic_curve``, ``operating_point``;
 the live renderers carry their column's name; scaled renderers carry the
 tag of their unit kind; transforms are named ``kind:unit``.
 """
@@ -39,6 +39,7 @@ from bokeh.models import (
     Range1d,
     Scatter,
     VSpan,
+    VStrip,
 )
 from bokeh.plotting import figure
 from bokeh.transform import transform
@@ -133,6 +134,7 @@ class _Builder:
                         for name, columns in (("live", PLOTTED), ("ghost", PLOTTED), ("measured", PLOTTED),
                                               ("energy_live", energy))}
         self.events = ColumnDataSource({"time_s": [], "label": []}, name="events")
+        self.phases = ColumnDataSource({"start_s": [], "end_s": [], "label": []}, name="phases")
         self.x_range = Range1d(0.0, 6.0, name="time_range")
 
     def _glyph_y(self, column, kind):
@@ -160,6 +162,8 @@ class _Builder:
             fig.add_layout(LinearAxis(y_range_name="right", axis_label=plot.right_label,
                                       axis_label_text_color=plot.right_lines[0][2]), "right")
             fig.yaxis[0].axis_label_text_color = plot.lines[0][2]
+        fig.add_glyph(self.phases, VStrip(x0="start_s", x1="end_s", fill_color="#ffd54f", fill_alpha=0.22,
+                                          line_alpha=0.0))
         fig.add_glyph(self.events, VSpan(x="time_s", line_color="#888888", line_dash="dotted"))
         self._lines(fig, plot, self.sources["ghost"], lambda y, colour: Line(
             x="time_s", y=y, line_color=colour, line_alpha=0.25, line_width=2, line_dash="dashed"))
@@ -227,6 +231,8 @@ class _Builder:
         figures["speeds"].add_layout(LabelSet(x="time_s", y=4, y_units="screen", text="label", source=self.events,
                                               angle=math.pi / 2, text_font_size="8pt", x_offset=-3,
                                               text_color="#555555"))
+        figures["torques"].add_layout(LabelSet(x="start_s", y=4, y_units="screen", text="label", source=self.phases,
+                                               text_font_size="9pt", x_offset=3, text_color="#7a5c00"))
         # A glyph rather than a Span, so that the y range always reaches the limit.
         plug = ColumnDataSource({"time_s": [0.0, 1e6], "oil_temperature_C": [140.0, 140.0]}, name="plug_limit")
         temperature = figures["temperature"]

@@ -32,7 +32,8 @@ from model.parameters import check_parameters, is_live, make_parameters
 from model.scenario import Event, InitialState, Scenario, load_scenario
 from model.steady import characteristic
 
-from .inputs import BY_KEY, INPUTS, MANUAL, PARAMETER_INPUTS, is_number
+from .inputs import BY_KEY, INPUTS, PARAMETER_INPUTS, is_number
+from .texts import MANUAL
 
 MANUAL_DURATION = 600.0
 """Longest manual session [s]."""
@@ -59,7 +60,7 @@ def scenario_for(mode):
     return manual_scenario() if mode == MANUAL else load_scenario(mode)
 
 
-def _check_input(field, value):
+def check_input(field, value):
     """A message if ``value`` is not a number inside the input's range, else None (a choice is checked by param)."""
     spec = BY_KEY[field]
     if spec.is_choice or spec.accepts(value):
@@ -93,6 +94,7 @@ class BenchSession(_Inputs):
     warnings = param.List(default=[], doc="Warnings of the run on show.")
     revision = param.Integer(default=0, doc="Increments whenever the run is published anew.")
     hold = param.Integer(default=0, doc="Increments to ask the browser to hold and report its playback time.")
+    cue = param.Dict(default={"seq": 0}, doc="Asks the browser to play until a time: {seq, until, restart}.")
 
     def __init__(self, **params):
         super().__init__(**params)
@@ -263,6 +265,15 @@ class BenchSession(_Inputs):
         self.time = 0.0 if restart else time
         self._set_status("playing")
 
+    def set_up(self, mode, **settings):
+        """``mode`` with every model parameter at its default but ``settings`` (how a lesson starts)."""
+        defaults = {field: BY_KEY[field].initial for field in PARAMETER_INPUTS}
+        self.param.update(mode=mode, **{**defaults, **settings})
+
+    def play_until(self, until, restart=False):
+        """Ask the browser to play (from the start if ``restart``) and pause at ``until`` [s] (None: the end)."""
+        self.cue = {"seq": self.cue["seq"] + 1, "until": until, "restart": restart}
+
     def pause(self, time):
         self.time = self._playback_time(time)
         self._set_status("paused")
@@ -330,7 +341,7 @@ class BenchSession(_Inputs):
                    if getattr(self, field) != self._good[field]}
         if not changed:
             return
-        problems = [message for field, value in changed.items() if (message := _check_input(field, value))]
+        problems = [message for field, value in changed.items() if (message := check_input(field, value))]
         if not problems:
             try:
                 check_parameters(**self.model_parameters())
@@ -351,7 +362,7 @@ class BenchSession(_Inputs):
 
     @param.depends("playback", watch=True)
     def _on_playback(self):
-        message = _check_input("playback", self.playback)
+        message = check_input("playback", self.playback)
         if message is None:
             self._good["playback"] = self.playback
             return

@@ -13,20 +13,31 @@ from model.importer import MAX_BYTES
 
 from .bench_view import BenchView
 from .collector import COLLECTOR
+from .families import Families
+from .family_view import FamilyPanel
 from .inputs import INPUTS
+from .lesson_view import LessonPanel
+from .lessons import LessonSession
 from .measured import MeasuredSession
 from .state import BenchSession
+from .texts import translate_message, word
 
 # The upload widget is built only when a user opens the measured-data card, so its script must be on every page.
 pn.extension("filedropper")
 POLL_MS = 150
-"""How often the workers of an upload or a fit are asked how they do [ms]."""
+"""How often the workers of an upload, a fit or a sweep are asked how they do [ms]."""
 LOG = logging.getLogger("app")
 _DASHBOARDS = weakref.WeakKeyDictionary()
 """Document -> its Dashboard, so that a failure can be told to the session it happened in."""
 ALIVE = weakref.WeakSet()
 """Every Dashboard not yet freed, closed or not: /status counts them, so that a leak shows."""
 URL_FIELDS = {spec.key: spec.link_key for spec in INPUTS}
+LABELS = {language: {spec.label["en"]: spec.label[language] for spec in INPUTS} for language in ("en", "fr")}
+"""An input's English label -> its label in each language, for the messages that name it."""
+VISUALLY_HIDDEN = (":host .bk-slider-title {position: absolute; width: 1px; height: 1px; overflow: hidden; "
+                   "clip-path: inset(50%); white-space: nowrap;}")
+"""A slider's title is its box's label again: kept for screen readers (bench_view.js names the handle by it),
+not shown."""
 
 
 class NumberInput(pn.widgets.FloatInput):
@@ -70,8 +81,8 @@ def input_widgets(state, spec, language="en"):
     if spec.slider is None:
         return [box]
     low, high = spec.slider
-    return [box, Slider.from_param(parameter, name="", start=low, end=high, step=(high - low) / 200,
-                                   show_value=False, margin=(0, 10, 8, 10))]
+    return [box, Slider.from_param(parameter, name=label, start=low, end=high, step=(high - low) / 200,
+                                   show_value=False, margin=(0, 10, 8, 10), stylesheets=[VISUALLY_HIDDEN])]
 
 
 class Controls(pn.viewable.Viewer):
@@ -82,55 +93,88 @@ class Controls(pn.viewable.Viewer):
     def __init__(self, **params):
         super().__init__(**params)
         s = self.state
-        self.widgets = {spec.key: input_widgets(s, spec) for spec in INPUTS}
+        self.widgets = {spec.key: input_widgets(s, spec, s.language) for spec in INPUTS}
         self.download = pn.widgets.FileDownload(callback=lambda: io.StringIO(s.csv()), filename=s.csv_filename(),
-                                                label="Download run (CSV)", button_type="light")
+                                                label=word("download_run", s.language), button_type="light")
+        self.heading = pn.pane.Markdown(f"**{word('units_and_view', s.language)}**", margin=(10, 5, 0, 5))
         s.param.watch(lambda _: setattr(self.download, "filename", s.csv_filename()), "mode")
+
+    def relabel(self, language):
+        """Every label in ``language``; the values, identifiers, stay."""
+        for spec in INPUTS:
+            for widget in self.widgets[spec.key]:
+                widget.name = spec.text(language)
+                if spec.is_choice:
+                    widget.options = spec.options(language)
+        self.download.label = word("download_run", language)
+        self.heading.object = f"**{word('units_and_view', language)}**"
 
     def __panel__(self):
         inputs = [widget for spec in INPUTS if not spec.buttons for widget in self.widgets[spec.key]]
         buttons = [widget for spec in INPUTS if spec.buttons for widget in self.widgets[spec.key]]
-        return pn.Column(*inputs, pn.pane.Markdown("**Units and view**", margin=(10, 5, 0, 5)), *buttons,
-                         self.download, width=310)
+        return pn.Column(*inputs, self.heading, *buttons, self.download, width=310)
 
 
 class MeasuredPanel(pn.viewable.Viewer):
     """Upload a recording, map its columns, align it, read the metrics, fit the model to it."""
 
     measured = param.ClassSelector(class_=MeasuredSession)
+    language = param.String(default="en")
 
     def __init__(self, **params):
         super().__init__(**params)
         m = self.measured
-        self.dropper = pn.widgets.FileDropper(name="Measured recording", accepted_filetypes=[".csv", ".txt"],
+        self.dropper = pn.widgets.FileDropper(accepted_filetypes=[".csv", ".txt"],
                                               max_file_size=f"{MAX_BYTES // 2**20}MB", multiple=False,
                                               sizing_mode="stretch_width")
         self.dropper.param.watch(self._on_upload, "value")
-        self.file = pn.pane.Str(f"No recording yet ({m.limit_text}; nothing is stored on the server).",
-                                sizing_mode="stretch_width")
+        self.file = pn.pane.Str("", sizing_mode="stretch_width")
         self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
         self.mapping = pn.widgets.TextAreaInput.from_param(
-            m.param.mapping, name="Column mapping, one SOURCE_COLUMN=channel per line", height=70,
-            description="For example: Drehzahl T [U/min]=turbine_speed_rpm", sizing_mode="stretch_width")
-        self.remap = pn.widgets.Button(name="Apply mapping", button_type="default")
+            m.param.mapping, height=70, description="Drehzahl T [U/min]=turbine_speed_rpm",
+            sizing_mode="stretch_width")
+        self.remap = pn.widgets.Button(button_type="default")
         self.remap.on_click(lambda _: m.remap())
-        self.offset = number_input(m.param.offset, "Time offset [s]", 0.05, width=150)
-        self.align = pn.widgets.Button(name="Align automatically", button_type="default")
+        self.offset = number_input(m.param.offset, "", 0.05, width=150)
+        self.align = pn.widgets.Button(button_type="default")
         self.align.on_click(lambda _: m.auto_align())
         self.table = pn.pane.DataFrame(None, sizing_mode="stretch_width", index=True)
-        self.fit_names = pn.widgets.MultiChoice.from_param(m.param.fit_names, name="Parameters to fit")
-        self.fit = pn.widgets.Button(name="Fit", button_type="primary")
+        self.fit_names = pn.widgets.MultiChoice.from_param(m.param.fit_names)
+        self.fit = pn.widgets.Button(button_type="primary")
         self.fit.on_click(lambda _: m.start_fit())
-        self.cancel = pn.widgets.Button(name="Cancel fit", button_type="warning")
+        self.cancel = pn.widgets.Button(button_type="warning")
         self.cancel.on_click(lambda _: m.cancel_fit())
-        self.apply = pn.widgets.Button(name="Apply fitted values", button_type="success", disabled=True)
+        self.apply = pn.widgets.Button(button_type="success", disabled=True)
         self.apply.on_click(lambda _: m.apply_fit())
         self.progress = pn.indicators.Progress(active=False, value=-1, width=200, visible=False)
         self.fit_text = pn.pane.Str("", sizing_mode="stretch_width")
+        self.card = pn.Card(
+            self.dropper, self.file, self.error, pn.Row(self.mapping, self.remap),
+            pn.Row(self.offset, self.align), self.table,
+            pn.Row(self.fit_names, self.fit, self.cancel, self.apply), self.progress, self.fit_text,
+            collapsed=False, sizing_mode="stretch_width")
         m.param.watch(self._on_recording, ["report", "filename", "reading"])
         m.param.watch(self._on_error, "error")
         m.param.watch(self._on_table, "table")
         m.param.watch(self._on_fit, ["fit_status", "fit_evaluations", "fit_message"])
+        self.relabel()
+
+    @param.depends("language", watch=True)
+    def relabel(self):
+        say = lambda key, **values: word(key, self.language, **values)  # noqa: E731
+        self.card.title = say("measured_title")
+        self.dropper.name = say("measured_recording")
+        self.mapping.name = say("measured_mapping")
+        self.remap.name = say("measured_apply_mapping")
+        self.offset.name = say("measured_offset")
+        self.align.name = say("measured_align")
+        self.fit_names.name = say("measured_fit_names")
+        self.fit.name = say("measured_fit")
+        self.cancel.name = say("measured_cancel")
+        self.apply.name = say("measured_apply")
+        self._on_recording()
+        self._on_error()
+        self._on_fit()
 
     def _on_upload(self, event):
         for filename, data in (event.new or {}).items():
@@ -138,12 +182,17 @@ class MeasuredPanel(pn.viewable.Viewer):
 
     def _on_recording(self, *_):
         m = self.measured
-        text = f"Reading {m.reading} ..." if m.reading else f"{m.filename}\n" + "\n".join(m.report)
+        if m.reading:
+            text = word("measured_reading", self.language, name=m.reading)
+        elif m.filename:
+            text = f"{m.filename}\n" + "\n".join(m.report)
+        else:
+            text = word("measured_none", self.language, megabytes=MAX_BYTES // 2**20)
         # Panel's Str pane renders its text as HTML, so names from the upload are escaped here.
         self.file.object = html.escape(text)
 
     def _on_error(self, *_):
-        self.error.object = html.escape(self.measured.error)
+        self.error.object = html.escape(translate_message(self.measured.error, self.language, LABELS[self.language]))
         self.error.visible = bool(self.measured.error)
 
     def _on_table(self, *_):
@@ -159,23 +208,20 @@ class MeasuredPanel(pn.viewable.Viewer):
         self.progress.visible = self.progress.active = running
         self.apply.disabled = m.fit_status != "done"
         if running:
-            self.fit_text.object = f"fitting: {m.fit_evaluations} simulations"
+            self.fit_text.object = word("measured_fitting", self.language, count=m.fit_evaluations)
         elif m.fit_status == "done":
             result = m.fit_result
-            lines = [f"{line}   (was {result.initial[name]:.6g})" for name, line in zip(result.values, result.lines(),
-                                                                                       strict=True)]
-            lines += ["RMSE before -> after:"]
+            was = word("measured_was", self.language)
+            lines = [f"{line}   ({was} {result.initial[name]:.6g})" for name, line in zip(result.values, result.lines(),
+                                                                                         strict=True)]
+            lines += [word("measured_rmse", self.language)]
             lines += [f"  {c}: {result.before[c]['rmse']:.4g} -> {row['rmse']:.4g}" for c, row in result.after.items()]
             self.fit_text.object = html.escape("\n".join(lines))
         else:
             self.fit_text.object = html.escape(m.fit_message)
 
     def __panel__(self):
-        return pn.Card(
-            self.dropper, self.file, self.error, pn.Row(self.mapping, self.remap),
-            pn.Row(self.offset, self.align), self.table,
-            pn.Row(self.fit_names, self.fit, self.cancel, self.apply), self.progress, self.fit_text,
-            title="Measured data", collapsed=False, sizing_mode="stretch_width")
+        return self.card
 
 
 class Dashboard(pn.viewable.Viewer):
@@ -187,20 +233,31 @@ class Dashboard(pn.viewable.Viewer):
         params.setdefault("state", BenchSession())
         super().__init__(**params)
         s = self.state
+        # Before the bench's view: a lesson in the link sets its mode, and the view then publishes one run.
+        self.lesson = LessonSession(s)
         self.controls = Controls(state=s)
         self.bench = BenchView(state=s)
+        self.lesson_panel = LessonPanel(lesson=self.lesson, language=s.language)
+        self.lesson.param.watch(self._on_phases, "phases")
         self.measured = MeasuredSession(bench=s)
         # Built on demand: most sessions never upload, and the card's widgets cost page time and memory.
-        self.open_measured = pn.widgets.Button(name="Measured data: upload, compare, fit", button_type="light")
+        self.open_measured = pn.widgets.Button(name=word("open_measured", s.language), button_type="light")
         self.open_measured.on_click(self._show_measured_panel)
         self.measured_slot = pn.Column(self.open_measured, sizing_mode="stretch_width")
         self.measured.param.watch(self._on_measured, "revision")
         self.measured.param.watch(self._on_busy, "busy")
+        self.families = Families(bench=s)
+        # Built on demand too, and for the same reason.
+        self.open_families = pn.widgets.Button(name=word("open_families", s.language), button_type="light")
+        self.open_families.on_click(self._show_family_panel)
+        self.family_slot = pn.Column(self.open_families, sizing_mode="stretch_width")
+        self.families.param.watch(self._on_busy, "busy")
         self._poll_callback = None
         self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
         self.warning = pn.pane.Alert("", alert_type="warning", visible=False, sizing_mode="stretch_width")
-        s.param.watch(self._on_state, ["revision", "hold", "playback", "error", "warnings", "torque_unit",
-                                       "speed_unit", "present", "mode"])
+        self.header = pn.pane.Markdown(f"## {word('title', s.language)}", margin=(0, 10))
+        s.param.watch(self._on_state, ["revision", "hold", "cue", "playback", "error", "warnings", "torque_unit",
+                                       "speed_unit", "present", "mode", "language"])
         self._on_messages()
 
     def _on_state(self, *events):
@@ -211,31 +268,57 @@ class Dashboard(pn.viewable.Viewer):
                 self.bench.publish()
             if "hold" in changed:
                 self.bench.ask_hold()
+            if "cue" in changed:
+                self.bench.set_cue()
             if "playback" in changed:
                 self.bench.set_speed()
             if changed & {"torque_unit", "speed_unit"}:
                 self.bench.set_units()
             if changed & {"present", "mode"}:
                 self.bench.set_presentation()
-            if changed & {"error", "warnings"}:
+            if "language" in changed:
+                self._set_language()
+            if changed & {"error", "warnings", "language"}:
                 self._on_messages()
 
+    def _set_language(self):
+        language = self.state.language
+        self.controls.relabel(language)
+        self.bench.set_language()
+        self.lesson_panel.language = language
+        self.header.object = f"## {word('title', language)}"
+        self.open_measured.name = word("open_measured", language)
+        self.open_families.name = word("open_families", language)
+        for panel in (*self.measured_slot.objects, *self.family_slot.objects):
+            if hasattr(panel, "language"):
+                panel.language = language
+
+    def _on_phases(self, *_):
+        with unlocked():
+            self.bench.show_phases(self.lesson.phases)
+
     def _show_measured_panel(self, *_):
-        self.measured_slot.objects = [MeasuredPanel(measured=self.measured)]
+        self.measured_slot.objects = [MeasuredPanel(measured=self.measured, language=self.state.language)]
+
+    def _show_family_panel(self, *_):
+        self.family_slot.objects = [FamilyPanel(families=self.families, language=self.state.language)]
 
     def _on_measured(self, *_):
         with unlocked():
             self.bench.show_measured(self.measured.overlay())
 
     def _on_busy(self, *_):
-        if self.measured.busy and self._poll_callback is None:
+        busy = self.measured.busy or self.families.busy
+        if busy and self._poll_callback is None:
             self._poll_callback = pn.state.add_periodic_callback(self._poll_workers, period=POLL_MS)
-        elif not self.measured.busy:
+        elif not busy:
             self._stop_polling()
 
     def _poll_workers(self):
         with unlocked():
-            self.measured.poll()
+            for session in (self.measured, self.families):
+                if session.busy:
+                    session.poll()
 
     def _stop_polling(self):
         if self._poll_callback is not None:
@@ -244,14 +327,16 @@ class Dashboard(pn.viewable.Viewer):
 
     def _on_messages(self):
         s = self.state
-        self.error.object = html.escape(s.error)
+        say = lambda text: html.escape(translate_message(text, s.language, LABELS[s.language]))  # noqa: E731
+        self.error.object = say(s.error)
         self.error.visible = bool(s.error)
-        self.warning.object = "<br>".join(html.escape(w) for w in s.warnings)
+        self.warning.object = "<br>".join(say(w) for w in s.warnings)
         self.warning.visible = bool(s.warnings)
 
     def close(self):
         """The session is closing: stop its workers and stop following them."""
         self.measured.stop()
+        self.families.stop()
         self._stop_polling()
 
     def link_to(self, location):
@@ -265,9 +350,9 @@ class Dashboard(pn.viewable.Viewer):
                                                           for field, key in URL_FIELDS.items()}))
 
     def __panel__(self):
-        main = pn.Column(self.error, self.warning, self.bench, self.measured_slot, sizing_mode="stretch_width")
-        header = pn.pane.Markdown("## Fluid-coupling test bench", margin=(0, 10))
-        return pn.Column(header, pn.Row(self.controls, main, sizing_mode="stretch_width"),
+        main = pn.Column(self.error, self.warning, self.lesson_panel, self.bench, self.measured_slot,
+                         self.family_slot, sizing_mode="stretch_width")
+        return pn.Column(self.header, pn.Row(self.controls, main, sizing_mode="stretch_width"),
                          sizing_mode="stretch_width")
 
 
@@ -287,8 +372,8 @@ def create_app(max_sessions):
     """
     pn.config.exception_handler = report_failure
     if len(_DASHBOARDS) >= max_sessions:
-        return pn.pane.Markdown(f"## The bench is full\n\nIts {max_sessions} sessions are all in use. "
-                                "Please try again in a minute.")
+        language = (pn.state.session_args or {}).get("lang", [b"en"])[-1].decode("utf-8", "replace")
+        return pn.pane.Markdown(word("bench_full", language if language in LABELS else "en", sessions=max_sessions))
     # The link's values are checked like the inputs' before the first run, so that a link costs one run.
     fields = {key: field for field, key in URL_FIELDS.items()}
     link = {fields[key]: values[-1].decode("utf-8", "replace")

@@ -18,7 +18,7 @@ from model import ModelInputError
 
 MAX_RUNNING = 2
 MAX_WAITING = 20
-PRELOAD = ["model", "model.importer", "model.fit", "model.compare", "app.measured"]
+PRELOAD = ["model", "model.importer", "model.fit", "model.compare", "app.measured", "app.families", "app.warm"]
 
 _context = multiprocessing.get_context("forkserver")
 _context.set_forkserver_preload(PRELOAD)

@@ -33,7 +33,7 @@ import pint
 
 from . import recorders
 from .errors import ModelInputError
-from .schema import COLUMN_NAMES, UNITS
+from .schema import COLUMN_NAMES, CSV_FLOAT_FORMAT, UNITS
 
 MAX_BYTES = 20 * 1024 * 1024
 """Largest file accepted [bytes]."""
@@ -122,7 +122,7 @@ class Recording:
         return pd.DataFrame(self.columns)
 
     def to_csv(self, path_or_buffer):
-        self.to_frame().to_csv(path_or_buffer, index=False, float_format="%.9g")
+        self.to_frame().to_csv(path_or_buffer, index=False, float_format=CSV_FLOAT_FORMAT)
 
     def report(self):
         """Lines telling what was mapped, converted, ignored and skipped."""

@@ -8,7 +8,7 @@ from . import bench
 from .bench import OBS, S
 from .coupling import circulating_area, fluid_kinetic_energy
 from .relay import TRIP_LEVEL
-from .schema import COLUMN_NAMES, RPM
+from .schema import COLUMN_NAMES, CSV_FLOAT_FORMAT, RPM
 
 
 def _columns(rows, params):
@@ -86,7 +86,7 @@ class Result:
 
     def to_csv(self, path_or_buffer):
         """Write the run as CSV in the project's schema (``.`` decimals, comma separated)."""
-        self.to_frame().to_csv(path_or_buffer, index=False, float_format="%.9g")
+        self.to_frame().to_csv(path_or_buffer, index=False, float_format=CSV_FLOAT_FORMAT)
 
     def energy_residual(self):
         """Motor work less brake, hydraulic and clutch losses and the kinetic energy gained [J].

@@ -33,3 +33,5 @@ COLUMN_NAMES = tuple(name for name, _, _ in COLUMNS)
 REQUIRED_COLUMNS = COLUMN_NAMES[:15]
 """The columns every run yields and every CSV of the project carries first."""
 UNITS = {name: unit for name, unit, _ in COLUMNS}
+CSV_FLOAT_FORMAT = "%.9g"
+"""How the project's CSV files write numbers: nine significant digits."""

@@ -46,7 +46,7 @@ def test_braking_play_streams_until_the_turbine_is_locked(dashboard):
 
 def test_changing_the_fill_recomputes_the_curves(dashboard):
     before = column(dashboard, "turbine_torque_Nm")
-    fill = dashboard.get_by_label("Oil fill [%]")
+    fill = dashboard.get_by_label("Oil fill [%]", exact=True)
     fill.fill("60")
     fill.press("Enter")
     dashboard.wait_for_function(
@@ -89,8 +89,8 @@ def test_url_with_parameters_opens_that_setup(page, server):
     wait_for_data(page)
     expect(page.get_by_label("Mode")).to_have_value("Run-up")
     page.wait_for_function("() => new URLSearchParams(window.location.search).get('mode') === 'runup'")
-    expect(page.get_by_label("Oil fill [%]")).to_have_value("60")
-    expect(page.get_by_label("Brake torque [N·m]")).to_have_value("20")
+    expect(page.get_by_label("Oil fill [%]", exact=True)).to_have_value("60")
+    expect(page.get_by_label("Brake torque [N·m]", exact=True)).to_have_value("20")
     page.wait_for_function(f"() => {LIVE}.data.time_s.length === 1001")
     assert abs(column(page, "turbine_torque_Nm")[-1] - 20.0) < 0.05
 
@@ -101,7 +101,7 @@ def test_changing_a_control_updates_the_url(dashboard):
 
 
 def test_invalid_value_shows_a_message(dashboard):
-    fill = dashboard.get_by_label("Oil fill [%]")
+    fill = dashboard.get_by_label("Oil fill [%]", exact=True)
     fill.fill("150")
     fill.press("Enter")
     expect(dashboard.get_by_text("Oil fill = 150")).to_be_visible()
@@ -173,7 +173,7 @@ def test_a_change_reaches_the_browser_as_one_message(page, server):
     wait_for_data(page)
     before = column(page, "turbine_torque_Nm")[-1]
     page.evaluate("() => { window.__patches.length = 0; }")
-    fill = page.get_by_label("Oil fill [%]")
+    fill = page.get_by_label("Oil fill [%]", exact=True)
     fill.fill("60")
     fill.press("Enter")
     page.wait_for_function(f"() => {LIVE}.data.turbine_torque_Nm.at(-1) !== {before}")
@@ -232,7 +232,7 @@ def test_dragging_a_slider_redraws_while_it_moves(dashboard):
         drawn.append(column(dashboard, "turbine_torque_Nm")[-1])
     dashboard.mouse.up()
     assert len(set(drawn)) == 5, "every step of the drag was redrawn while the mouse was down"
-    fill = float(dashboard.get_by_label("Oil fill [%]").input_value())
+    fill = float(dashboard.get_by_label("Oil fill [%]", exact=True).input_value())
     assert fill < 80.0
     dashboard.wait_for_function(
         f"() => Math.abs({LIVE}.data.turbine_torque_Nm.at(-1) - "

@@ -72,7 +72,7 @@ def wait_for_status(server, seconds, **expected):
 def change_fill_and_time_the_redraw(page, percent):
     """Seconds from entering a new fill to its run's last row in the page's curves."""
     last = page.evaluate(f"() => {LIVE}.data.turbine_torque_Nm.at(-1)")
-    fill = page.get_by_label("Oil fill [%]")
+    fill = page.get_by_label("Oil fill [%]", exact=True)
     fill.fill(str(percent))
     start = time.monotonic()
     fill.press("Enter")

@@ -49,13 +49,13 @@ def test_fit_sets_the_controls(dashboard):
     dashboard.get_by_role("button", name="Fit", exact=True).click()
     expect(dashboard.get_by_text("RMSE before -> after:")).to_be_visible(timeout=30_000)
     dashboard.get_by_role("button", name="Apply fitted values").click()
-    j2 = dashboard.get_by_label("J2, turbine side with flywheel [kg·m²]")
+    j2 = dashboard.get_by_label("J2, turbine side with flywheel [kg·m²]", exact=True)
     expect(j2).not_to_have_value("0.35")
     text = dashboard.get_by_text("RMSE before -> after:").inner_text()
     fitted = dict(re.findall(r"^(L|Phi|J2) = ([0-9.e+-]+) ±", text, flags=re.MULTILINE))
     assert set(fitted) == {"L", "Phi", "J2"}
     assert float(j2.input_value()) == pytest.approx(float(fitted["J2"]), rel=1e-5)
-    assert float(dashboard.get_by_label("Loss coefficient L [-]").input_value()) == pytest.approx(
+    assert float(dashboard.get_by_label("Loss coefficient L [-]", exact=True).input_value()) == pytest.approx(
         float(fitted["L"]), rel=1e-5)
     assert float(fitted["J2"]) == pytest.approx(0.38, rel=0.05), "the hidden inertia of the sample"
 

@@ -90,7 +90,7 @@ def test_a_live_change_mid_run_acts_exactly_at_the_browsers_time(dashboard):
     dashboard.get_by_label("Playback speed [× real time]").press("Enter")
     dashboard.get_by_role("button", name="Play", exact=True).click()
     dashboard.wait_for_function(f"() => {LIVE}.data.time_s.length > 300")
-    brake = dashboard.get_by_label("Brake torque [N·m]")
+    brake = dashboard.get_by_label("Brake torque [N·m]", exact=True)
     watch_what_is_shown(dashboard)
     brake.fill("15")
     brake.press("Enter")

@@ -1,0 +1,118 @@
+"""The lesson on the page: its text, the question at each stop, the explanation, over ``LessonSession``."""
+
+import panel as pn
+import param
+
+from .lessons import NO_LESSON, LessonSession, to_html
+from .texts import word
+
+# KaTeX's script must be on the page before a lesson's text asks for it (Panel bundles it: it works offline).
+pn.extension("katex")
+
+
+def rich_text(text):
+    """A lesson's Markdown with its LaTeX, rendered by KaTeX in the browser."""
+    return pn.pane.LaTeX(to_html(text), renderer="katex", sizing_mode="stretch_width", margin=(0, 10))
+
+
+class LessonPanel(pn.viewable.Viewer):
+    """What the lesson says and asks now; hidden while no lesson is chosen.
+
+    Its parts are built once and updated: replacing widgets that were just clicked makes Bokeh warn."""
+
+    lesson = param.ClassSelector(class_=LessonSession)
+    language = param.String(default="en")
+
+    def __init__(self, **params):
+        super().__init__(**params)
+        margin = (0, 10)
+        self.title = pn.pane.Markdown("", margin=margin)
+        self.header = pn.pane.Markdown("", margin=margin)
+        self.text = rich_text("")
+        self.choices = pn.widgets.RadioButtonGroup(options=[], value=None, orientation="vertical",
+                                                   button_type="default", button_style="outline", margin=margin)
+        self.choices.param.watch(self._on_choice, "value")
+        self.note = pn.pane.Markdown("", margin=margin)
+        self.verdict = pn.pane.Alert("", margin=margin)
+        self.explanation = rich_text("")
+        self.action = pn.widgets.Button(name="", button_type="primary", margin=margin)
+        self.action.on_click(self._on_action)
+        self.body = pn.Column(self.title, self.header, self.text, self.choices, self.note, self.verdict,
+                              self.explanation, self.action, sizing_mode="stretch_width", visible=False,
+                              css_classes=["bench-lesson"],
+                              styles={"border": "2px solid #f0c040", "border-radius": "6px",
+                                      "background": "#fffbea", "padding": "4px"})
+        self.lesson.param.watch(self.render, ["stage", "step", "choice"])
+        self.param.watch(self.render, "language")
+        self.render()
+
+    def _on_choice(self, event):
+        session = self.lesson
+        if session.stage == "question" and event.new is not None:
+            session.answer(list(self.choices.options).index(event.new))
+
+    def _on_action(self, _):
+        session = self.lesson
+        if session.stage == "intro":
+            session.begin()
+        elif session.stage == "done":
+            session.bench.lesson = NO_LESSON
+        else:
+            session.go_on()
+
+    def render(self, *_):
+        session, language = self.lesson, self.language
+        lesson, stage = session.lesson, session.stage
+        self.body.visible = lesson is not None and stage != "off"
+        if not self.body.visible:
+            return
+        say = lambda key, **values: word(key, language, **values)  # noqa: E731
+        steps = len(lesson.steps)
+        shown = {"header", "text", "action"}
+        self.title.object = f"### {lesson.title[language]}"
+        if stage == "intro":
+            self.text.object = to_html(lesson.intro[language])
+            self.action.name = say("lesson_begin")
+            shown -= {"header"}
+        elif stage == "done":
+            self.header.object = say("lesson_done", right=session.right, steps=steps)
+            self.action.name = say("lesson_close")
+            shown -= {"text"}
+        else:
+            step = session.current
+            header = say("lesson_step", step=session.step + 1, steps=steps)
+            if session.choice is not None:
+                header += " · " + say("lesson_phase", phase=step.phase[language])
+            self.header.object = f"**{header}**"
+            self.text.object = to_html(step.question[language])
+            self.action.name = say("lesson_continue")
+            shown = {"header", "action"} | self._step(session, step, stage, say)
+        for name in ("header", "text", "choices", "note", "verdict", "explanation", "action"):
+            getattr(self, name).visible = name in shown
+        self.action.disabled = stage in ("playing", "question")
+
+    def _step(self, session, step, stage, say):
+        """Fill the step's parts for ``stage``; the names of those to show."""
+        language = self.language
+        labels = [choice[language] for choice in step.choices]
+        chosen = None if session.choice is None else labels[session.choice]
+        self.choices.param.update(options=labels, value=chosen, disabled=stage != "question")
+        if stage == "question":
+            self.note.object = say("lesson_predict")
+            return {"text", "choices", "note"}
+        if stage in ("answered", "playing"):
+            if chosen is None:  # on the way to the question, which it does not tell yet
+                self.note.object = say("lesson_playing")
+                return {"note"}
+            self.note.object = say("lesson_your_choice", choice=chosen) + (
+                "  \n" + say("lesson_playing") if stage == "playing" else "")
+            return {"text", "choices", "note"}
+        right = session.choice == step.answer
+        self.verdict.param.update(object=say("lesson_right" if right else "lesson_wrong",
+                                             answer=labels[step.answer]),
+                                  alert_type="success" if right else "warning")
+        self.explanation.object = to_html(step.text[language])
+        return {"text", "choices", "verdict", "explanation"}
+
+    def __panel__(self):
+        return self.body

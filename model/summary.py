@@ -1,0 +1,103 @@
+"""Figures that sum up a run, for comparing the runs of a family (a sweep, pinned runs).
+
+Each figure is a function ``f(columns, events=())`` of a run's schema columns
+(a ``Result`` or a dict of NumPy arrays keyed as ``schema.COLUMNS``) and its
+logged events (``Result.events``; only the time to stop reads them).
+``SUMMARIES`` lists them with their labels and units; ``summarize`` computes
+them all for a Result.
+"""
+
+from collections.abc import Callable
+from typing import NamedTuple
+
+import numpy as np
+
+STEADY_SHARE = 0.1
+"""The share of a run, at its end, over which the steady slip is averaged."""
+STOPPED_RPM = 1.0
+"""The turbine counts as stopped below this speed [rpm]."""
+
+
+def peak_turbine_torque(columns, events=()):
+    """The turbine torque M_T of largest magnitude [N·m], with its sign (the signed value at max |M_T|)."""
+    torque = np.asarray(columns["turbine_torque_Nm"], dtype=float)
+    return float(torque[np.nanargmax(np.abs(torque))])
+
+
+def steady_slip(columns, events=()):
+    """The slip in steady running [-]: its time-weighted mean over the last ``STEADY_SHARE`` of the run.
+
+    A mean, not the last sample: a run may end while the speeds still swing (the oil's inertance, a motor
+    settling after a step), and one sample would catch the swing at whatever phase the run stopped; over a
+    run that has settled the mean is the end value.  Samples where the slip is undefined (the pump at rest,
+    NaN) are left out; NaN if no sample of the window has a slip.
+    """
+    time = np.asarray(columns["time_s"], dtype=float)
+    slip = np.asarray(columns["slip"], dtype=float)
+    start = time[-1] - STEADY_SHARE * (time[-1] - time[0])
+    keep = (time >= start - 1e-9) & np.isfinite(slip)
+    time, slip = time[keep], slip[keep]
+    if len(slip) == 0:
+        return float("nan")
+    if time[-1] <= time[0]:
+        return float(slip[-1])
+    return float(np.trapezoid(slip, time) / (time[-1] - time[0]))
+
+
+def braking_time(events):
+    """When the brake first locks in the run [s] (a scenario's or a user's ``brake_lock``), None if it never
+    does."""
+    return next((event["time_s"] for event in events if event["action"] == "brake_lock"), None)
+
+
+def time_to_stop(columns, events=()):
+    """Time from the brake's locking to the turbine's stop [s], NaN if the brake never locks or the turbine
+    never stops.
+
+    The stop is the first time after the lock at which |turbine speed| falls below ``STOPPED_RPM``, found by
+    linear interpolation between the samples either side, so that it does not step with the sample interval.
+    """
+    lock = braking_time(events)
+    if lock is None:
+        return float("nan")
+    time = np.asarray(columns["time_s"], dtype=float)
+    speed = np.abs(np.asarray(columns["turbine_speed_rpm"], dtype=float))
+    after = np.flatnonzero((time >= lock - 1e-9) & (speed < STOPPED_RPM))
+    if len(after) == 0:
+        return float("nan")
+    index = after[0]
+    if index == 0 or time[index - 1] < lock - 1e-9:
+        return float(time[index] - lock)
+    fraction = (speed[index - 1] - STOPPED_RPM) / (speed[index - 1] - speed[index])
+    return float(time[index - 1] + fraction * (time[index] - time[index - 1]) - lock)
+
+
+def peak_oil_temperature(columns, events=()):
+    """The highest oil temperature of the run [°C]."""
+    return float(np.nanmax(np.asarray(columns["oil_temperature_C"], dtype=float)))
+
+
+class Summary(NamedTuple):
+    """One figure of a run: its key, its label ``{language: text}``, its unit and its function."""
+
+    key: str
+    label: dict
+    unit: str
+    function: Callable
+
+
+SUMMARIES = (
+    Summary("peak_turbine_torque", {"en": "Peak turbine torque M_T", "fr": "Couple turbine M_T maximal"}, "N·m",
+            peak_turbine_torque),
+    Summary("steady_slip", {"en": "Slip in steady running", "fr": "Glissement en régime établi"}, "-", steady_slip),
+    Summary("time_to_stop", {"en": "Time to stop the turbine", "fr": "Temps d'arrêt de la turbine"}, "s",
+            time_to_stop),
+    Summary("peak_oil_temperature", {"en": "Peak oil temperature", "fr": "Température d'huile maximale"}, "°C",
+            peak_oil_temperature),
+)
+BY_SUMMARY = {summary.key: summary for summary in SUMMARIES}
+
+
+def summarize(result):
+    """Every figure of ``SUMMARIES`` for a Result, ``{key: value}``."""
+    return {summary.key: summary.function(result, result.events) for summary in SUMMARIES}

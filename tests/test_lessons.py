@@ -1,0 +1,133 @@
+"""Lessons: every file loads, its right answers are what its run shows, and a lesson plays to its end."""
+
+import numpy as np
+import pytest
+
+from app.inputs import BY_KEY
+from app.lessons import LessonError, LessonSession, lessons, parse_lesson, shows, to_html
+from app.state import BenchSession, model_values, scenario_for
+from model import simulate
+
+EXPECTED = {"mode1", "mode2", "mode3", "mode4", "braking", "runup", "fill"}
+
+
+def test_every_built_in_mode_and_the_fill_have_a_lesson():
+    assert {lesson.name for lesson in lessons()} == EXPECTED
+    assert {lesson.mode for lesson in lessons()} >= {"mode1", "mode2", "mode3", "mode4", "braking", "runup"}
+
+
+@pytest.mark.parametrize("lesson", lessons(), ids=lambda lesson: lesson.name)
+def test_a_lesson_stops_inside_its_run_and_its_answers_are_what_the_run_shows(lesson):
+    run = simulate(lesson.mode, **model_values(lesson.settings))
+    duration = scenario_for(lesson.mode).duration
+    for number, step in enumerate(lesson.steps, start=1):
+        assert 0.0 <= step.start < step.end <= duration, f"step {number}"
+        assert shows(run, step.start, step.end, step.check), f"step {number}: the run does not show {step.check}"
+
+
+def _run(values, step=0.01):
+    return {"time_s": np.arange(len(values)) * step, "turbine_torque_Nm": np.asarray(values, dtype=float)}
+
+
+@pytest.mark.parametrize(("values", "trend"), [
+    (np.linspace(0.0, 10.0, 101), "rises"),
+    (np.linspace(10.0, 0.0, 101), "falls"),
+    (np.full(101, 3.0), "holds"),
+    (np.concatenate([np.linspace(0.0, 10.0, 51), np.linspace(9.8, 5.0, 50)]), "peaks"),
+])
+def test_a_trend_is_shown_by_its_shape_and_by_no_other(values, trend):
+    run = _run(np.concatenate([[0.0, 10.0], values]))  # the run's range is [0, 10] whatever the shape
+    checks = {name: shows(run, 0.02, 1.02, {"column": "turbine_torque_Nm", "trend": name})
+              for name in ("rises", "falls", "holds", "peaks")}
+    assert checks == {name: name == trend for name in checks}
+
+
+def test_a_level_bounds_the_phase_mean():
+    run = _run(np.full(50, 3.0))
+    check = {"column": "turbine_torque_Nm", "trend": "holds"}
+    assert shows(run, 0.0, 0.4, {**check, "below": 3.5}) and not shows(run, 0.0, 0.4, {**check, "below": 2.5})
+    assert shows(run, 0.0, 0.4, {**check, "above": 2.5}) and not shows(run, 0.0, 0.4, {**check, "above": 3.5})
+
+
+def _lesson(**step):
+    texts = {"en": "x", "fr": "x"}
+    base = {"phase": texts, "start": 1.0, "end": 2.0, "question": texts, "choices": [texts, texts], "answer": 0,
+            "text": texts, "check": {"column": "turbine_torque_Nm", "trend": "rises"}}
+    return {"mode": "mode1", "title": texts, "intro": texts, "steps": [{**base, **step}]}
+
+
+@pytest.mark.parametrize(("change", "message"), [
+    ({"start": 2.0}, "start 2 s is not before end 2 s"),
+    ({"answer": 2}, "answer must index"),
+    ({"question": {"en": "only English"}}, "question needs a text in each of en, fr"),
+    ({"check": {"column": "turbine_torque_Nm", "trend": "wobbles"}}, "a trend, one of"),
+    ({"check": {"column": "no_such_column", "trend": "rises"}}, "a schema column"),
+    ({"end": "soon"}, "needs numbers start and end"),
+])
+def test_a_bad_lesson_is_refused_naming_the_file_step_and_fault(change, message):
+    with pytest.raises(LessonError, match="lesson broken, step 1") as error:
+        parse_lesson("broken", _lesson(**change))
+    assert message in str(error.value)
+
+
+def test_overlapping_steps_and_an_unknown_mode_are_refused():
+    data = _lesson()
+    data["steps"].append({**data["steps"][0], "start": 1.5, "end": 3.0})
+    with pytest.raises(LessonError, match="before the previous ends"):
+        parse_lesson("broken", data)
+    with pytest.raises(LessonError, match="mode must be one of"):
+        parse_lesson("broken", {**_lesson(), "mode": "mode9"})
+
+
+def test_the_lessons_math_reaches_katex_whole_and_the_prose_as_markdown():
+    page = to_html("A *torque* $M_{T1} = \\rho A_2 c_2$ and\n\n$$\\begin{cases} a \\\\ b < c \\end{cases}$$")
+    assert "<em>torque</em>" in page
+    assert "$M_{T1} = \\rho A_2 c_2$" in page
+    assert "$$\\begin{cases} a \\\\ b &lt; c \\end{cases}$$" in page
+
+
+def _report_stop(bench):
+    """What the browser does with a cue: play (from the start if asked) and pause at the stop."""
+    cue = bench.cue
+    if cue["restart"]:
+        bench.reset()
+    bench.play(0.0 if cue["restart"] else bench.time)
+    if cue["until"] is None:
+        bench.finish()
+    else:
+        bench.pause(cue["until"])
+
+
+def test_a_lesson_plays_step_by_step_to_its_end_and_counts_the_right_predictions():
+    bench = BenchSession(fill_percent=60.0)
+    session = LessonSession(bench)
+    bench.lesson = "mode1"
+    assert (bench.mode, bench.fill_percent, session.stage) == ("mode1", BY_KEY["fill_percent"].initial, "intro")
+    session.begin()
+    lesson = session.lesson
+    for number, step in enumerate(lesson.steps):
+        _report_stop(bench)
+        assert (session.stage, session.step, bench.time) == ("question", number, step.start)
+        session.answer(step.answer if number else (step.answer + 1) % len(step.choices))
+        session.go_on()
+        _report_stop(bench)
+        assert session.stage == "explained"
+        assert session.phases[-1] == {"start_s": step.start, "end_s": step.end, "label": step.phase}
+        session.go_on()
+    _report_stop(bench)
+    assert session.stage == "done"
+    assert session.right == len(lesson.steps) - 1
+
+
+def test_a_lesson_sets_its_bench_and_another_mode_leaves_it():
+    bench = BenchSession()
+    session = LessonSession(bench)
+    bench.lesson = "fill"
+    assert (bench.mode, bench.fill_percent) == ("braking", 50.0)
+    bench.mode = "mode2"
+    assert (bench.lesson, session.stage) == ("none", "off")
+
+
+def test_a_link_to_a_lesson_opens_it():
+    bench = BenchSession.from_link({"lesson": "mode4"})
+    assert LessonSession(bench).stage == "intro" and bench.mode == "mode4" and not bench.error

@@ -1,0 +1,62 @@
+"""A lesson in a real browser: it pauses at each stop, asks, shades the phase, and ends with a score."""
+
+import re
+
+from playwright.sync_api import expect
+
+from app.lessons import by_name
+from tests.ui.conftest import column, named, wait_for_data
+
+LESSON = "mode2"
+
+
+def test_a_lesson_runs_to_its_end_pausing_at_each_phase_with_its_questions_answered(page, server):
+    outside = []
+    page.on("request", lambda request: outside.append(request.url)
+            if not re.match(r"(blob:)?http://localhost:\d+/", request.url) else None)
+    page.set_default_timeout(20_000)
+    page.goto(f"{server}?lesson={LESSON}&speed=4")
+    wait_for_data(page)
+    lesson = by_name(LESSON)
+    panel = page.locator(".bench-lesson")
+    panel.get_by_text(lesson.title["en"]).wait_for()
+    # The intro's $M_T$ is typeset by KaTeX, from the server's own copy: nothing is fetched from elsewhere.
+    assert panel.locator(".katex").count() > 0
+    panel.get_by_role("button", name="Begin").click()
+    right = 0
+    for number, step in enumerate(lesson.steps):
+        panel.get_by_text("Predict, then press Continue").wait_for()
+        assert f"t = {step.start:.2f} s" in page.locator(".bench-clock").inner_text()
+        shown = column(page, "time_s")
+        assert step.start - 0.011 <= shown[-1] <= step.start + 1e-9, "the run is shown up to the stop, no further"
+        choice = step.answer if number != 1 else (step.answer + 1) % len(step.choices)
+        right += choice == step.answer
+        panel.get_by_role("button", name=step.choices[choice]["en"], exact=True).click()
+        panel.get_by_role("button", name="Continue").click()
+        verdict = "Right" if choice == step.answer else "Not this time"
+        panel.get_by_text(re.compile(f"^{verdict}")).wait_for()
+        assert f"t = {step.end:.2f} s" in page.locator(".bench-clock").inner_text()
+        phases = page.evaluate(f"() => {{ const d = {named('phases')}.data; "
+                               "return [Array.from(d.start_s), Array.from(d.end_s), Array.from(d.label)]; }")
+        assert phases == [[s.start for s in lesson.steps[:number + 1]], [s.end for s in lesson.steps[:number + 1]],
+                          [s.phase["en"] for s in lesson.steps[:number + 1]]]
+        panel.get_by_role("button", name="Continue").click()
+    panel.get_by_text(f"Lesson finished: {right} of {len(lesson.steps)} predictions right.").wait_for()
+    assert "Finished" in page.locator(".bench-clock").inner_text()
+    assert outside == []
+    panel.get_by_role("button", name="Close the lesson").click()
+    page.wait_for_function("() => new URLSearchParams(location.search).get('lesson') === 'none'")
+    assert not panel.is_visible()
+
+
+def test_space_plays_and_pauses_unless_a_control_has_the_focus(dashboard):
+    clock = dashboard.locator(".bench-clock")
+    dashboard.locator("body").press(" ")
+    expect(clock).to_have_text(re.compile("^Playing"))
+    dashboard.locator("body").press(" ")
+    expect(clock).to_have_text(re.compile("^Paused"))
+    box = dashboard.get_by_label("Oil fill [%]", exact=True)
+    box.focus()
+    box.press(" ")
+    dashboard.wait_for_timeout(300)
+    assert clock.inner_text().startswith("Paused")
