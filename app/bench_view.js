@@ -29,7 +29,7 @@ const STYLE = `
   .bench-status { margin: 2px 0 6px 0; color: #333; }
   .presenting .bench-status, .presenting .bench-clock { font-size: 20px; color: #000; }
   .presenting .bench-bar button { font-size: 18px; padding: 6px 12px; }
-  .bench-schematic svg { width: 100%; height: auto; max-height: 200px; }
+  .bench-schematic svg { width: 100%; height: auto; max-height: 160px; }
 `;
 const legendStyle = (size) => `<style>
   .legend { display: flex; flex-wrap: wrap; gap: 2px 12px; font: ${size}px sans-serif; }

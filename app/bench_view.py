@@ -52,11 +52,11 @@ class BenchCanvas(JSComponent):
         return (self.run, self.run_events, self.measured, self.characteristic)
 
     def _get_model(self, doc, root=None, parent=None, comm=None):
-        # The sources travel inside parameters, which Bokeh does not follow: they join the document as roots.
-        for source in self.sources():
-            if source.document is None:
-                doc.add_root(source)
-        return super()._get_model(doc, root, parent, comm)
+        # The sources travel inside parameters, which Bokeh does not follow: the model's tags refer to them, so
+        # that they join the document with it (as roots, a page template would look for a place for each).
+        model = super()._get_model(doc, root, parent, comm)
+        model.tags = list(self.sources())
+        return model
 
 
 class BenchView(pn.viewable.Viewer):

@@ -8,6 +8,8 @@ import weakref
 import panel as pn
 import param
 from panel.io import unlocked
+from panel.io.resources import CDN_DIST
+from panel.theme.fast import Fast
 
 from model.importer import MAX_BYTES
 
@@ -38,6 +40,15 @@ VISUALLY_HIDDEN = (":host .bk-slider-title {position: absolute; width: 1px; heig
                    "clip-path: inset(50%); white-space: nowrap;}")
 """A slider's title is its box's label again: kept for screen readers (bench_view.js names the handle by it),
 not shown."""
+
+
+class OfflineFast(Fast):
+    """Panel's Fast design without the web font it would fetch from Google: the page works offline."""
+
+    # Fast names its own script by a path relative to its module; from here it needs Panel's bundle path.
+    _resources = {**{kind: resources for kind, resources in Fast._resources.items() if kind != "font"},
+                  "js_modules": {**Fast._resources["js_modules"],
+                                 "fast-design": f"{CDN_DIST}bundled/fast/js/fast_design.js"}}
 
 
 class NumberInput(pn.widgets.FloatInput):
@@ -349,10 +360,22 @@ class Dashboard(pn.viewable.Viewer):
         pn.state.onload(lambda: location.update_query(**{key: getattr(self.state, field)
                                                           for field, key in URL_FIELDS.items()}))
 
-    def __panel__(self):
-        main = pn.Column(self.error, self.warning, self.lesson_panel, self.bench, self.measured_slot,
+    def _main(self):
+        return pn.Column(self.error, self.warning, self.lesson_panel, self.bench, self.measured_slot,
                          self.family_slot, sizing_mode="stretch_width")
-        return pn.Column(self.header, pn.Row(self.controls, main, sizing_mode="stretch_width"),
+
+    def page(self):
+        """The dashboard as a page: Panel's FastListTemplate, its inputs in the sidebar, which folds away on
+        a narrow screen.  The title sits in the header as a pane, so that it follows the language."""
+        self.header.param.update(margin=(0, 10), styles={"color": "white"})
+        # In a row: Panel loads MathJax's 1.7 MiB for any Markdown pane that is a root of the page.
+        return pn.template.FastListTemplate(
+            title="", header=[pn.Row(self.header)], sidebar=[self.controls], main=[self._main()], sidebar_width=340,
+            header_background="#2f4f6f", accent_base_color="#2f4f6f", theme_toggle=False, main_layout=None,
+            design=OfflineFast)
+
+    def __panel__(self):
+        return pn.Column(self.header, pn.Row(self.controls, self._main(), sizing_mode="stretch_width"),
                          sizing_mode="stretch_width")
 
 
@@ -388,4 +411,4 @@ def create_app(max_sessions):
     pn.state.onload(COLLECTOR.session_ready)
     pn.state.on_session_destroyed(lambda _context: (dashboard.close(), _DASHBOARDS.pop(document, None),
                                                     COLLECTOR.session_closed()))
-    return dashboard
+    return dashboard.page()

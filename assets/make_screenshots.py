@@ -1,9 +1,13 @@
-"""Take ``assets/energy-view.png``: the dashboard's braking run with its energy plot and power flow shown.
+"""Take the README's screenshots of the dashboard, at 1366 x 768:
+
+- ``assets/energy-view.png``: the braking run with its energy plot and power flow shown;
+- ``assets/lesson-question.png``: the mode-2 lesson paused at its first question;
+- ``assets/sweep-family.png``: a sweep of the fill from 50 to 90 % in 5 steps, its family and summary plot.
 
     python assets/make_screenshots.py
 
-Starts ``python -m app`` on a free port and photographs the page in headless
-Chromium (the CHROMIUM variable, else /usr/bin/chromium) at 1366 x 768.
+Starts ``python -m app`` on a free port and photographs the pages in headless
+Chromium (the CHROMIUM variable, else /usr/bin/chromium).
 """
 
 import os
@@ -38,20 +42,48 @@ def serve():
     raise RuntimeError("the dashboard did not start")
 
 
+def energy_view(page, url):
+    page.goto(url + "?mode=braking")
+    page.wait_for_function(f"() => {LIVE}?.data.time_s.length === 601", timeout=60_000)
+    page.get_by_role("button", name="Energy plot").click()
+    page.wait_for_function("() => window.Bokeh.documents.map((d) => d.get_model_by_name('energy'))"
+                           ".find((m) => m)?.visible")
+    page.wait_for_timeout(1000)  # the last frame painted
+    page.screenshot(path=HERE / "energy-view.png", full_page=True)
+
+
+def lesson_question(page, url):
+    page.goto(url + "?lesson=mode2&speed=2")
+    page.get_by_role("button", name="Begin").click(timeout=60_000)
+    page.get_by_text("Predict, then press Continue").wait_for(timeout=30_000)
+    page.wait_for_timeout(800)
+    page.screenshot(path=HERE / "lesson-question.png")
+
+
+def sweep_family(page, url):
+    page.goto(url + "?mode=braking")
+    page.wait_for_function(f"() => {LIVE}?.data.time_s.length === 601", timeout=60_000)
+    page.get_by_role("button", name="Families of runs: pin, sweep").click()
+    page.get_by_label("Steps").fill("5")
+    page.get_by_label("Steps").press("Enter")
+    page.get_by_role("button", name="Sweep", exact=True).click()
+    page.get_by_text("5 of 5 runs").wait_for(timeout=60_000)
+    card = page.get_by_text("Families of runs", exact=True).first
+    card.scroll_into_view_if_needed()
+    page.wait_for_timeout(1000)
+    page.locator(".bk-Card").last.screenshot(path=HERE / "sweep-family.png")
+
+
 def main():
     server, url = serve()
     try:
         with sync_playwright() as playwright:
             browser = playwright.chromium.launch(executable_path=os.environ.get("CHROMIUM", "/usr/bin/chromium"),
                                                  args=ARGS)
-            page = browser.new_page(viewport={"width": 1366, "height": 768})
-            page.goto(url + "?mode=braking")
-            page.wait_for_function(f"() => {LIVE}?.data.time_s.length === 601", timeout=60_000)
-            page.get_by_role("button", name="Energy plot").click()
-            page.wait_for_function("() => window.Bokeh.documents.map((d) => d.get_model_by_name('energy'))"
-                                   ".find((m) => m)?.visible")
-            page.wait_for_timeout(1000)  # the last frame painted
-            page.screenshot(path=HERE / "energy-view.png", full_page=True)
+            for shoot in (energy_view, lesson_question, sweep_family):
+                page = browser.new_page(viewport={"width": 1366, "height": 768})
+                shoot(page, url)
+                page.close()
             browser.close()
     finally:
         server.terminate()

@@ -258,7 +258,7 @@ def test_the_card_draws_the_family_and_passes_bokehs_checks(families):
     assert [issue.code for issue in issues.error + issues.warning] == []
     assert panel.runs_source.data["label"] == ["as default", "sweep: fill 50 %", "sweep: fill 70 %", "sweep: fill 90 %"]
     assert panel.summary_source.data["value"] == [50.0, 70.0, 90.0]
-    assert panel.progress.object == "3 calculs sur 3"
+    assert panel.progress.object == "3 essais sur 3"
     assert panel.summary_plot.xaxis[0].axis_label == "Remplissage d'huile [%]"
     families.set_visible(0, False)
     assert panel.runs_source.data["label"][0] == "sweep: fill 50 %", "a hidden pin leaves the plot"
