@@ -26,7 +26,7 @@ class LessonPanel(pn.viewable.Viewer):
     def __init__(self, **params):
         super().__init__(**params)
         margin = (0, 10)
-        self.title = pn.pane.Markdown("", margin=margin)
+        self.title = pn.pane.Markdown("", margin=margin, styles={"font-weight": "bold", "font-size": "1.15em"})
         self.header = pn.pane.Markdown("", margin=margin)
         self.text = rich_text("")
         self.choices = pn.widgets.RadioButtonGroup(options=[], value=None, orientation="vertical",
@@ -37,7 +37,7 @@ class LessonPanel(pn.viewable.Viewer):
         self.explanation = rich_text("")
         self.action = pn.widgets.Button(name="", button_type="primary", margin=margin)
         self.action.on_click(self._on_action)
-        self.body = pn.Column(self.title, self.header, self.text, self.choices, self.note, self.verdict,
+        self.body = pn.Column(pn.Row(self.title, self.header), self.text, self.choices, self.note, self.verdict,
                               self.explanation, self.action, sizing_mode="stretch_width", visible=False,
                               css_classes=["bench-lesson"],
                               styles={"border": "2px solid #f0c040", "border-radius": "6px",
@@ -69,7 +69,7 @@ class LessonPanel(pn.viewable.Viewer):
         say = lambda key, **values: word(key, language, **values)  # noqa: E731
         steps = len(lesson.steps)
         shown = {"header", "text", "action"}
-        self.title.object = f"### {lesson.title[language]}"
+        self.title.object = lesson.title[language]
         if stage == "intro":
             self.text.object = to_html(lesson.intro[language])
             self.action.name = say("lesson_begin")

@@ -57,7 +57,7 @@ def lesson_question(page, url):
     page.get_by_role("button", name="Begin").click(timeout=60_000)
     page.get_by_text("Predict, then press Continue").wait_for(timeout=30_000)
     page.wait_for_timeout(800)
-    page.screenshot(path=HERE / "lesson-question.png")
+    page.screenshot(path=HERE / "lesson-question.png", full_page=True)
 
 
 def sweep_family(page, url):
@@ -68,10 +68,10 @@ def sweep_family(page, url):
     page.get_by_label("Steps").press("Enter")
     page.get_by_role("button", name="Sweep", exact=True).click()
     page.get_by_text("5 of 5 runs").wait_for(timeout=60_000)
-    card = page.get_by_text("Families of runs", exact=True).first
-    card.scroll_into_view_if_needed()
+    page.set_viewport_size({"width": 1366, "height": 1100})
+    page.get_by_role("button", name="Pin this run").evaluate("(button) => button.scrollIntoView()")
     page.wait_for_timeout(1000)
-    page.locator(".bk-Card").last.screenshot(path=HERE / "sweep-family.png")
+    page.screenshot(path=HERE / "sweep-family.png")
 
 
 def main():
