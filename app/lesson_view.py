@@ -25,6 +25,18 @@ class LessonPanel(pn.viewable.Viewer):
 
     def __init__(self, **params):
         super().__init__(**params)
+        # Its parts are built when a first lesson starts: most pages never open one.  Till then it holds a
+        # spacer, as Bokeh warns of an empty layout.
+        self.body = pn.Column(pn.Spacer(height=0, margin=0), sizing_mode="stretch_width", visible=False,
+                              css_classes=["bench-lesson"],
+                              styles={"border": "2px solid #f0c040", "border-radius": "6px",
+                                      "background": "#fffbea", "padding": "4px"})
+        self.action = None
+        self.lesson.param.watch(self.render, ["stage", "step", "choice"])
+        self.param.watch(self.render, "language")
+        self.render()
+
+    def _build(self):
         margin = (0, 10)
         self.title = pn.pane.Markdown("", margin=margin, styles={"font-weight": "bold", "font-size": "1.15em"})
         self.header = pn.pane.Markdown("", margin=margin)
@@ -37,14 +49,8 @@ class LessonPanel(pn.viewable.Viewer):
         self.explanation = rich_text("")
         self.action = pn.widgets.Button(name="", button_type="primary", margin=margin)
         self.action.on_click(self._on_action)
-        self.body = pn.Column(pn.Row(self.title, self.header), self.text, self.choices, self.note, self.verdict,
-                              self.explanation, self.action, sizing_mode="stretch_width", visible=False,
-                              css_classes=["bench-lesson"],
-                              styles={"border": "2px solid #f0c040", "border-radius": "6px",
-                                      "background": "#fffbea", "padding": "4px"})
-        self.lesson.param.watch(self.render, ["stage", "step", "choice"])
-        self.param.watch(self.render, "language")
-        self.render()
+        self.body.objects = [pn.Row(self.title, self.header), self.text, self.choices, self.note, self.verdict,
+                             self.explanation, self.action]
 
     def _on_choice(self, event):
         session = self.lesson
@@ -66,6 +72,8 @@ class LessonPanel(pn.viewable.Viewer):
         self.body.visible = lesson is not None and stage != "off"
         if not self.body.visible:
             return
+        if self.action is None:
+            self._build()
         say = lambda key, **values: word(key, language, **values)  # noqa: E731
         steps = len(lesson.steps)
         shown = {"header", "text", "action"}

@@ -9,7 +9,6 @@ import time
 
 import panel as pn
 from bokeh.settings import settings
-from panel.io import resources as panel_resources
 from tornado import web
 from tornado.ioloop import IOLoop, PeriodicCallback
 
@@ -93,9 +92,6 @@ def serve(port, address="localhost", websocket_origin=None, num_procs=1, show=Fa
     # every property name by similarity for an error nobody sees, 3 % of a change's server time.
     if "BOKEH_PERFORM_ERROR_DIAGNOSTICS" not in os.environ:
         settings.perform_error_diagnostics.set_value(False)
-    # Panel adds Bokeh's MathJax, 1.7 MiB, to every page with an HTML model among its roots, as a page
-    # template's own are; nothing here typesets with it (the lessons use KaTeX).
-    panel_resources._panel_use_mathjax = lambda roots: False
     # Compile (or load from cache) the simulator and build the figures before the first page asks for them.
     simulate("runup", duration=0.1)
     figures_spec()

@@ -40,6 +40,7 @@ WORDS = {
     "lesson_done": {"en": "Lesson finished: {right} of {steps} predictions right.",
                     "fr": "Leçon terminée : {right} prédictions justes sur {steps}."},
     "title": {"en": "Fluid-coupling test bench", "fr": "Banc d'essai du coupleur hydraulique"},
+    "inputs": {"en": "☰ Inputs", "fr": "☰ Réglages"},
     "units_and_view": {"en": "Units, view and language", "fr": "Unités, affichage et langue"},
     "download_run": {"en": "Download run (CSV)", "fr": "Télécharger l'essai (CSV)"},
     "open_measured": {"en": "Measured data: upload, compare, fit",

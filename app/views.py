@@ -8,8 +8,6 @@ import weakref
 import panel as pn
 import param
 from panel.io import unlocked
-from panel.io.resources import CDN_DIST
-from panel.theme.fast import Fast
 
 from model.importer import MAX_BYTES
 
@@ -40,15 +38,6 @@ VISUALLY_HIDDEN = (":host .bk-slider-title {position: absolute; width: 1px; heig
                    "clip-path: inset(50%); white-space: nowrap;}")
 """A slider's title is its box's label again: kept for screen readers (bench_view.js names the handle by it),
 not shown."""
-
-
-class OfflineFast(Fast):
-    """Panel's Fast design without the web font it would fetch from Google: the page works offline."""
-
-    # Fast names its own script by a path relative to its module; from here it needs Panel's bundle path.
-    _resources = {**{kind: resources for kind, resources in Fast._resources.items() if kind != "font"},
-                  "js_modules": {**Fast._resources["js_modules"],
-                                 "fast-design": f"{CDN_DIST}bundled/fast/js/fast_design.js"}}
 
 
 class NumberInput(pn.widgets.FloatInput):
@@ -266,7 +255,12 @@ class Dashboard(pn.viewable.Viewer):
         self._poll_callback = None
         self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
         self.warning = pn.pane.Alert("", alert_type="warning", visible=False, sizing_mode="stretch_width")
-        self.header = pn.pane.Markdown(f"## {word('title', s.language)}", margin=(0, 10))
+        self.header = pn.pane.Markdown(f"## {word('title', s.language)}", margin=(0, 10), styles={"color": "white"})
+        # Folds the inputs away, in the browser alone: on a tablet the plots take the width.
+        self.sidebar = pn.Column(self.controls, margin=(0, 0, 0, 5))
+        self.fold = pn.widgets.Toggle(name=word("inputs", s.language), value=True, width=110, margin=(8, 10),
+                                      button_type="light")
+        self.fold.jslink(self.sidebar, value="visible")
         s.param.watch(self._on_state, ["revision", "hold", "cue", "playback", "error", "warnings", "torque_unit",
                                        "speed_unit", "present", "mode", "language"])
         self._on_messages()
@@ -300,6 +294,7 @@ class Dashboard(pn.viewable.Viewer):
         self.header.object = f"## {word('title', language)}"
         self.open_measured.name = word("open_measured", language)
         self.open_families.name = word("open_families", language)
+        self.fold.name = word("inputs", language)
         for panel in (*self.measured_slot.objects, *self.family_slot.objects):
             if hasattr(panel, "language"):
                 panel.language = language
@@ -364,19 +359,11 @@ class Dashboard(pn.viewable.Viewer):
         return pn.Column(self.error, self.warning, self.lesson_panel, self.bench, self.measured_slot,
                          self.family_slot, sizing_mode="stretch_width")
 
-    def page(self):
-        """The dashboard as a page: Panel's FastListTemplate, its inputs in the sidebar, which folds away on
-        a narrow screen.  The title sits in the header as a pane, so that it follows the language."""
-        self.header.param.update(margin=(0, 10), styles={"color": "white"})
-        # In a row: Panel loads MathJax's 1.7 MiB for any Markdown pane that is a root of the page.
-        return pn.template.FastListTemplate(
-            title="", header=[pn.Row(self.header)], sidebar=[self.controls], main=[self._main()], sidebar_width=340,
-            header_background="#2f4f6f", accent_base_color="#2f4f6f", theme_toggle=False, main_layout=None,
-            design=OfflineFast)
-
     def __panel__(self):
-        return pn.Column(self.header, pn.Row(self.controls, self._main(), sizing_mode="stretch_width"),
-                         sizing_mode="stretch_width")
+        bar = pn.Row(self.fold, self.header, sizing_mode="stretch_width", margin=0,
+                     styles={"background": "#2f4f6f", "color": "white", "align-items": "center"})
+        return pn.Column(bar, pn.Row(self.sidebar, self._main(), sizing_mode="stretch_width"),
+                         sizing_mode="stretch_width", margin=0)
 
 
 def report_failure(exception):
@@ -411,4 +398,4 @@ def create_app(max_sessions):
     pn.state.onload(COLLECTOR.session_ready)
     pn.state.on_session_destroyed(lambda _context: (dashboard.close(), _DASHBOARDS.pop(document, None),
                                                     COLLECTOR.session_closed()))
-    return dashboard.page()
+    return dashboard
