@@ -75,7 +75,9 @@ CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
 
 LIVE = "window.Bokeh.documents.map((d) => d.get_model_by_name('turbine_speed_rpm')).find((m) => m)?.data_source"
 READY = f"() => {{ const live = {LIVE}; return live !== undefined && live.data.time_s.length > 0; }}"
-FIND_FILL = "[...window.Bokeh.documents[0].all_models].find((m) => m.title === 'Oil fill [%]')"
+FIND_FILL = ("[...window.Bokeh.documents[0].all_models].find((m) => m.type === 'Spinner' && "
+             "m.title === 'Oil fill [%]')")
+"""The fill's number box (its slider has the same title)."""
 CHANGE = f"""async (value) => {{
   const rows = window.Bokeh.documents[0].get_model_by_name('run_rows');
   const input = {FIND_FILL};
@@ -98,6 +100,11 @@ FRAMES = f"""async (ms) => {{
   }});
   return [times.slice(1).map((t, i) => t - times[i]), rows.at(-1) - rows[0]];
 }}"""
+
+
+def fill_box(document):
+    """The fill's number box in a session's document (its slider has the same title)."""
+    return next(m for m in document.models if type(m).__name__ == "Spinner" and m.title == "Oil fill [%]")
 
 
 def free_port():
@@ -294,7 +301,7 @@ class Student:
         # What a page sends once it has rendered: until then Panel holds back its components' changes.
         document.callbacks.send_event(DocumentReady())
         self.canvas = next(m for m in document.models if type(m).__name__.startswith("BenchCanvas"))
-        self.fill = next(m for m in document.models if getattr(m, "title", None) == "Oil fill [%]")
+        self.fill = fill_box(document)
         self.events = {name: asyncio.Event() for name in ("ack", "directive")}
         for name, event in self.events.items():
             self.canvas.on_change(name, lambda _attr, _old, _new, event=event: event.set())
@@ -567,7 +574,7 @@ def change_cpu(url, pids, set_value, count):
 
 
 def set_fill(document, index):
-    next(m for m in document.models if getattr(m, "title", None) == "Oil fill [%]").value = FILLS[index % 3]
+    fill_box(document).value = FILLS[index % 3]
 
 
 def set_baseline_input(document, index):
