@@ -139,7 +139,7 @@ def test_a_large_upload_parsing_does_not_hold_up_another_session(browser, own_se
 
 
 def test_a_fit_does_not_hold_up_another_session(browser, own_server):
-    server = own_server()
+    server = own_server("import app.workers\napp.workers.PRELOAD.append('tests.ui.slow_fit')")
     fitting, other = open_page(browser, server.url), open_page(browser, server.url)
     bound = redraw_bound(other)
     fitting.get_by_label("Mode").select_option("Mode 2")
