@@ -290,6 +290,7 @@ class Dashboard(pn.viewable.Viewer):
         language = self.state.language
         self.controls.relabel(language)
         self.bench.set_language()
+        self.bench.show_phases(self.lesson.phases)
         self.lesson_panel.language = language
         self.header.object = f"## {word('title', language)}"
         self.open_measured.name = word("open_measured", language)

@@ -6,6 +6,7 @@ import pytest
 from app.inputs import BY_KEY
 from app.lessons import LessonError, LessonSession, lessons, parse_lesson, shows, to_html
 from app.state import BenchSession, model_values, scenario_for
+from app.views import Dashboard
 from model import simulate
 
 EXPECTED = {"mode1", "mode2", "mode3", "mode4", "braking", "runup", "fill"}
@@ -131,3 +132,16 @@ def test_a_lesson_sets_its_bench_and_another_mode_leaves_it():
 def test_a_link_to_a_lesson_opens_it():
     bench = BenchSession.from_link({"lesson": "mode4"})
     assert LessonSession(bench).stage == "intro" and bench.mode == "mode4" and not bench.error
+
+
+def test_the_shaded_phases_follow_the_language():
+    dashboard = Dashboard(state=BenchSession(lesson="mode1"))
+    bench, session = dashboard.state, dashboard.lesson
+    session.begin()
+    _report_stop(bench)
+    session.answer(0)
+    session.go_on()
+    _report_stop(bench)
+    assert dashboard.bench.canvas.phases["label"] == ["Linear increase"]
+    bench.language = "fr"
+    assert dashboard.bench.canvas.phases["label"] == ["Croissance linéaire"]
