@@ -148,7 +148,9 @@ class BenchPlayer {
     m.run_events.change.connect(() => this.revealEvents(true));
     document.addEventListener("keydown", this.onKey);
     this.rememberEnglish();
-    this.applyWords();
+    // The figures arrive in English, the bar's buttons in the page's language already.
+    if (Object.keys(this.model.words).length > 0) this.applyWords();
+    else this.labelControls();
     this.copyMeasured();
     this.showPhases();
     this.applyDirective();

@@ -53,7 +53,7 @@ class BenchCanvas(JSComponent):
 
     def _get_model(self, doc, root=None, parent=None, comm=None):
         # The sources travel inside parameters, which Bokeh does not follow: the model's tags refer to them, so
-        # that they join the document with it (as roots, a page template would look for a place for each).
+        # that they join the document with it.
         model = super()._get_model(doc, root, parent, comm)
         model.tags = list(self.sources())
         return model

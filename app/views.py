@@ -20,7 +20,7 @@ from .lesson_view import LessonPanel
 from .lessons import LessonSession
 from .measured import MeasuredSession
 from .state import BenchSession
-from .texts import translate_message, word
+from .texts import LANGUAGES, translate_message, word
 
 # The upload widget is built only when a user opens the measured-data card, so its script must be on every page.
 pn.extension("filedropper")
@@ -32,7 +32,7 @@ _DASHBOARDS = weakref.WeakKeyDictionary()
 ALIVE = weakref.WeakSet()
 """Every Dashboard not yet freed, closed or not: /status counts them, so that a leak shows."""
 URL_FIELDS = {spec.key: spec.link_key for spec in INPUTS}
-LABELS = {language: {spec.label["en"]: spec.label[language] for spec in INPUTS} for language in ("en", "fr")}
+LABELS = {language: {spec.label["en"]: spec.label[language] for spec in INPUTS} for language in LANGUAGES}
 """An input's English label -> its label in each language, for the messages that name it."""
 VISUALLY_HIDDEN = (":host .bk-slider-title {position: absolute; width: 1px; height: 1px; overflow: hidden; "
                    "clip-path: inset(50%); white-space: nowrap;}")
@@ -356,15 +356,13 @@ class Dashboard(pn.viewable.Viewer):
         pn.state.onload(lambda: location.update_query(**{key: getattr(self.state, field)
                                                           for field, key in URL_FIELDS.items()}))
 
-    def _main(self):
-        return pn.Column(self.error, self.warning, self.lesson_panel, self.bench, self.measured_slot,
-                         self.family_slot, sizing_mode="stretch_width")
-
     def __panel__(self):
         bar = pn.Row(self.fold, self.header, sizing_mode="stretch_width", margin=0,
                      styles={"background": "#2f4f6f", "color": "white", "align-items": "center"})
-        return pn.Column(bar, pn.Row(self.sidebar, self._main(), sizing_mode="stretch_width"),
-                         sizing_mode="stretch_width", margin=0)
+        main = pn.Column(self.error, self.warning, self.lesson_panel, self.bench, self.measured_slot,
+                         self.family_slot, sizing_mode="stretch_width")
+        return pn.Column(bar, pn.Row(self.sidebar, main, sizing_mode="stretch_width"), sizing_mode="stretch_width",
+                         margin=0)
 
 
 def report_failure(exception):
@@ -384,7 +382,7 @@ def create_app(max_sessions):
     pn.config.exception_handler = report_failure
     if len(_DASHBOARDS) >= max_sessions:
         language = (pn.state.session_args or {}).get("lang", [b"en"])[-1].decode("utf-8", "replace")
-        return pn.pane.Markdown(word("bench_full", language if language in LABELS else "en", sessions=max_sessions))
+        return pn.pane.Markdown(word("bench_full", language if language in LANGUAGES else "en", sessions=max_sessions))
     # The link's values are checked like the inputs' before the first run, so that a link costs one run.
     fields = {key: field for field, key in URL_FIELDS.items()}
     link = {fields[key]: values[-1].decode("utf-8", "replace")
