@@ -193,7 +193,7 @@ class FamilyPanel(pn.viewable.Viewer):
         remove = pn.widgets.Button(label=self.text["remove"], color="light", width=90, align="center")
         remove.on_click(lambda _: f.remove(index))
         return pn.Row(pn.pane.HTML(SWATCH.format(colour=pin.colour), width=24, align="center"),
-                      pn.pane.Str(html.escape(pin.label), width=320, align="center"), shown, remove)
+                      pn.pane.Str(pin.label, width=320, align="center"), shown, remove)
 
     def _on_sweep(self, *_):
         f = self.families

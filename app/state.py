@@ -188,9 +188,9 @@ class BenchSession(_Inputs):
         """Advance the run to ``until``, with a checkpoint at every scenario event and manual grid point."""
         simulator = self._simulator
         grid = CHECKPOINT_INTERVAL if self.is_manual else math.inf
-        while simulator.time < until:
+        while not simulator.reached(until):
             stop = min(until, (math.floor(simulator.time / grid + 1e-9) + 1) * grid)
-            upcoming = [event.time for event in simulator.pending_events if event.time > simulator.time]
+            upcoming = [event.time for event in simulator.pending_events if not simulator.reached(event.time)]
             stop = min(stop, *upcoming) if upcoming else stop
             simulator.advance(stop)
             self._checkpoints.append(simulator.checkpoint())

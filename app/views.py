@@ -189,7 +189,7 @@ class MeasuredPanel(pn.viewable.Viewer):
         else:
             text = word("measured_none", self.language, megabytes=MAX_BYTES // 2**20)
         # Panel's Str pane renders its text as HTML, so names from the upload are escaped here.
-        self.file.object = html.escape(text)
+        self.file.object = text
 
     def _on_error(self, *_):
         self.error.object = html.escape(translate_message(self.measured.error, self.language, LABELS[self.language]))
@@ -216,9 +216,9 @@ class MeasuredPanel(pn.viewable.Viewer):
                                                                                          strict=True)]
             lines += [word("measured_rmse", self.language)]
             lines += [f"  {c}: {result.before[c]['rmse']:.4g} -> {row['rmse']:.4g}" for c, row in result.after.items()]
-            self.fit_text.object = html.escape("\n".join(lines))
+            self.fit_text.object = "\n".join(lines)
         else:
-            self.fit_text.object = html.escape(m.fit_message)
+            self.fit_text.object = m.fit_message
 
     def __panel__(self):
         return self.card

@@ -405,12 +405,23 @@ class Simulator:
         return (f"the bench is too stiff to simulate at t = {self.time:.6g} s: {part} has a time constant of "
                 f"{time_constant} (set by {names}); {advice}")
 
-    def advance(self, until):
-        """Run to time ``until`` [s], firing scenario events on the way; returns the new rows."""
-        until = _check_option("until", until, -math.inf, math.inf)
+    def _stop_time(self, until):
+        """``until`` [s], or the sample it is within a clock's rounding of: that rounding must not drop the row
+        it has reached."""
         nearest_sample = round(until / self.sample_interval) * self.sample_interval
-        if abs(until - nearest_sample) < 1e-9 * self.sample_interval:
-            until = nearest_sample  # a clock's rounding must not drop the row it has reached
+        return nearest_sample if abs(until - nearest_sample) < 1e-9 * self.sample_interval else until
+
+    def reached(self, time):
+        """Whether the run has got to ``time`` [s], as ``advance(time)`` takes it."""
+        return self.time >= self._stop_time(time)
+
+    def advance(self, until):
+        """Run to time ``until`` [s], firing scenario events on the way; returns the new rows.
+
+        It stops at a sample ``until`` is within a clock's rounding of, so a caller's loop on the time must
+        test ``reached``, not ``time < until``.
+        """
+        until = self._stop_time(_check_option("until", until, -math.inf, math.inf))
         start = len(self._rows)
         self._steps_left = BASE_STEPS + int(STEPS_PER_SECOND * max(0.0, until - self.time))
         while True:

@@ -1,7 +1,9 @@
 """The dashboard's state driven directly, without a browser: the session computes, the test plays."""
 
+import contextlib
 import dataclasses
 import io
+import signal
 
 import numpy as np
 import pandas as pd
@@ -192,6 +194,39 @@ def test_manual_bench_is_computed_a_horizon_ahead_and_extended():
                         duration=session.computed_until, sample_interval=0.05)
     assert_run_matches(session.run, expected, "pump_speed_rpm")
     assert session.run["turbine_speed_rpm"][-1] == 0.0
+
+
+BROWSER_TIME = 0.05000000000186446
+"""A playback time a browser reported (a clock's rounding past the first manual sample): the server once
+computed for ever on it."""
+
+
+@contextlib.contextmanager
+def within(seconds):
+    """Fails, instead of hanging, if the block takes more than ``seconds``."""
+    def interrupt(*_):
+        raise TimeoutError(f"still computing after {seconds} s")
+    previous = signal.signal(signal.SIGALRM, interrupt)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def test_a_manual_run_goes_on_from_a_time_just_past_a_sample():
+    session = BenchSession(mode="manual")
+    session.play(0.0)
+    with within(20):
+        session.extend(BROWSER_TIME)
+        assert session.computed_until == pytest.approx(BROWSER_TIME + MANUAL_HORIZON, abs=1e-9)
+        session.act("motor_on", BROWSER_TIME)
+        session.fill_percent = 60.0  # recomputes, replaying the action at its time
+    expected = simulate(with_events("manual", Event(BROWSER_TIME, "motor_on")), duration=session.computed_until,
+                        sample_interval=0.05, fill=0.6)
+    assert_run_matches(session.run, expected, "motor_speed_rpm")
+    assert session.run["motor_speed_rpm"][-1] > 1400.0
 
 
 def test_manual_bench_replays_its_actions_on_recompute():

@@ -88,6 +88,24 @@ class AppServer:
         return self.log.read_text()
 
 
+@pytest.fixture
+def own_server(tmp_path, home):
+    """A server of this test's own, so that its counts are this test's sessions only."""
+    servers = []
+
+    def start(code=None):
+        servers.append(AppServer(tmp_path / f"server{len(servers)}", home, code=code))
+        return servers[-1]
+
+    yield start
+    for server in servers:
+        server.stop()
+
+
+SLOW_WORKERS = "import app.workers\napp.workers.PRELOAD.append('tests.ui.slow_workers')"
+"""``own_server`` code for a server whose workers wait before each simulation (``tests/ui/slow_workers.py``)."""
+
+
 @pytest.fixture(scope="session")
 def app_server(home, tmp_path_factory):
     """``python -m app`` for the browser tests."""

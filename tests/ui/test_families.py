@@ -5,7 +5,7 @@ import re
 import pandas as pd
 from playwright.sync_api import expect
 
-from tests.ui.conftest import named
+from tests.ui.conftest import SLOW_WORKERS, named, wait_for_data
 
 PINS = "pre"
 """Where the card writes the pins' labels (the legend repeats them)."""
@@ -19,8 +19,12 @@ def sweep(page, steps):
     page.get_by_role("button", name="Sweep", exact=True).click()
 
 
-def test_pin_sweep_cancel_and_download(dashboard, tmp_path):
-    page = dashboard
+def test_pin_sweep_cancel_and_download(page, own_server, tmp_path):
+    # Its own server, whose sweep runs wait 0.5 s each: a sweep must still be running when Cancel is clicked.
+    server = own_server(SLOW_WORKERS)
+    page.set_default_timeout(20_000)
+    page.goto(server.url)
+    wait_for_data(page)
     page.get_by_role("button", name="Families of runs: pin, sweep").click()
     page.get_by_role("button", name="Pin this run").click()
     expect(page.locator(PINS).get_by_text("as default", exact=True)).to_be_visible()

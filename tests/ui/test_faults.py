@@ -13,7 +13,7 @@ import pytest
 from playwright.sync_api import expect
 
 from tests.test_importer import ROOT
-from tests.ui.conftest import ALL_MODELS, LIVE, AppServer, wait_for_data
+from tests.ui.conftest import ALL_MODELS, LIVE, SLOW_WORKERS, wait_for_data
 from tests.ui.test_measured import OVERLAY_ROWS, open_card, upload
 
 REDRAW_BOUND_S = 1.5
@@ -38,20 +38,6 @@ def act(self, action, time):
     return _act(self, action, time)
 BenchSession.act = act
 """
-
-
-@pytest.fixture
-def own_server(tmp_path, home):
-    """A server of this test's own, so that its counts are this test's sessions only."""
-    servers = []
-
-    def start(code=None):
-        servers.append(AppServer(tmp_path / f"server{len(servers)}", home, code=code))
-        return servers[-1]
-
-    yield start
-    for server in servers:
-        server.stop()
 
 
 def open_page(browser, url):
@@ -139,7 +125,7 @@ def test_a_large_upload_parsing_does_not_hold_up_another_session(browser, own_se
 
 
 def test_a_fit_does_not_hold_up_another_session(browser, own_server):
-    server = own_server("import app.workers\napp.workers.PRELOAD.append('tests.ui.slow_fit')")
+    server = own_server(SLOW_WORKERS)
     fitting, other = open_page(browser, server.url), open_page(browser, server.url)
     bound = redraw_bound(other)
     fitting.get_by_label("Mode").select_option("Mode 2")
