@@ -361,14 +361,17 @@ class BenchPlayer {
     this.manual = d.manual;
     this.initial = d.initial;
     this.title = d.title;
-    const rows = this.model.run.data;
+    const packed = this.model.run.data.packed;
+    const columns = this.model.columns;
+    const count = packed.length / columns.length;
     const keep = d.keep === null || d.keep === undefined ? null : d.keep;
     if (keep === null && d.ghost) this.keepAsGhost();
     const cut = keep === null ? 0 : rowsUpTo(this.buffer.time_s ?? [], keep);
     const buffer = {};
-    for (const [name, values] of Object.entries(rows)) {
-      buffer[name] = (this.buffer[name] ?? []).slice(0, cut).concat(Array.from(values));
-    }
+    columns.forEach((name, index) => {
+      const values = Array.from(packed.slice(index * count, (index + 1) * count));
+      buffer[name] = (this.buffer[name] ?? []).slice(0, cut).concat(values);
+    });
     this.buffer = buffer;
     this.length = buffer.time_s.length;
     this.extending = false;

@@ -19,7 +19,7 @@ from model import ModelInputError
 
 from . import asset
 from .inputs import BY_KEY
-from .plots import BENCH_STATE, PLOTTED, PRESENTED, PRESENTED_ELSE, event_data, figures_spec, run_data
+from .plots import BENCH_STATE, PLOTTED, PRESENTED, PRESENTED_ELSE, SENT, event_data, figures_spec, run_data
 from .state import CHARACTERISTIC_SPEED_RPM, BenchSession
 from .texts import BROWSER_WORDS
 
@@ -29,7 +29,8 @@ class BenchCanvas(JSComponent):
 
     spec = param.String(doc="The figures as Bokeh JSON (app/plots.py), the same for every page.")
     schematic = param.String(doc="The bench of Fig. 4 as SVG text.")
-    run = param.ClassSelector(class_=ColumnDataSource, doc="The run's rows after directive['keep'].")
+    run = param.ClassSelector(class_=ColumnDataSource, doc="The run's rows after directive['keep'], packed.")
+    columns = param.List(default=list(SENT), doc="The columns ``run`` packs, in its order.")
     run_events = param.ClassSelector(class_=ColumnDataSource, doc="The run's bench events, the bench after each.")
     measured = param.ClassSelector(class_=ColumnDataSource, doc="A measured recording, aligned.")
     characteristic = param.ClassSelector(class_=ColumnDataSource, doc="Steady torque against slip.")
@@ -68,7 +69,7 @@ class BenchView(pn.viewable.Viewer):
         super().__init__(**params)
         self.canvas = BenchCanvas(
             spec=figures_spec(), schematic=asset("bench.svg").read_text(encoding="utf-8"),
-            run=ColumnDataSource(run_data(), name="run_rows"),
+            run=ColumnDataSource({"packed": []}, name="run_rows"),
             run_events=ColumnDataSource(event_data([]), name="run_events"),
             measured=ColumnDataSource(run_data(columns=PLOTTED), name="measured_rows"),
             characteristic=ColumnDataSource({"slip": [], "torque_Nm": [], "compared_torque_Nm": []},
@@ -89,7 +90,11 @@ class BenchView(pn.viewable.Viewer):
         run = s.run
         keep = s.keep_until
         first = 0 if keep is None else int(np.searchsorted(run["time_s"], keep + 1e-9, side="right"))
-        canvas.run.data = {name: values[first:] for name, values in run_data(run).items()}
+        # One buffer, not one per column: each buffer is a websocket frame of its own, and each frame costs the
+        # server a write and the page a message to decode.
+        columns = run_data(run)
+        canvas.run.data = {"packed": np.concatenate([np.asarray(columns[name][first:], dtype=float)
+                                                     for name in canvas.columns])}
         canvas.run_events.data = event_data(run.events)
         params = run.parameters
         key = (params["fill"], params["L"], params["characteristic"])
@@ -97,7 +102,9 @@ class BenchView(pn.viewable.Viewer):
             self._characteristic_key = key
             curves = s.steady_curves(slips=np.linspace(0.0, 1.0, 101))
             self._characteristic_names = curves["names"]
-            canvas.characteristic.data = {name: curves[name] for name in ("slip", "torque_Nm", "compared_torque_Nm")}
+            # As lists: 101 points are fewer bytes in the JSON than three buffers' frames cost.
+            canvas.characteristic.data = {name: curves[name].tolist()
+                                          for name in ("slip", "torque_Nm", "compared_torque_Nm")}
         canvas.directive = {
             "revision": s.revision, "keep": keep, "status": s.status, "time": s.time, "ghost": s.ghost,
             "end": s.end_time, "manual": s.is_manual, "title": s.scenario.title,
