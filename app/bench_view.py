@@ -102,7 +102,7 @@ class BenchView(pn.viewable.Viewer):
             self._characteristic_key = key
             curves = s.steady_curves(slips=np.linspace(0.0, 1.0, 101))
             self._characteristic_names = curves["names"]
-            # As lists: 101 points are fewer bytes in the JSON than three buffers' frames cost.
+            # As lists, inside the JSON message: three buffers would be six more websocket frames.
             canvas.characteristic.data = {name: curves[name].tolist()
                                           for name in ("slip", "torque_Nm", "compared_torque_Nm")}
         canvas.directive = {

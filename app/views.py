@@ -188,7 +188,7 @@ class MeasuredPanel(pn.viewable.Viewer):
             text = f"{m.filename}\n" + "\n".join(m.report)
         else:
             text = word("measured_none", self.language, megabytes=MAX_BYTES // 2**20)
-        # Panel's Str pane renders its text as HTML, so names from the upload are escaped here.
+        # Panel's Str pane (1.9.6 and later) escapes its text: names from the upload are shown as typed.
         self.file.object = text
 
     def _on_error(self, *_):

@@ -69,7 +69,8 @@ def test_playing_sends_the_server_nothing(page, server):
 def test_a_bench_button_mid_run_acts_exactly_at_its_time(dashboard):
     dashboard.get_by_label("Mode").select_option("Run-up")
     dashboard.wait_for_function(f"() => {LIVE}.data.time_s.length === 1001")
-    dashboard.get_by_label("Playback speed [× real time]").fill("3")
+    # At twice real time the click may come 3.8 s late and the turbine still be seen to stop before the end.
+    dashboard.get_by_label("Playback speed [× real time]").fill("2")
     dashboard.get_by_label("Playback speed [× real time]").press("Enter")
     dashboard.get_by_role("button", name="Play", exact=True).click()
     dashboard.wait_for_function(f"() => {LIVE}.data.time_s.length > 200")
@@ -80,8 +81,9 @@ def test_a_bench_button_mid_run_acts_exactly_at_its_time(dashboard):
     acted = event_time(dashboard, "brake lock")
     assert shown["time_s"][-1] <= acted + 1e-9 and acted > 2.0, "nothing was shown past the action"
     assert_shown_equals(dashboard, simulate(with_events("runup", Event(acted, "brake_lock"))), shown)
-    # The locked brake stops the turbine within 0.29 s; on a loaded machine the click may come that late.
+    # The locked brake stops the turbine within 0.29 s of the lock.
     times, turbine = np.array(column(dashboard, "time_s")), np.array(column(dashboard, "turbine_speed_rpm"))
+    assert times[-1] >= acted + 0.3, "the click came too late to see the turbine stop"
     assert np.all(np.diff(turbine[times >= acted]) <= 0.0) and np.all(turbine[times >= acted + 0.3] == 0.0)
 
 
