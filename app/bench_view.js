@@ -40,6 +40,33 @@ const legendStyle = (size) => `<style>
   .legend .dot { display: inline-block; width: 7px; height: 7px; margin: 0 5px 1px 0; border-radius: 50%; }
 </style>`;
 
+function spareStyleRecalcs() {
+  // Bokeh's paint rewrites each renderer's <style> element, most often with the text it holds already, and
+  // then reads styles: each visual property first from a CSS variable such as `--bk-line-color` (2,700 reads
+  // per change of the run, through getComputedStyle), and each plot's font size.  Every rewrite invalidates
+  // the page's styles, and the next read recomputes them: 30 ms of a change's 150 in Chromium's profiler.  So
+  // a <style> is written only when its text changes; no stylesheet of this page sets a `--bk-` variable (each
+  // read returned "", measured), so the models' own values are drawn without asking; and a plot's font size,
+  // its :host's fixed 13px, is read once.  Where Bokeh's modules are not found, Bokeh works as before.
+  const module = (name) => window.Bokeh?.require?.(name);
+  const sheet = module("core/dom")?.InlineStyleSheet?.prototype;
+  if (sheet?._update) {
+    sheet._update = function (css) { if (this.el.textContent !== css) this.el.textContent = css; };
+  }
+  const glyph = module("models/renderers/glyph_renderer")?.GlyphRendererView?.prototype;
+  if (glyph?.update_position) glyph.update_position = () => {};
+  const visual = module("core/visuals/visual")?.VisualProperties?.prototype;
+  if (visual?._get_css_value) visual._get_css_value = () => "";
+  const plot = module("models/plots/plot_canvas")?.PlotView?.prototype;
+  const fontSize = plot && Object.getOwnPropertyDescriptor(plot, "base_font_size")?.get;
+  if (fontSize) {
+    Object.defineProperty(plot, "base_font_size", {
+      configurable: true, get() { return this.spareFontSize ??= fontSize.call(this); }});
+  }
+}
+
+spareStyleRecalcs();
+
 function rowsUpTo(times, time, from = 0) {
   let index = from;
   while (index < times.length && times[index] <= time + EPS) index++;
@@ -146,6 +173,7 @@ class BenchPlayer {
       view?.el.addEventListener("click", (event) => this.toggleLegendItem(legend, event));
     }
     m.run_events.change.connect(() => this.revealEvents(true));
+    this.paintOnlyInView();
     document.addEventListener("keydown", this.onKey);
     this.rememberEnglish();
     // The figures arrive in English, the bar's buttons in the page's language already.
@@ -156,6 +184,29 @@ class BenchPlayer {
     this.applyDirective();
     this.setUnits();
     this.setPresentation();
+  }
+
+  paintOnlyInView() {
+    // A plot scrolled out of view, or hidden, is not painted (Bokeh's pause): at 1366×768 a change of the run
+    // or a frame of the playback paints the two plots in view, not all five.  Back in view, it paints what
+    // its sources hold by then.
+    const paused = new Set();
+    this.viewport = new IntersectionObserver((entries) => {
+      for (const {target, isIntersecting} of entries) {
+        const view = this.plotViews.get(target);
+        if (isIntersecting && paused.delete(view)) view.unpause();
+        else if (!isIntersecting && !paused.has(view)) {
+          paused.add(view);
+          view.pause();
+        }
+      }
+    });
+    this.plotViews = new Map();
+    for (const figure of [...this.runFigures, this.characteristicFigure]) {
+      const view = this.views.find_one(figure);
+      this.plotViews.set(view.el, view);
+      this.viewport.observe(view.el);
+    }
   }
 
   setPresentation() {
@@ -267,6 +318,7 @@ class BenchPlayer {
 
   stop() {
     document.removeEventListener("keydown", this.onKey);
+    this.viewport?.disconnect();
     if (this.frame !== null) cancelAnimationFrame(this.frame);
     this.frame = null;
     for (const view of this.views ?? []) view.remove();

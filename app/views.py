@@ -3,6 +3,7 @@
 import html
 import io
 import logging
+import time
 import weakref
 
 import panel as pn
@@ -26,6 +27,8 @@ from .texts import LANGUAGES, translate_message, word
 pn.extension("filedropper")
 POLL_MS = 150
 """How often the workers of an upload, a fit or a sweep are asked how they do [ms]."""
+LINK_SETTLE_S = 0.4
+"""How long the inputs hold still before the page's URL is rewritten [s]."""
 LOG = logging.getLogger("app")
 _DASHBOARDS = weakref.WeakKeyDictionary()
 """Document -> its Dashboard, so that a failure can be told to the session it happened in."""
@@ -347,9 +350,28 @@ class Dashboard(pn.viewable.Viewer):
         self._stop_polling()
 
     def link_to(self, location):
-        """Keep the page's URL the link to this setup: every input's present value in its query."""
+        """Keep the page's URL the link to this setup: every input's present value in its query.
+
+        The query is written once the inputs have held still for ``LINK_SETTLE_S``: a slider's drag then adds one
+        entry to the browser's history, not one per step, and its steps cost no round trip for the link.
+        """
+        document = pn.state.curdoc
+        pending = {}
+        last_change = [0.0]
+
+        def write():
+            quiet = time.monotonic() - last_change[0]
+            if quiet < LINK_SETTLE_S:
+                document.add_timeout_callback(write, 1000 * (LINK_SETTLE_S - quiet))
+                return
+            location.update_query(**pending)
+            pending.clear()
+
         def update(*events):
-            location.update_query(**{URL_FIELDS[event.name]: event.new for event in events})
+            if not pending:
+                document.add_timeout_callback(write, 1000 * LINK_SETTLE_S)
+            pending.update({URL_FIELDS[event.name]: event.new for event in events})
+            last_change[0] = time.monotonic()
 
         self.state.param.watch(update, list(URL_FIELDS))
         # Once loaded, or the page's own query (an old link's labels, say) would overwrite it.

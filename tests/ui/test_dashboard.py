@@ -218,7 +218,9 @@ def test_the_relay_trips_the_motor_on_the_plots_and_the_schematic(page, server):
 
 def test_dragging_a_slider_redraws_while_it_moves(dashboard):
     """The fill slider, held down and moved in steps: each step is redrawn before the mouse is released,
-    and the run at the end is the model's at the fill the box shows."""
+    the run at the end is the model's at the fill the box shows, and the drag is one entry of the history."""
+    dashboard.wait_for_function("() => new URLSearchParams(location.search).has('fill')")
+    history = dashboard.evaluate("() => history.length")
     handle = dashboard.locator(".noUi-handle").first
     box = handle.bounding_box()
     y = box["y"] + box["height"] / 2
@@ -237,3 +239,6 @@ def test_dragging_a_slider_redraws_while_it_moves(dashboard):
     dashboard.wait_for_function(
         f"() => Math.abs({LIVE}.data.turbine_torque_Nm.at(-1) - "
         f"{simulate('braking', fill=fill / 100)['turbine_torque_Nm'][-1]}) < 1e-9")
+    dashboard.wait_for_function(f"() => Number(new URLSearchParams(location.search).get('fill')) === {fill}")
+    dashboard.wait_for_timeout(1000)
+    assert dashboard.evaluate("() => history.length") == history + 1, "the link is written once the drag stops"

@@ -1,0 +1,76 @@
+"""What the page spares Bokeh (app/bench_view.js), checked against Bokeh's own painting and styles."""
+
+import pytest
+
+from tests.ui.conftest import LIVE, wait_for_data
+
+VIEW = """(name) => window.Bokeh.index.find_one(
+    window.Bokeh.documents.map((d) => d.get_model_by_name(name)).find((m) => m))"""
+PAUSED = f"(name) => ({VIEW})(name).is_paused"
+CSS_VARIABLES_SET = """() => {
+  const set = [];
+  for (const view of window.Bokeh.index.query((v) => v.visuals != null)) {
+    const style = getComputedStyle(view.el);
+    for (const visual of view.visuals) {
+      for (const attr of visual.attrs) {
+        const name = visual.css_prefix + attr.replaceAll("_", "-");
+        if (style.getPropertyValue(name) !== "") set.push(name);
+      }
+    }
+  }
+  return set;
+}"""
+"""Every CSS variable Bokeh would read a visual property from, that some stylesheet of the page sets."""
+FONT_SIZES = """() => [...window.Bokeh.index.query((v) => v.model.type === "Figure")].map(
+  (view) => [parseFloat(getComputedStyle(view.el).fontSize), view.base_font_size])"""
+
+
+def _frames(page, count=3):
+    page.evaluate("(count) => new Promise((done) => { let n = count; "
+                  "const next = () => --n ? requestAnimationFrame(next) : done(); requestAnimationFrame(next); })",
+                  count)
+
+
+def test_a_plot_out_of_view_waits_and_paints_the_present_run_once_scrolled_in(browser, server):
+    page = browser.new_page(viewport={"width": 1366, "height": 768})
+    page.set_default_timeout(20_000)
+    page.goto(server)
+    wait_for_data(page)
+    page.wait_for_function(f"() => ({PAUSED})('torques')")  # the viewport's first report
+    paused = {name: page.evaluate(PAUSED, name) for name in ("speeds", "torques", "characteristic", "energy")}
+    assert paused == {"speeds": False, "torques": True, "characteristic": True, "energy": True}
+
+    before = page.evaluate(f"() => {LIVE}.data.time_s.length")
+    fill = page.get_by_label("Oil fill [%]", exact=True)
+    fill.fill("55")
+    fill.press("Enter")
+    page.wait_for_function(f"() => Math.abs({LIVE}.data.turbine_torque_Nm.at(-1) - 26.6) > 0.5 || "
+                           f"{LIVE}.data.time_s.length !== {before}")
+    assert page.evaluate(PAUSED, "torques"), "the torques plot, out of view, is not painted"
+    torques = page.evaluate_handle(f"() => ({VIEW})('torques').el")
+    torques.scroll_into_view_if_needed()
+    page.wait_for_function(f"() => !({PAUSED})('torques')")
+    _frames(page)
+    shown = torques.screenshot()
+    # Bokeh paints the plot afresh from what its sources hold now: the same picture, if the plot
+    # painted the present run when it came into view.
+    page.evaluate(f"() => ({VIEW})('torques').request_paint()")
+    _frames(page)
+    assert torques.screenshot() == shown
+    page.evaluate(f"() => ({VIEW})('temperature').el.scrollIntoView({{block: 'start'}})")
+    page.wait_for_function(f"() => ({PAUSED})('speeds')")
+    page.close()
+
+
+@pytest.mark.parametrize("query", ["", "?present=1"])
+def test_no_stylesheet_sets_what_bokeh_would_draw_with_and_a_plots_font_size_holds(browser, server, query):
+    """The page has Bokeh skip its CSS variables and read a plot's font size once: both must be what
+    Bokeh would have read, in the normal and the presentation layout."""
+    page = browser.new_page(viewport={"width": 1366, "height": 768})
+    page.set_default_timeout(20_000)
+    page.goto(server + query)
+    wait_for_data(page)
+    assert page.evaluate(CSS_VARIABLES_SET) == []
+    sizes = page.evaluate(FONT_SIZES)
+    assert len(sizes) >= 6 and all(css == cached for css, cached in sizes), sizes
+    page.close()
