@@ -131,8 +131,10 @@ class BenchPlayer {
     const plots = document.createElement("div");
     this.el.append(style, bar, actions, this.schematic, this.statusLine, this.powerLine, plots);
 
-    this.views = await window.Bokeh.embed.embed_item(JSON.parse(this.model.spec), plots);
-    this.doc = [...this.views][0].model.document;
+    // The figures get their words, units, layout and data before their views exist: each of those set on a
+    // shown figure lays out and paints the page again (a legend's text alone cost 180 ms of a page's load).
+    const {Document} = window.Bokeh.require("document");
+    this.doc = Document.from_json(JSON.parse(this.model.spec).doc);
     const named = (name) => this.doc.get_model_by_name(name);
     this.live = named("live");
     this.energySource = named("energy_live");
@@ -168,13 +170,7 @@ class BenchPlayer {
     m.measured.change.connect(() => this.copyMeasured());
     m.characteristic.change.connect(() => this.drawCharacteristic(true));
     this.legends = [...this.doc.all_models].filter((m) => m.type === "Legend");
-    for (const legend of this.legends) {
-      const view = this.views.find_one(this.doc.get_model_by_name(`${legend.name}-html`));
-      view?.el.addEventListener("click", (event) => this.toggleLegendItem(legend, event));
-    }
     m.run_events.change.connect(() => this.revealEvents(true));
-    this.paintOnlyInView();
-    document.addEventListener("keydown", this.onKey);
     this.rememberEnglish();
     // The figures arrive in English, the bar's buttons in the page's language already.
     if (Object.keys(this.model.words).length > 0) this.applyWords();
@@ -184,6 +180,14 @@ class BenchPlayer {
     this.applyDirective();
     this.setUnits();
     this.setPresentation();
+
+    this.views = await window.Bokeh.require("embed/standalone").add_document_standalone(this.doc, plots);
+    for (const legend of this.legends) {
+      const view = this.views.find_one(this.doc.get_model_by_name(`${legend.name}-html`));
+      view?.el.addEventListener("click", (event) => this.toggleLegendItem(legend, event));
+    }
+    this.paintOnlyInView();
+    document.addEventListener("keydown", this.onKey);
   }
 
   paintOnlyInView() {
@@ -524,7 +528,9 @@ class BenchPlayer {
         return `<button type="button" data-item="${index}" aria-pressed="${shown}">${swatch}${item.label.value}</button>`;
       }).join("");
       const style = legendStyle(this.model.present.length > 0 ? 18 : 12);
-      this.doc.get_model_by_name(`${legend.name}-html`).text = `${style}<div class="legend">${items}</div>`;
+      const html = `${style}<div class="legend">${items}</div>`;
+      const div = this.doc.get_model_by_name(`${legend.name}-html`);
+      if (div.text !== html) div.text = html;  // a new text lays the page out again
     }
   }
 

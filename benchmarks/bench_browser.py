@@ -6,7 +6,7 @@ Serves the dashboard (``python -m app``) and the one-figure baseline app
 (``benchmarks/baseline_app.py``) side by side and, in one headless Chromium,
 alternates between them ``--rounds`` times:
 
-- page ready: a fresh page, from ``goto`` until its data are in the browser;
+- page ready: a fresh page, from ``goto`` until its data are in the browser and painted;
 - change redrawn: the oil fill (the baseline's one input) set in the page, until
   the new run has arrived and a frame has been painted after it;
 - a drag: the fill slider moved in 20 steps, each as soon as the previous is drawn
@@ -22,10 +22,9 @@ import statistics
 import sys
 import tempfile
 
-from load import ARGS, CHANGE, CHROMIUM, READY, ROOT, Server, free_port, load_average
+from load import ARGS, BASELINE_READY, CHANGE, CHROMIUM, READY, ROOT, Server, free_port, load_average
 from playwright.sync_api import sync_playwright
 
-BASELINE_READY = "() => window.Bokeh?.documents[0]?.get_model_by_name('line')?.data.x.length > 0"
 BASELINE_CHANGE = """async (value) => {
   const line = window.Bokeh.documents[0].get_model_by_name('line');
   const input = [...window.Bokeh.documents[0].all_models].find((m) => m.title === 'a');

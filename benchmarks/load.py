@@ -73,8 +73,18 @@ PAUSE = (2.0, 5.0)
 """A student's pause [s] between two actions: every few seconds a change or a bench button."""
 CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
 
-LIVE = "window.Bokeh.documents.map((d) => d.get_model_by_name('turbine_speed_rpm')).find((m) => m)?.data_source"
-READY = f"() => {{ const live = {LIVE}; return live !== undefined && live.data.time_s.length > 0; }}"
+TURBINE = "window.Bokeh.documents.map((d) => d.get_model_by_name('turbine_speed_rpm')).find((m) => m)"
+LIVE = f"{TURBINE}?.data_source"
+READY = (f"() => {{ const turbine = {TURBINE}; return turbine !== undefined && "
+         "turbine.data_source.data.time_s.length > 0 && "
+         "window.Bokeh.index.find_one(turbine)?.has_finished() === true; }")
+"""The page is ready: the run's data are in the browser, and the turbine's line has been painted with them."""
+BASELINE_READY = """() => {
+  const doc = window.Bokeh?.documents[0], line = doc?.get_model_by_name('line');
+  const renderer = line && [...doc.all_models].find((m) => m.type === 'GlyphRenderer' && m.data_source === line);
+  return line?.data.x.length > 0 && window.Bokeh.index.find_one(renderer)?.has_finished() === true;
+}"""
+"""As load.READY, for the baseline app's line."""
 FIND_FILL = ("[...window.Bokeh.documents[0].all_models].find((m) => m.type === 'Spinner' && "
              "m.title === 'Oil fill [%]')")
 """The fill's number box (its slider has the same title)."""
@@ -604,13 +614,12 @@ def budgets(dashboard, log_dir, loads):
                 context = browser.new_context(viewport={"width": 1400, "height": 1000})
                 return context, context.new_page()
 
-            baseline_ready = ("() => window.Bokeh?.documents[0]?.get_model_by_name('line')?.data.x.length > 0")
             opens = {"baseline": [], "dashboard": []}
             for _ in range(2):  # warm both
-                page_open_cpu(new_page, baseline.url, baseline.pids, baseline_ready, 1)
+                page_open_cpu(new_page, baseline.url, baseline.pids, BASELINE_READY, 1)
                 page_open_cpu(new_page, dashboard.url, dashboard.pids, READY, 1)
             for _ in range(loads):  # interleaved, so that both see the same machine
-                opens["baseline"] += page_open_cpu(new_page, baseline.url, baseline.pids, baseline_ready, 1)
+                opens["baseline"] += page_open_cpu(new_page, baseline.url, baseline.pids, BASELINE_READY, 1)
                 opens["dashboard"] += page_open_cpu(new_page, dashboard.url, dashboard.pids, READY, 1)
             base_open, dash_open = statistics.median(opens["baseline"]), statistics.median(opens["dashboard"])
             rows.append(("server CPU per page open", f"{1000 * dash_open:.0f} ms",

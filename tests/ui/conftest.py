@@ -143,8 +143,10 @@ ALL_MODELS = "window.Bokeh.documents.flatMap((d) => [...d.all_models])"
 
 
 def wait_for_data(page):
+    """Until the run's data are in the browser and the turbine's line has been painted with them."""
     page.wait_for_function(f"() => window.Bokeh && window.Bokeh.documents.length > 0 && "
-                           f"{named('turbine_speed_rpm')} && {LIVE}.data.time_s.length > 0")
+                           f"{named('turbine_speed_rpm')} && {LIVE}.data.time_s.length > 0 && "
+                           f"window.Bokeh.index.find_one({named('turbine_speed_rpm')})?.has_finished() === true")
 
 
 def column(page, name, source=LIVE):

@@ -1,6 +1,7 @@
 """What the page spares Bokeh (app/bench_view.js), checked against Bokeh's own painting and styles."""
 
 import pytest
+from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
 
 from tests.ui.conftest import LIVE, wait_for_data
 
@@ -36,8 +37,14 @@ def test_a_plot_out_of_view_waits_and_paints_the_present_run_once_scrolled_in(br
     page.set_default_timeout(20_000)
     page.goto(server)
     wait_for_data(page)
-    page.wait_for_function(f"() => ({PAUSED})('torques')")  # the viewport's first report
-    paused = {name: page.evaluate(PAUSED, name) for name in ("speeds", "torques", "characteristic", "energy")}
+    names = ["speeds", "torques", "characteristic", "energy"]
+    where = (f"(names) => names.map((name) => [name, ({VIEW})(name).el.getBoundingClientRect().top, "
+             f"({PAUSED})(name), window.Bokeh.documents.length])")
+    try:
+        page.wait_for_function(f"() => ({PAUSED})('torques')")  # the viewport's first report
+    except PlaywrightTimeoutError:
+        pytest.fail(f"the torques plot, out of view, was never paused: {page.evaluate(where, names)}")
+    paused = {name: page.evaluate(PAUSED, name) for name in names}
     assert paused == {"speeds": False, "torques": True, "characteristic": True, "energy": True}
 
     before = page.evaluate(f"() => {LIVE}.data.time_s.length")
