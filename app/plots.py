@@ -9,9 +9,11 @@ the unit toggles only swap the transform that scales a glyph's field and
 the axis labels, so the data stay what the CSV download holds.
 
 Legends: drawn on a canvas, a legend is drawn again with every frame of the
-playback, about a tenth of the frame's cost.  Each figure's legend is
-therefore hidden, and the browser shows its items as HTML buttons in the Div
-above the figure; a click hides or shows their lines.
+playback, about a tenth of the frame's cost; and even hidden, Bokeh's legend
+renders its items again whenever a renderer they name changes (5 ms of a
+change of the run).  Each figure's legend is therefore kept off the figure,
+in the tags of the Div above it, where the browser shows its items as HTML
+buttons; a click hides or shows their lines.
 
 Names are the browser's handles: sources ``live``, ``energy_live``, ``ghost``, ``measured``,
 ``events``, ``phases`` (a lesson's, shaded), ``plug_limit``, ``characteristic_curve``, ``operating_point``;
@@ -180,7 +182,7 @@ class _Builder:
         items = [LegendItem(label=legend, renderers=[renderer])
                  for renderer, (_, legend, _) in zip(live, plot.every_line, strict=True)]
         items.append(LegendItem(label="measured", renderers=dots, visible=False, name=f"{plot.key}-measured"))
-        # Hidden: the browser shows it as HTML above the plot (module docstring, "Legends").
+        # Shown as HTML above the plot (module docstring, "Legends").
         fig.add_layout(Legend(items=items, visible=False, name=f"{plot.key}-legend"))
         return fig
 
@@ -245,8 +247,10 @@ class _Builder:
         figures["characteristic"] = self.characteristic_figure()
         rows = []
         for key, fig in figures.items():
+            legends = [model for model in fig.center if isinstance(model, Legend)]
+            fig.center = [model for model in fig.center if not isinstance(model, Legend)]
             rows += [Div(name=f"{key}-legend-html", sizing_mode="stretch_width", margin=(4, 5, 0, 50),
-                         visible=fig.visible), fig]
+                         visible=fig.visible, tags=legends), fig]
         return column(*rows, sizing_mode="stretch_width")
 
 

@@ -242,3 +242,18 @@ def test_dragging_a_slider_redraws_while_it_moves(dashboard):
     dashboard.wait_for_function(f"() => Number(new URLSearchParams(location.search).get('fill')) === {fill}")
     dashboard.wait_for_timeout(1000)
     assert dashboard.evaluate("() => history.length") == history + 1, "the link is written once the drag stops"
+
+
+def test_a_legend_button_hides_and_shows_its_line(dashboard):
+    """The legends are HTML buttons above each plot, each naming a line; a click hides it, another shows it."""
+    button = dashboard.get_by_role("button", name="turbine", exact=True)
+    expect(button).to_have_attribute("aria-pressed", "true")
+    expect(dashboard.get_by_role("button", name="M_T (meter 7)", exact=True)).to_be_visible()
+    expect(dashboard.get_by_role("button", name="measured", exact=True)).to_have_count(0)  # no recording yet
+    visible = f"() => {named('turbine_speed_rpm')}.visible"
+    button.click()
+    expect(button).to_have_attribute("aria-pressed", "false")
+    assert dashboard.evaluate(visible) is False
+    button.click()
+    expect(button).to_have_attribute("aria-pressed", "true")
+    assert dashboard.evaluate(visible) is True
