@@ -46,6 +46,9 @@ class BenchCanvas(JSComponent):
     words = param.Dict(default={}, doc="The page's words in its language, keyed by their English (texts.py).")
 
     _esm = Path(__file__).with_name("bench_view.js")
+    # Plain JavaScript, so its own bundle: the page imports it by URL (and caches it) instead of compiling it
+    # with Sucrase on every load.
+    _bundle = _esm
     # Panel holds a browser's change back 50 ms by default to merge bursts; a request waits for its answer anyway.
     _debounce = 0
 

@@ -1,6 +1,6 @@
 """Page ready, a change redrawn and a slider drag, in the browser, against the one-figure Panel app.
 
-    python benchmarks/bench_browser.py [--rounds 15]
+    python benchmarks/bench_browser.py [--rounds 15] [--changes 2]
 
 Serves the dashboard (``python -m app``) and the one-figure baseline app
 (``benchmarks/baseline_app.py``) side by side and, in one headless Chromium,
@@ -8,7 +8,8 @@ alternates between them ``--rounds`` times:
 
 - page ready: a fresh page, from ``goto`` until its data are in the browser and painted;
 - change redrawn: the oil fill (the baseline's one input) set in the page, until
-  the new run has arrived and a frame has been painted after it;
+  the new run has arrived and a frame has been painted after it, ``--changes``
+  times per page (2 by default: the first after the load, and one more);
 - a drag: the fill slider moved in 20 steps, each as soon as the previous is drawn
   (the dashboard only; it prints the time per step).
 
@@ -67,6 +68,7 @@ def page_ready(browser, url, ready):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=15)
+    parser.add_argument("--changes", type=int, default=2, help="fill changes per page, on both apps")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as logs:
         ports = free_port(), free_port()
@@ -84,7 +86,8 @@ def main():
                             ("dashboard", dashboard.url, READY, CHANGE, (60.0, 70.0))):
                         context, page, seconds = page_ready(browser, url, ready)
                         page.wait_for_timeout(500)
-                        changes = [page.evaluate(change, value)[1] / 1000 for value in values]
+                        changes = [page.evaluate(change, values[index % 2])[1] / 1000
+                                   for index in range(args.changes)]
                         if name == "dashboard":
                             steps = page.evaluate(DRAG, 20)
                         context.close()
@@ -98,7 +101,7 @@ def main():
         finally:
             dashboard.stop()
             baseline.stop()
-    print(f"{args.rounds} rounds, load average {load_average():.2f}")
+    print(f"{args.rounds} rounds, {args.changes} changes per page, load average {load_average():.2f}")
     for figure, budget in (("ready", 1.5), ("change", 1.3)):
         ours, theirs = (statistics.median(figures[name][figure]) for name in ("dashboard", "baseline"))
         print(f"  {'page ready' if figure == 'ready' else 'change redrawn':15} dashboard {1e3 * ours:7.0f} ms   "

@@ -33,4 +33,4 @@ def test_the_table_is_drawn_beside_the_papers_loop_and_runs(dashboard):
                                 f"Table: example (dashed: Paper's loop (L))\")")
     assert column(dashboard, "turbine_torque_Nm")[-1] == pytest.approx(expected["turbine_torque_Nm"][-1], rel=1e-9)
     check_curves(dashboard, "example", "paper")
-    assert "characteristic=example" in dashboard.url
+    dashboard.wait_for_function("() => new URLSearchParams(location.search).get('characteristic') === 'example'")
