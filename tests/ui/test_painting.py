@@ -32,6 +32,19 @@ def _frames(page, count=3):
                   count)
 
 
+def _settled(page, element):
+    """The element's picture once two in a row are the same (the page may still be laying itself out)."""
+    _frames(page)
+    previous = element.screenshot()
+    for _ in range(20):
+        page.wait_for_timeout(100)
+        picture = element.screenshot()
+        if picture == previous:
+            return picture
+        previous = picture
+    pytest.fail("the plot's picture never settled")
+
+
 def test_a_plot_out_of_view_waits_and_paints_the_present_run_once_scrolled_in(browser, server):
     page = browser.new_page(viewport={"width": 1366, "height": 768})
     page.set_default_timeout(20_000)
@@ -47,18 +60,16 @@ def test_a_plot_out_of_view_waits_and_paints_the_present_run_once_scrolled_in(br
     paused = {name: page.evaluate(PAUSED, name) for name in names}
     assert paused == {"speeds": False, "torques": True, "characteristic": True, "energy": True}
 
-    before = page.evaluate(f"() => {LIVE}.data.time_s.length")
+    before = page.evaluate(f"() => {LIVE}.data.turbine_torque_Nm.at(-1)")
     fill = page.get_by_label("Oil fill [%]", exact=True)
     fill.fill("55")
     fill.press("Enter")
-    page.wait_for_function(f"() => Math.abs({LIVE}.data.turbine_torque_Nm.at(-1) - 26.6) > 0.5 || "
-                           f"{LIVE}.data.time_s.length !== {before}")
+    page.wait_for_function(f"() => {LIVE}.data.turbine_torque_Nm.at(-1) !== {before}")
     assert page.evaluate(PAUSED, "torques"), "the torques plot, out of view, is not painted"
     torques = page.evaluate_handle(f"() => ({VIEW})('torques').el")
     torques.scroll_into_view_if_needed()
     page.wait_for_function(f"() => !({PAUSED})('torques')")
-    _frames(page)
-    shown = torques.screenshot()
+    shown = _settled(page, torques)
     # Bokeh paints the plot afresh from what its sources hold now: the same picture, if the plot
     # painted the present run when it came into view.
     page.evaluate(f"() => ({VIEW})('torques').request_paint()")
