@@ -195,11 +195,11 @@ def wait_for(url, process=None, seconds=120):
 class Server:
     """A server process of ours (``python -m app`` or the baseline app), its CPU, memory and log."""
 
-    def __init__(self, command, port, log_dir):
+    def __init__(self, command, port, log_dir, cwd=ROOT):
         self.url = f"http://localhost:{port}/"
         self.log = Path(log_dir) / f"server-{port}.log"
         with open(self.log, "w") as out:
-            self.process = subprocess.Popen(command, cwd=ROOT, stdout=out, stderr=subprocess.STDOUT)
+            self.process = subprocess.Popen(command, cwd=cwd, stdout=out, stderr=subprocess.STDOUT)
         wait_for(self.url + "liveness", self.process)
         self.pids = [self.process.pid]
 
