@@ -357,10 +357,10 @@ class Dashboard(pn.viewable.Viewer):
         """
         document = pn.state.curdoc
         pending = {}
-        last_change = [0.0]
+        last_change = 0.0
 
         def write():
-            quiet = time.monotonic() - last_change[0]
+            quiet = time.monotonic() - last_change
             if quiet < LINK_SETTLE_S:
                 document.add_timeout_callback(write, 1000 * (LINK_SETTLE_S - quiet))
                 return
@@ -368,10 +368,11 @@ class Dashboard(pn.viewable.Viewer):
             pending.clear()
 
         def update(*events):
+            nonlocal last_change
             if not pending:
                 document.add_timeout_callback(write, 1000 * LINK_SETTLE_S)
             pending.update({URL_FIELDS[event.name]: event.new for event in events})
-            last_change[0] = time.monotonic()
+            last_change = time.monotonic()
 
         self.state.param.watch(update, list(URL_FIELDS))
         # Once loaded, or the page's own query (an old link's labels, say) would overwrite it.

@@ -18,8 +18,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-from bench_browser import BASELINE_CHANGE, page_ready
-from load import ARGS, BASELINE_READY, CHANGE, CHROMIUM, READY, ROOT, Server, free_port, load_average
+from bench_browser import measure_page
+from load import ARGS, CHROMIUM, ROOT, Server, free_port, load_average
 from playwright.sync_api import sync_playwright
 
 
@@ -44,12 +44,8 @@ def main():
                 browser = playwright.chromium.launch(executable_path=CHROMIUM, args=ARGS)
                 for round_ in range(args.rounds + 1):
                     for name, server in servers.items():
-                        baseline = name == "baseline"
-                        context, page, seconds = page_ready(browser, server.url, BASELINE_READY if baseline else READY)
-                        page.wait_for_timeout(500)
-                        values = (2.0, 3.0) if baseline else (60.0, 70.0)
-                        changes = [page.evaluate(BASELINE_CHANGE if baseline else CHANGE, values[index % 2])[1] / 1000
-                                   for index in range(args.changes)]
+                        app = "baseline" if name == "baseline" else "dashboard"
+                        context, _, seconds, changes = measure_page(browser, server.url, app, args.changes)
                         context.close()
                         if round_ > 0:  # the first round warms caches on every side
                             figures[name]["ready"].append(seconds)

@@ -56,13 +56,22 @@ DRAG = """async (steps) => {
 """Move the fill slider down one percent at a time, each step once the previous is drawn [ms per step]."""
 
 
-def page_ready(browser, url, ready):
+APPS = {"baseline": (BASELINE_READY, BASELINE_CHANGE, (2.0, 3.0)), "dashboard": (READY, CHANGE, (60.0, 70.0))}
+"""What each app is measured by: when its page is ready, how its fill is changed, the fill's two values."""
+
+
+def measure_page(browser, url, app, changes):
+    """A fresh page of ``app`` (a key of APPS) at ``url``: the context and page, left open, the seconds until
+    it was ready, and ``changes`` fill changes redrawn [s], the fill alternating between its two values."""
+    ready, change, values = APPS[app]
     context = browser.new_context(viewport={"width": 1366, "height": 768})
     page = context.new_page()
     page.goto(url)
     page.wait_for_function(ready, timeout=60_000)
     seconds = page.evaluate("() => performance.now()") / 1000
-    return context, page, seconds
+    page.wait_for_timeout(500)
+    redrawn = [page.evaluate(change, values[index % 2])[1] / 1000 for index in range(changes)]
+    return context, page, seconds, redrawn
 
 
 def main():
@@ -81,13 +90,8 @@ def main():
             with sync_playwright() as playwright:
                 browser = playwright.chromium.launch(executable_path=CHROMIUM, args=ARGS)
                 for round_ in range(args.rounds + 1):
-                    for name, url, ready, change, values in (
-                            ("baseline", baseline.url, BASELINE_READY, BASELINE_CHANGE, (2.0, 3.0)),
-                            ("dashboard", dashboard.url, READY, CHANGE, (60.0, 70.0))):
-                        context, page, seconds = page_ready(browser, url, ready)
-                        page.wait_for_timeout(500)
-                        changes = [page.evaluate(change, values[index % 2])[1] / 1000
-                                   for index in range(args.changes)]
+                    for name, url in (("baseline", baseline.url), ("dashboard", dashboard.url)):
+                        context, page, seconds, changes = measure_page(browser, url, name, args.changes)
                         if name == "dashboard":
                             steps = page.evaluate(DRAG, 20)
                         context.close()
