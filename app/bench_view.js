@@ -80,6 +80,10 @@ class BenchPlayer {
     this.buffer = {};
     this.length = 0;
     this.shown = 0;
+    this.version = 0;
+    this.ghost = {rows: {}, count: 0, version: 0};
+    this.synced = new Map();
+    this.outOfView = new Set();
     this.status = "ready";
     this.t = 0;
     this.speed = model.speed;
@@ -136,10 +140,14 @@ class BenchPlayer {
     const {Document} = window.Bokeh.require("document");
     this.doc = Document.from_json(JSON.parse(this.model.spec).doc);
     const named = (name) => this.doc.get_model_by_name(name);
-    this.live = named("live");
     this.energySource = named("energy_live");
-    this.columns = new Map([this.live, this.energySource].map((source) => [source, Object.keys(source.data)]));
-    this.ghost = named("ghost");
+    this.runFigures = [...this.doc.all_models].filter((m) => m.type === "Figure" && m.name !== "characteristic");
+    // What each played figure draws from: a run plot its live and ghost sources, the energy plot its own.
+    this.played = new Map(this.runFigures.map((figure) => [figure, figure.name === "energy" ? [this.energySource] :
+      [named(`live-${figure.name}`), named(`ghost-${figure.name}`)]]));
+    this.liveSources = new Set([...this.played.values()].map(([live]) => live));
+    this.ghostSources = new Set([...this.played.values()].flatMap(([, ghost]) => (ghost ? [ghost] : [])));
+    this.columns = new Map([...this.played.values()].flat().map((source) => [source, Object.keys(source.data)]));
     this.measured = named("measured");
     this.events = named("events");
     this.plug = named("plug_limit");
@@ -150,7 +158,6 @@ class BenchPlayer {
     this.energyRange = named("energy_time_range");
     this.timeRange.change.connect(() => this.followTime());
     this.characteristicFigure = named("characteristic");
-    this.runFigures = [...this.doc.all_models].filter((m) => m.type === "Figure" && m.name !== "characteristic");
     this.scaled = [...this.doc.all_models].filter((m) => m.type === "GlyphRenderer" && m.tags.length > 0);
     this.measuredLegend = [...this.doc.all_models].filter((m) => m.type === "LegendItem" &&
                                                           (m.name ?? "").endsWith("-measured"));
@@ -191,16 +198,19 @@ class BenchPlayer {
   }
 
   paintOnlyInView() {
-    // A plot scrolled out of view, or hidden, is not painted (Bokeh's pause): at 1366×768 a change of the run
-    // or a frame of the playback paints the two plots in view, not all five.  Back in view, it paints what
-    // its sources hold by then.
-    const paused = new Set();
+    // A plot scrolled out of view, or hidden, is neither filled nor painted (Bokeh's pause): at 1366×768 a
+    // change of the run or a frame of the playback fills and paints the two plots in view, not all five.  Back
+    // in view, it catches up with the run, then paints.
     this.viewport = new IntersectionObserver((entries) => {
       for (const {target, isIntersecting} of entries) {
         const view = this.plotViews.get(target);
-        if (isIntersecting && paused.delete(view)) view.unpause();
-        else if (!isIntersecting && !paused.has(view)) {
-          paused.add(view);
+        const figure = view.model;
+        if (isIntersecting && this.outOfView.delete(figure)) {
+          for (const source of this.played.get(figure) ?? []) this.sync(source);
+          if (figure === this.characteristicFigure) this.drawCharacteristic();
+          view.unpause();
+        } else if (!isIntersecting && !this.outOfView.has(figure)) {
+          this.outOfView.add(figure);
           view.pause();
         }
       }
@@ -231,10 +241,13 @@ class BenchPlayer {
       }
       for (const renderer of figure.renderers) {
         const glyph = renderer.glyph;
-        if (glyph.type !== "Line" || renderer.data_source !== this.live) continue;
+        if (glyph.type !== "Line" || !this.liveSources.has(renderer.data_source)) continue;
         glyph.line_width = on ? 4 : 2;
       }
     }
+    // Those shown again, should the viewport not have seen them hidden.
+    this.syncInView();
+    this.drawCharacteristic();
     this.drawLegends();
     this.fitRanges();
   }
@@ -357,7 +370,7 @@ class BenchPlayer {
     this.energyButton.setAttribute("aria-pressed", String(shown));
     for (const name of ["energy", "energy-legend-html"]) this.doc.get_model_by_name(name).visible = shown;
     if (shown) {
-      this.setShown(this.shown);
+      this.syncInView();
       this.followTime();
       this.fitRanges();
     }
@@ -452,10 +465,8 @@ class BenchPlayer {
     return this.length > 0 ? this.buffer.time_s[this.length - 1] : 0;
   }
 
-  shownSources() {
-    // Each source gets only its own columns, and the energy plot's only while it is shown: every column
-    // a source holds is copied and indexed again with each change of the run.
-    return this.energyShown() ? [this.live, this.energySource] : [this.live];
+  inView(figure) {
+    return figure.visible && !this.outOfView.has(figure);
   }
 
   energyShown() {
@@ -463,23 +474,42 @@ class BenchPlayer {
   }
 
   setShown(count) {
-    for (const source of this.shownSources()) {
-      const data = {};
-      for (const name of this.columns.get(source)) data[name] = (this.buffer[name] ?? []).slice(0, count);
-      source.data = data;
-    }
     this.shown = count;
+    this.version += 1;
+    this.syncInView();
   }
 
   reveal(time) {
     const count = rowsUpTo(this.buffer.time_s, time, this.shown);
     if (count <= this.shown) return;
-    for (const source of this.shownSources()) {
-      const rows = {};
-      for (const name of this.columns.get(source)) rows[name] = this.buffer[name].slice(this.shown, count);
-      source.stream(rows);
-    }
     this.shown = count;
+    this.syncInView();
+  }
+
+  rowsOf(source) {
+    // A played source shows the first `count` of its `rows`; what it holds stays theirs while `version` does.
+    if (this.liveSources.has(source)) return {rows: this.buffer, count: this.shown, version: this.version};
+    if (this.ghostSources.has(source)) return this.ghost;
+    return null;
+  }
+
+  syncInView() {
+    for (const [figure, sources] of this.played) {
+      if (this.inView(figure)) for (const source of sources) this.sync(source);
+    }
+  }
+
+  sync(source) {
+    // Catch up: stream the rows shown since, or set them anew once the rows they came from have changed.
+    const {rows, count, version} = this.rowsOf(source);
+    const synced = this.synced.get(source) ?? {version: null, count: 0};
+    if (synced.version === version && synced.count === count) return;
+    const from = synced.version === version && synced.count < count ? synced.count : 0;
+    const part = {};
+    for (const name of this.columns.get(source)) part[name] = (rows[name] ?? []).slice(from, count);
+    if (from > 0) source.stream(part);
+    else source.data = part;
+    this.synced.set(source, {version, count});
   }
 
   revealEvents(force = false) {
@@ -495,10 +525,8 @@ class BenchPlayer {
   }
 
   keepAsGhost() {
-    // The previous run as it was shown: its rows are here already. Copies, since streaming grows the live ones.
-    const data = {};
-    for (const name of Object.keys(this.ghost.data)) data[name] = Array.from(this.live.data[name] ?? []);
-    this.ghost.data = data;
+    // The previous run as it was shown: its rows are here already (a new run comes in a new buffer).
+    this.ghost = {rows: this.buffer, count: this.shown, version: this.ghost.version + 1};
   }
 
   copyMeasured() {
@@ -553,12 +581,15 @@ class BenchPlayer {
         const field = renderer.glyph?.y?.field;
         if (field === undefined || !renderer.visible) continue;
         const source = renderer.data_source;
-        const played = source === this.live || source === this.energySource;
-        const values = played ? this.buffer[field] : source.data[field];
+        const played = this.rowsOf(source);
+        const values = (played === null ? source.data : played.rows)[field] ?? [];
+        // The whole run, but the ghost only as it was shown.
+        const end = this.ghostSources.has(source) ? Math.min(played.count, values.length) : values.length;
         const factor = renderer.glyph.y.transform ? renderer.glyph.y.transform.compute(1) : 1;
         const [low, high] = bounds.get(renderer.y_range_name) ?? [Infinity, -Infinity];
         let [min, max] = [low, high];
-        for (const value of values ?? []) {
+        for (let row = 0; row < end; row++) {
+          const value = values[row];
           if (Number.isFinite(value)) {
             min = Math.min(min, value * factor);
             max = Math.max(max, value * factor);
@@ -787,7 +818,7 @@ class BenchPlayer {
   }
 
   drawCharacteristic() {
-    if (this.shown === 0) return;
+    if (this.shown === 0 || !this.inView(this.characteristicFigure)) return;  // drawn once in view
     const row = this.shown - 1;
     const pump = this.buffer.pump_speed_rpm[row];
     const reference = this.model.characteristic.data;

@@ -15,7 +15,14 @@ change of the run).  Each figure's legend is therefore kept off the figure,
 in the tags of the Div above it, where the browser shows its items as HTML
 buttons; a click hides or shows their lines.
 
-Names are the browser's handles: sources ``live``, ``energy_live``, ``ghost``, ``measured``,
+Sources: each run plot has its own, ``live-<plot>`` and ``ghost-<plot>``, with
+the time and its own columns.  Bokeh copies and indexes every column a source
+holds for each renderer drawing from it whenever its data change, so the
+browser fills a plot's sources only while the plot is in view
+(``bench_view.js``, ``syncInView``): a change of the run costs the plots
+on screen, not all of them.
+
+Names are the browser's handles: sources ``live-<plot>``, ``ghost-<plot>``, ``energy_live``, ``measured``,
 ``events``, ``phases`` (a lesson's, shaded), ``plug_limit``, ``characteristic_curve``, ``operating_point``;
 the live renderers carry their column's name; scaled renderers carry the
 tag of their unit kind; transforms are named ``kind:unit``.
@@ -88,6 +95,10 @@ class RunPlot(NamedTuple):
     def every_line(self):
         return (*self.lines, *self.right_lines)
 
+    @property
+    def columns(self):
+        return ("time_s", *(column for column, _, _ in self.every_line))
+
 
 # c2 and slip share a plot (on two axes): one canvas fewer to lay out and paint, and slip drives c2.
 RUN_PLOTS = (
@@ -132,9 +143,9 @@ class _Builder:
         self.height = height
         self.transforms = {kind: {unit: _scale(kind, unit) for unit in units} for kind, units in UNITS.items()}
         energy = ("time_s", *STACKED, ENERGY_IN)
+        per_plot = [(f"{kind}-{plot.key}", plot.columns) for plot in RUN_PLOTS for kind in ("live", "ghost")]
         self.sources = {name: ColumnDataSource({column: [] for column in columns}, name=name)
-                        for name, columns in (("live", PLOTTED), ("ghost", PLOTTED), ("measured", PLOTTED),
-                                              ("energy_live", energy))}
+                        for name, columns in (*per_plot, ("measured", PLOTTED), ("energy_live", energy))}
         self.events = ColumnDataSource({"time_s": [], "label": []}, name="events")
         self.phases = ColumnDataSource({"start_s": [], "end_s": [], "label": []}, name="phases")
         self.x_range = Range1d(0.0, 6.0, name="time_range")
@@ -167,13 +178,13 @@ class _Builder:
         fig.add_glyph(self.phases, VStrip(x0="start_s", x1="end_s", fill_color="#ffd54f", fill_alpha=0.22,
                                           line_alpha=0.0))
         fig.add_glyph(self.events, VSpan(x="time_s", line_color="#888888", line_dash="dotted"))
-        self._lines(fig, plot, self.sources["ghost"], lambda y, colour: Line(
+        self._lines(fig, plot, self.sources[f"ghost-{plot.key}"], lambda y, colour: Line(
             x="time_s", y=y, line_color=colour, line_alpha=0.25, line_width=2, line_dash="dashed"))
         dots = self._lines(fig, plot, self.sources["measured"], lambda y, colour: Scatter(
             x="time_s", y=y, size=3, fill_color=colour, line_color="#000000", line_alpha=0.4, fill_alpha=0.5))
         for renderer in dots:
             renderer.visible = False  # until a recording comes: a hidden renderer costs no frame
-        live = self._lines(fig, plot, self.sources["live"], lambda y, colour: Line(
+        live = self._lines(fig, plot, self.sources[f"live-{plot.key}"], lambda y, colour: Line(
             x="time_s", y=y, line_color=colour, line_width=2))
         for renderer, (column_name, _, _) in zip(live, plot.every_line, strict=True):
             renderer.name = column_name

@@ -43,16 +43,24 @@ VISUALLY_HIDDEN = (":host .bk-slider-title {position: absolute; width: 1px; heig
 not shown."""
 
 
-class NumberInput(pn.widgets.FloatInput):
-    """A typed number, sent at once: Panel otherwise holds every change back 50 ms to merge bursts."""
+ANSWER_AFTER_ACK_MS = 3
+"""How long the server waits before handling a typed change [ms] (Panel's default: 50 ms, to merge bursts).
 
-    _debounce = 0
+Not 0: Bokeh acknowledges each change the page sends, and with no wait Panel handles the change between the
+frames of that acknowledgement, which holds the websocket's write lock; the answer then finds the lock taken
+and Panel sends it 10 ms later.  The acknowledgement is written within about a millisecond."""
+
+
+class NumberInput(pn.widgets.FloatInput):
+    """A typed number, sent (nearly) at once: see ANSWER_AFTER_ACK_MS."""
+
+    _debounce = ANSWER_AFTER_ACK_MS
 
 
 class Choice(pn.widgets.Select):
-    """A select whose choice is sent at once (see NumberInput)."""
+    """A select whose choice is sent (nearly) at once: see ANSWER_AFTER_ACK_MS."""
 
-    _debounce = 0
+    _debounce = ANSWER_AFTER_ACK_MS
 
 
 class Slider(pn.widgets.FloatSlider):

@@ -33,6 +33,16 @@ def home(tmp_path_factory):
     return tmp_path_factory.mktemp("home")
 
 
+VIEWPORT = {"width": 1280, "height": 2400}
+"""Every plot of the page in view: a plot out of view is filled and painted only once scrolled into view
+(bench_view.js); the tests of that open pages of their own size."""
+
+
+@pytest.fixture(scope="session")
+def browser_context_args(browser_context_args):
+    return {**browser_context_args, "viewport": VIEWPORT}
+
+
 @pytest.fixture(scope="session")
 def browser_type_launch_args(browser_type_launch_args, home):
     args = {**browser_type_launch_args, "args": CHROMIUM_ARGS, "env": {**os.environ, "HOME": str(home)}}
@@ -138,7 +148,12 @@ def named(name):
     return f"window.Bokeh.documents.map((d) => d.get_model_by_name('{name}')).find((m) => m)"
 
 
-LIVE = f"{named('turbine_speed_rpm')}.data_source"
+def live(name):
+    """JavaScript for the live data source of the line of column ``name`` (each plot has its own)."""
+    return f"{named(name)}.data_source"
+
+
+LIVE = live("turbine_speed_rpm")
 ALL_MODELS = "window.Bokeh.documents.flatMap((d) => [...d.all_models])"
 
 
@@ -149,10 +164,14 @@ def wait_for_data(page):
                            f"window.Bokeh.index.find_one({named('turbine_speed_rpm')})?.has_finished() === true")
 
 
-def column(page, name, source=LIVE):
-    """A column of the live data source, as the browser holds it."""
+def column(page, name, source=None):
+    """A column as the browser holds it: by default from the live source of its line (the time: the speeds')."""
+    source = source or (LIVE if name == "time_s" else live(name))
     return page.evaluate(f"() => Array.from({source}.data['{name}'])")
 
 
 def ghost_column(page, name):
-    return column(page, name, source=named("ghost"))
+    """A column of the ghost (the previous run as it was shown), from the source of its dashed line."""
+    return column(page, name, source=f"{ALL_MODELS}.find((m) => m.type === 'GlyphRenderer' && "
+                                     f"m.data_source.name?.startsWith('ghost-') && m.glyph.y.field === '{name}')"
+                                     ".data_source")

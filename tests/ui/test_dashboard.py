@@ -9,7 +9,9 @@ from playwright.sync_api import expect
 
 from model import simulate
 from model.schema import REQUIRED_COLUMNS
-from tests.ui.conftest import ALL_MODELS, LIVE, column, ghost_column, named, wait_for_data
+from tests.ui.conftest import ALL_MODELS, LIVE, column, ghost_column, live, named, wait_for_data
+
+TORQUES = live("turbine_torque_Nm")
 
 
 def rows(page):
@@ -50,7 +52,7 @@ def test_changing_the_fill_recomputes_the_curves(dashboard):
     fill.fill("60")
     fill.press("Enter")
     dashboard.wait_for_function(
-        f"() => {LIVE}.data.turbine_torque_Nm[{LIVE}.data.turbine_torque_Nm.length - 1] !== {before[-1]}")
+        f"() => {TORQUES}.data.turbine_torque_Nm[{TORQUES}.data.turbine_torque_Nm.length - 1] !== {before[-1]}")
     after = column(dashboard, "turbine_torque_Nm")
     expected = simulate("braking", fill=0.6)["turbine_torque_Nm"]
     assert len(after) == len(expected) and abs(after[-1] - expected[-1]) < 1e-6
@@ -176,7 +178,7 @@ def test_a_change_reaches_the_browser_as_one_message(page, server):
     fill = page.get_by_label("Oil fill [%]", exact=True)
     fill.fill("60")
     fill.press("Enter")
-    page.wait_for_function(f"() => {LIVE}.data.turbine_torque_Nm.at(-1) !== {before}")
+    page.wait_for_function(f"() => {TORQUES}.data.turbine_torque_Nm.at(-1) !== {before}")
     # A barrier: the server handles a page's messages in order, so its answer to a later change (the playback
     # speed, which sends no data) comes after everything the fill change sent.
     speed = page.get_by_label("Playback speed [× real time]")
@@ -230,14 +232,14 @@ def test_dragging_a_slider_redraws_while_it_moves(dashboard):
     drawn = [column(dashboard, "turbine_torque_Nm")[-1]]
     for step in range(1, 5):
         dashboard.mouse.move(x - 12 * step, y)
-        dashboard.wait_for_function(f"() => {LIVE}.data.turbine_torque_Nm.at(-1) !== {drawn[-1]}")
+        dashboard.wait_for_function(f"() => {TORQUES}.data.turbine_torque_Nm.at(-1) !== {drawn[-1]}")
         drawn.append(column(dashboard, "turbine_torque_Nm")[-1])
     dashboard.mouse.up()
     assert len(set(drawn)) == 5, "every step of the drag was redrawn while the mouse was down"
     fill = float(dashboard.get_by_label("Oil fill [%]", exact=True).input_value())
     assert fill < 80.0
     dashboard.wait_for_function(
-        f"() => Math.abs({LIVE}.data.turbine_torque_Nm.at(-1) - "
+        f"() => Math.abs({TORQUES}.data.turbine_torque_Nm.at(-1) - "
         f"{simulate('braking', fill=fill / 100)['turbine_torque_Nm'][-1]}) < 1e-9")
     dashboard.wait_for_function(f"() => Number(new URLSearchParams(location.search).get('fill')) === {fill}")
     dashboard.wait_for_timeout(1000)

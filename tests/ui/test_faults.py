@@ -13,8 +13,10 @@ import pytest
 from playwright.sync_api import expect
 
 from tests.test_importer import ROOT
-from tests.ui.conftest import ALL_MODELS, LIVE, SLOW_WORKERS, wait_for_data
+from tests.ui.conftest import ALL_MODELS, LIVE, SLOW_WORKERS, VIEWPORT, live, wait_for_data
 from tests.ui.test_measured import OVERLAY_ROWS, open_card, upload
+
+TORQUES = live("turbine_torque_Nm")
 
 REDRAW_BOUND_S = 1.5
 """A change redrawn in another session, bounded wide for a loaded CI machine: parsing the 19 MiB file on the
@@ -41,7 +43,7 @@ BenchSession.act = act
 
 
 def open_page(browser, url):
-    page = browser.new_context().new_page()
+    page = browser.new_context(viewport=VIEWPORT).new_page()
     page.set_default_timeout(30_000)
     page.goto(url)
     wait_for_data(page)
@@ -57,12 +59,12 @@ def wait_for_status(server, seconds, **expected):
 
 def change_fill_and_time_the_redraw(page, percent):
     """Seconds from entering a new fill to its run's last row in the page's curves."""
-    last = page.evaluate(f"() => {LIVE}.data.turbine_torque_Nm.at(-1)")
+    last = page.evaluate(f"() => {TORQUES}.data.turbine_torque_Nm.at(-1)")
     fill = page.get_by_label("Oil fill [%]", exact=True)
     fill.fill(str(percent))
     start = time.monotonic()
     fill.press("Enter")
-    page.wait_for_function(f"() => {LIVE}.data.turbine_torque_Nm.at(-1) !== {last}", polling=10)
+    page.wait_for_function(f"() => {TORQUES}.data.turbine_torque_Nm.at(-1) !== {last}", polling=10)
     return time.monotonic() - start
 
 

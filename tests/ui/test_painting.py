@@ -1,9 +1,11 @@
 """What the page spares Bokeh (app/bench_view.js), checked against Bokeh's own painting and styles."""
 
+import numpy as np
 import pytest
 from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
 
-from tests.ui.conftest import LIVE, wait_for_data
+from model import simulate
+from tests.ui.conftest import column, live, wait_for_data
 
 VIEW = """(name) => window.Bokeh.index.find_one(
     window.Bokeh.documents.map((d) => d.get_model_by_name(name)).find((m) => m))"""
@@ -60,15 +62,20 @@ def test_a_plot_out_of_view_waits_and_paints_the_present_run_once_scrolled_in(br
     paused = {name: page.evaluate(PAUSED, name) for name in names}
     assert paused == {"speeds": False, "torques": True, "characteristic": True, "energy": True}
 
-    before = page.evaluate(f"() => {LIVE}.data.turbine_torque_Nm.at(-1)")
+    before = column(page, "turbine_torque_Nm")
+    expected = simulate("braking", fill=0.55)
     fill = page.get_by_label("Oil fill [%]", exact=True)
     fill.fill("55")
     fill.press("Enter")
-    page.wait_for_function(f"() => {LIVE}.data.turbine_torque_Nm.at(-1) !== {before}")
+    page.wait_for_function(f"() => Math.abs({live('pump_speed_rpm')}.data.pump_speed_rpm.at(-1) - "
+                           f"{float(expected['pump_speed_rpm'][-1])!r}) < 1e-9")
     assert page.evaluate(PAUSED, "torques"), "the torques plot, out of view, is not painted"
+    assert column(page, "turbine_torque_Nm") == before, "nor filled"
     torques = page.evaluate_handle(f"() => ({VIEW})('torques').el")
     torques.scroll_into_view_if_needed()
     page.wait_for_function(f"() => !({PAUSED})('torques')")
+    np.testing.assert_allclose(column(page, "turbine_torque_Nm"), expected["turbine_torque_Nm"], rtol=1e-12,
+                               err_msg="in view, the plot holds the present run")
     shown = _settled(page, torques)
     # Bokeh paints the plot afresh from what its sources hold now: the same picture, if the plot
     # painted the present run when it came into view.

@@ -7,7 +7,7 @@ import numpy as np
 from app.state import scenario_for
 from model import simulate
 from model.scenario import Event
-from tests.ui.conftest import LIVE, column, named, wait_for_data
+from tests.ui.conftest import LIVE, column, live, named, wait_for_data
 
 COUNT_SENT = """
 window.__sent = [];
@@ -40,9 +40,9 @@ def play_to_the_end(page, rows):
 
 def watch_what_is_shown(page):
     """From now on, keep a copy of the curves as shown at the moment a run arrives from the server."""
-    names = ", ".join(f"'{name}'" for name in (*PLOTTED, "time_s"))
+    copies = ", ".join(f"'{name}': Array.from({live(name)}.data.{name})" for name in PLOTTED)
     page.evaluate(f"""() => {{ {named('run_rows')}.change.connect(() => {{
-      window.__shown = Object.fromEntries([{names}].map((n) => [n, Array.from({LIVE}.data[n])])); }}); }}""")
+      window.__shown = {{ {copies}, time_s: Array.from({LIVE}.data.time_s) }}; }}); }}""")
 
 
 def assert_shown_equals(page, expected, shown_before):

@@ -8,7 +8,7 @@ VIEW = f"""() => ({{
   visible: Object.fromEntries(['speeds', 'fluid', 'torques', 'temperature', 'characteristic']
     .map((name) => [name, {named('speeds')}.document.get_model_by_name(name).visible])),
   widths: {ALL_MODELS}.filter((m) => m.type === 'GlyphRenderer' && m.glyph.type === 'Line'
-    && m.data_source === {named('live')} && m.visible).map((m) => m.glyph.line_width.value ?? m.glyph.line_width),
+    && m.data_source.name?.startsWith('live-') && m.visible).map((m) => m.glyph.line_width.value ?? m.glyph.line_width),
   title: {named('speeds')}.title.text_font_size,
 }})"""
 
