@@ -65,7 +65,33 @@ function spareStyleRecalcs() {
   }
 }
 
+function spareRecomputedIndices() {
+  // Bokeh computes the rows a renderer draws again on each of the two signals that new data send: here
+  // every renderer draws every row, so while the number of rows holds, they are the rows it has (0.3 ms a
+  // renderer, ten renderers a change).
+  const view = window.Bokeh?.require?.("models/sources/cds_view")?.CDSViewView?.prototype;
+  const compute = view?.compute_indices;
+  if (!compute) return;
+  view.compute_indices = function () {
+    const {model} = this;
+    const rows = this.parent.data_source.get_value().get_length() ?? 1;
+    const indices = model.properties.indices.is_unset ? null : model.indices;
+    if (model.filter.type === "AllIndices" && indices?.size === rows && indices.count === rows) return;
+    compute.call(this);
+  };
+}
+
 spareStyleRecalcs();
+spareRecomputedIndices();
+
+const NO_ROWS = new Float64Array(0);
+
+function joined(head, tail) {
+  const column = new Float64Array(head.length + tail.length);
+  column.set(head);
+  column.set(tail, head.length);
+  return column;
+}
 
 function rowsUpTo(times, time, from = 0) {
   let index = from;
@@ -177,7 +203,6 @@ class BenchPlayer {
     m.measured.change.connect(() => this.copyMeasured());
     m.characteristic.change.connect(() => this.drawCharacteristic(true));
     this.legends = [...this.doc.all_models].filter((m) => m.type === "Legend");
-    m.run_events.change.connect(() => this.revealEvents(true));
     this.rememberEnglish();
     // The figures arrive in English, the bar's buttons in the page's language already.
     if (Object.keys(this.model.words).length > 0) this.applyWords();
@@ -199,8 +224,10 @@ class BenchPlayer {
 
   paintOnlyInView() {
     // A plot scrolled out of view, or hidden, is neither filled nor painted (Bokeh's pause): at 1366×768 a
-    // change of the run or a frame of the playback fills and paints the two plots in view, not all five.  Back
-    // in view, it catches up with the run, then paints.
+    // change of the run or a frame of the playback fills and paints the two plots in view, not all five.  Nor
+    // does the browser render it (content-visibility): each of its two canvases otherwise cost every frame
+    // of the page about 2 ms more to commit, painted or not (measured: 17 ms a commit with all six plots'
+    // canvases, 6 ms with those in view).  Back in view, it catches up with the run, then paints.
     this.viewport = new IntersectionObserver((entries) => {
       for (const {target, isIntersecting} of entries) {
         const view = this.plotViews.get(target);
@@ -208,10 +235,12 @@ class BenchPlayer {
         if (isIntersecting && this.outOfView.delete(figure)) {
           for (const source of this.played.get(figure) ?? []) this.sync(source);
           if (figure === this.characteristicFigure) this.drawCharacteristic();
+          view.el.style.contentVisibility = "";
           view.unpause();
         } else if (!isIntersecting && !this.outOfView.has(figure)) {
           this.outOfView.add(figure);
           view.pause();
+          view.el.style.contentVisibility = "hidden";
         }
       }
     });
@@ -436,10 +465,14 @@ class BenchPlayer {
     const keep = d.keep === null || d.keep === undefined ? null : d.keep;
     if (keep === null && d.ghost) this.keepAsGhost();
     const cut = keep === null ? 0 : rowsUpTo(this.buffer.time_s ?? [], keep);
+    // Typed columns, views of the message's buffer, not copies: Bokeh looks through every element of a plain
+    // array for models whenever a source's data change, and skips typed ones (1.4 ms of a change, profiled).
+    const rows = ArrayBuffer.isView(packed) ? new Float64Array(packed.buffer, packed.byteOffset, packed.length) :
+      Float64Array.from(packed);
     const buffer = {};
     columns.forEach((name, index) => {
-      const values = Array.from(packed.slice(index * count, (index + 1) * count));
-      buffer[name] = (this.buffer[name] ?? []).slice(0, cut).concat(values);
+      const values = rows.subarray(index * count, (index + 1) * count);
+      buffer[name] = cut === 0 ? values : joined(this.buffer[name].subarray(0, cut), values);
     });
     this.buffer = buffer;
     this.length = buffer.time_s.length;
@@ -453,7 +486,9 @@ class BenchPlayer {
     } else if (this.shown > cut) {
       this.setShown(cut);
     }
-    this.plug.data = {time_s: [0, 1e6], oil_temperature_C: [d.plug_temperature, d.plug_temperature]};
+    if (this.plug.data.oil_temperature_C[0] !== d.plug_temperature) {
+      this.plug.data = {time_s: [0, 1e6], oil_temperature_C: [d.plug_temperature, d.plug_temperature]};
+    }
     this.timeRange.end = this.manual ? Math.max(30, this.t + 30) : this.end;
     this.revealEvents(true);
     this.fitRanges();
@@ -506,7 +541,7 @@ class BenchPlayer {
     if (synced.version === version && synced.count === count) return;
     const from = synced.version === version && synced.count < count ? synced.count : 0;
     const part = {};
-    for (const name of this.columns.get(source)) part[name] = (rows[name] ?? []).slice(from, count);
+    for (const name of this.columns.get(source)) part[name] = (rows[name] ?? NO_ROWS).subarray(from, count);
     if (from > 0) source.stream(part);
     else source.data = part;
     this.synced.set(source, {version, count});
@@ -519,9 +554,13 @@ class BenchPlayer {
     if (!force && count === this.events.data.time_s.length) return;
     // A setting's label, "set brake_torque = 10", keeps its identifier in every language.
     const label = (text) => (text.startsWith("set ") ? this.say("set") + text.slice(3) : this.say(text));
-    this.events.data = {time_s: Array.from(events.time_s).slice(0, count),
-                        label: Array.from(events.label).slice(0, count).map(label)};
-    this.eventCount = count;
+    const times = Array.from(events.time_s).slice(0, count);
+    const labels = Array.from(events.label).slice(0, count).map(label);
+    // The marks are in every run plot, five renderers to fill again: not when they are the ones shown.
+    const shown = this.events.data;
+    if (times.length === shown.time_s.length &&
+        times.every((time, index) => time === shown.time_s[index] && labels[index] === shown.label[index])) return;
+    this.events.data = {time_s: times, label: labels};
   }
 
   keepAsGhost() {

@@ -24,6 +24,7 @@ CSS_VARIABLES_SET = """() => {
   return set;
 }"""
 """Every CSS variable Bokeh would read a visual property from, that some stylesheet of the page sets."""
+BOX = "(el) => { const box = el.getBoundingClientRect(); return [box.width, box.height]; }"
 FONT_SIZES = """() => [...window.Bokeh.index.query((v) => v.model.type === "Figure")].map(
   (view) => [parseFloat(getComputedStyle(view.el).fontSize), view.base_font_size])"""
 
@@ -72,8 +73,10 @@ def test_a_plot_out_of_view_waits_and_paints_the_present_run_once_scrolled_in(br
     assert page.evaluate(PAUSED, "torques"), "the torques plot, out of view, is not painted"
     assert column(page, "turbine_torque_Nm") == before, "nor filled"
     torques = page.evaluate_handle(f"() => ({VIEW})('torques').el")
+    box = torques.evaluate(BOX)
     torques.scroll_into_view_if_needed()
     page.wait_for_function(f"() => !({PAUSED})('torques')")
+    assert torques.evaluate(BOX) == box, "the plot kept its size while the browser did not render it"
     np.testing.assert_allclose(column(page, "turbine_torque_Nm"), expected["turbine_torque_Nm"], rtol=1e-12,
                                err_msg="in view, the plot holds the present run")
     shown = _settled(page, torques)
