@@ -572,10 +572,21 @@ class BenchPlayer {
     const data = this.model.measured.data;
     this.measured.data = {...data};
     const any = (data.time_s?.length ?? 0) > 0;
+    if (any) this.putMeasuredOnFigures();
     for (const item of this.measuredLegend) item.visible = any;
     for (const renderer of this.measuredRenderers) renderer.visible = any;
     this.fitRanges();
     this.drawLegends();
+  }
+
+  putMeasuredOnFigures() {
+    // With the first recording (app/plots.py keeps them off): under the live lines.
+    for (const item of this.measuredLegend) {
+      const figure = this.doc.get_model_by_name(item.name.replace(/-measured$/, ""));
+      if (figure.renderers.includes(item.renderers[0])) continue;
+      const at = figure.renderers.findIndex((renderer) => this.liveSources.has(renderer.data_source));
+      figure.renderers = [...figure.renderers.slice(0, at), ...item.renderers, ...figure.renderers.slice(at)];
+    }
   }
 
   drawLegends() {

@@ -6,9 +6,16 @@ import pytest
 from playwright.sync_api import expect
 
 from tests.test_importer import ROOT
-from tests.ui.conftest import named
+from tests.ui.conftest import ALL_MODELS, named
 
 OVERLAY_ROWS = f"() => {{ const source = {named('measured')}; return source ? source.data.time_s.length : 0; }}"
+DOTS_DRAWN = f"""() => {ALL_MODELS}.filter((m) => m.type === 'Figure' && !['energy', 'characteristic'].includes(m.name))
+  .every((figure) => {{
+    const dots = figure.renderers.filter((r) => r.data_source === {named('measured')});
+    const lines = figure.renderers.filter((r) => r.data_source.name === `live-${{figure.name}}`);
+    return dots.length === lines.length && dots.every((r) => r.visible &&
+      window.Bokeh.index.find_one(r)?.has_finished() === true); }})"""
+"""Every run plot draws the recording's dots, one renderer per line, shown and painted."""
 
 
 def open_card(page):
@@ -25,6 +32,7 @@ def upload(page, name):
 def test_upload_shows_overlay_and_metrics(dashboard):
     upload(dashboard, "synthetic-braking.csv")
     dashboard.wait_for_function(f"() => ({OVERLAY_ROWS})() === 551")
+    dashboard.wait_for_function(DOTS_DRAWN)
     expect(dashboard.get_by_text("'M_T' -> turbine_torque_Nm")).to_be_visible()
     expect(dashboard.locator("table").get_by_text("turbine_torque_Nm", exact=True)).to_be_visible()
     dashboard.get_by_role("button", name="Align automatically").click()
