@@ -185,7 +185,7 @@ class _Builder:
         self._lines(fig, plot, self.sources[f"ghost-{plot.key}"], lambda y, colour: Line(
             x="time_s", y=y, line_color=colour, line_alpha=0.25, line_width=2, line_dash="dashed"))
         # Off the figure, in the document by their legend item, till a recording comes: the page puts them on
-        # it then (bench_view.js, copyMeasured).  Ten renderers fewer to build took 60 ms off a page's load.
+        # it then (bench_view.js, copyMeasured): ten renderers fewer to build with every page (about 30 ms).
         dots = self._lines(fig, plot, self.sources["measured"], lambda y, colour: Scatter(
             x="time_s", y=y, size=3, fill_color=colour, line_color="#000000", line_alpha=0.4, fill_alpha=0.5),
             on_figure=False)
