@@ -233,8 +233,7 @@ class BenchPlayer {
         const view = this.plotViews.get(target);
         const figure = view.model;
         if (isIntersecting && this.outOfView.delete(figure)) {
-          for (const source of this.played.get(figure) ?? []) this.sync(source);
-          if (figure === this.characteristicFigure) this.drawCharacteristic();
+          this.catchUp(figure);
           view.el.style.contentVisibility = "";
           view.unpause();
         } else if (!isIntersecting && !this.outOfView.has(figure)) {
@@ -257,9 +256,11 @@ class BenchPlayer {
     const shown = this.model.present;
     const on = shown.length > 0;
     this.el.classList.toggle("presenting", on);
+    const shownAgain = [];
     for (const figure of [...this.runFigures, this.characteristicFigure]) {
       if (figure.name === "energy") continue;  // its own button
       const visible = !on || shown.includes(figure.name);
+      if (visible && !figure.visible) shownAgain.push(figure);
       figure.visible = visible;
       this.doc.get_model_by_name(`${figure.name}-legend-html`).visible = visible;
       figure.title.text_font_size = on ? "20px" : "13px";
@@ -274,9 +275,8 @@ class BenchPlayer {
         glyph.line_width = on ? 4 : 2;
       }
     }
-    // Those shown again, should the viewport not have seen them hidden.
-    this.syncInView();
-    this.drawCharacteristic();
+    // Should the viewport not have seen them hidden, it will not report them shown again.
+    for (const figure of shownAgain) this.catchUp(figure);
     this.drawLegends();
     this.fitRanges();
   }
@@ -502,6 +502,13 @@ class BenchPlayer {
 
   inView(figure) {
     return figure.visible && !this.outOfView.has(figure);
+  }
+
+  catchUp(figure) {
+    // A figure back in view gets what it missed meanwhile.
+    if (!this.inView(figure)) return;
+    for (const source of this.played.get(figure) ?? []) this.sync(source);
+    if (figure === this.characteristicFigure) this.drawCharacteristic();
   }
 
   energyShown() {

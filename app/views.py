@@ -48,7 +48,8 @@ ANSWER_AFTER_ACK_MS = 3
 
 Not 0: Bokeh acknowledges each change the page sends, and with no wait Panel handles the change between the
 frames of that acknowledgement, which holds the websocket's write lock; the answer then finds the lock taken
-and Panel sends it 10 ms later.  The acknowledgement is written within about a millisecond."""
+and Panel sends it 10 ms later.  The acknowledgement was written 0.3-2.5 ms after the change arrived
+(timestamped on this machine)."""
 
 
 class NumberInput(pn.widgets.FloatInput):

@@ -1,8 +1,10 @@
 """Presentation mode for a projector, from its toggle and from ``?present=1``."""
 
+import numpy as np
 from playwright.sync_api import expect
 
-from tests.ui.conftest import ALL_MODELS, named, wait_for_data
+from model import simulate
+from tests.ui.conftest import ALL_MODELS, column, live, named, wait_for_data
 
 VIEW = f"""() => ({{
   visible: Object.fromEntries(['speeds', 'fluid', 'torques', 'temperature', 'characteristic']
@@ -30,5 +32,9 @@ def test_a_link_opens_the_projector_view_and_the_toggle_leaves_it(page, server):
     page.wait_for_function(f"() => {named('fluid')}.visible && {named('characteristic')}.visible")
     view = page.evaluate(VIEW)
     assert all(view["visible"].values()) and set(view["widths"]) == {2} and view["title"] == "13px"
+    # Hidden while the run changed, the fluid plot shows the present run again.
+    expected = simulate("runup")["fluid_velocity_m_s"]
+    page.wait_for_function(f"() => {live('fluid_velocity_m_s')}.data.fluid_velocity_m_s.length === {len(expected)}")
+    np.testing.assert_allclose(column(page, "fluid_velocity_m_s"), expected, rtol=1e-12)
     page.wait_for_function("() => new URLSearchParams(window.location.search).get('present') === '0'")
     expect(page.get_by_role("button", name="Projector", exact=True)).to_be_visible()
