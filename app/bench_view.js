@@ -10,6 +10,8 @@
 const EPS = 1e-9;
 const EXTEND_LEAD_S = 10;  // wall-clock seconds of a manual run left when the next stretch is asked for
 const CHARACTERISTIC_EVERY_MS = 100;
+const NEARBY_MARGIN = "25% 0px";  // a row within a quarter of the window's height above or below the view is built
+const LEGEND_HEIGHT_PX = 22;  // the place a legend not built yet holds (a figure holds its height)
 const STATUS_TEXT = {ready: "Ready", playing: "Playing", paused: "Paused", finished: "Finished"};
 const BENCH_ACTIONS = [["motor_on", "Motor on"], ["motor_off", "Motor off"], ["clutch_engage", "Clutch engage"],
                        ["clutch_release", "Clutch release"], ["brake_lock", "Brake lock"],
@@ -109,7 +111,6 @@ class BenchPlayer {
     this.version = 0;
     this.ghost = {rows: {}, count: 0, version: 0};
     this.synced = new Map();
-    this.outOfView = new Set();
     this.status = "ready";
     this.t = 0;
     this.speed = model.speed;
@@ -164,7 +165,7 @@ class BenchPlayer {
     // The figures get their words, units, layout and data before their views exist: each of those set on a
     // shown figure lays out and paints the page again (a legend's text alone cost 180 ms of a page's load).
     const {Document} = window.Bokeh.require("document");
-    this.doc = Document.from_json(JSON.parse(this.model.spec).doc);
+    this.doc = Document.from_json(JSON.parse(this.model.spec));
     const named = (name) => this.doc.get_model_by_name(name);
     this.energySource = named("energy_live");
     this.runFigures = [...this.doc.all_models].filter((m) => m.type === "Figure" && m.name !== "characteristic");
@@ -184,6 +185,7 @@ class BenchPlayer {
     this.energyRange = named("energy_time_range");
     this.timeRange.change.connect(() => this.followTime());
     this.characteristicFigure = named("characteristic");
+    this.outOfView = new Set([...this.runFigures, this.characteristicFigure]);  // till built (buildRows)
     this.scaled = [...this.doc.all_models].filter((m) => m.type === "GlyphRenderer" && m.tags.length > 0);
     this.measuredLegend = [...this.doc.all_models].filter((m) => m.type === "LegendItem" &&
                                                           (m.name ?? "").endsWith("-measured"));
@@ -213,21 +215,107 @@ class BenchPlayer {
     this.setUnits();
     this.setPresentation();
 
-    this.views = await window.Bokeh.require("embed/standalone").add_document_standalone(this.doc, plots);
-    for (const legend of this.legends) {
-      const view = this.views.find_one(this.doc.get_model_by_name(`${legend.name}-html`));
-      view?.el.addEventListener("click", (event) => this.toggleLegendItem(legend, event));
-    }
-    this.paintOnlyInView();
+    await this.buildRows(plots);
     document.addEventListener("keydown", this.onKey);
   }
 
-  paintOnlyInView() {
+  async buildRows(plots) {
+    // Each row (a figure, or the legend above it) is a root of the document, built into an element of its own:
+    // the rows in view first, painted with the run; the others once they come near the view, one task at a
+    // time.  At 1366×768 the page shows its plots about 170 ms sooner, and a page never scrolled builds three
+    // figures fewer (building them all at once after the first paint left the page garbage that V8 collected
+    // during the second change of the fill: 30 ms, measured).  A figure not built yet counts as out of view:
+    // once built, the viewport catches it up like any other.
+    const rows = this.doc.roots();
+    this.holders = new Map(rows.map((row) => [row, document.createElement("div")]));
+    plots.append(...this.holders.values());
+    const {ViewManager} = window.Bokeh.require("core/view_manager");
+    this.views = new ViewManager([], window.Bokeh.index);
+    this.doc.views_manager = this.views;
+    this.watchViewport();
+    const later = [];
+    let below = false;
+    for (const row of rows) {
+      below ||= row.visible && this.holders.get(row).getBoundingClientRect().top >= innerHeight;
+      if (below || !row.visible) {
+        later.push(row);
+        continue;
+      }
+      if (this.outOfView.delete(row)) this.catchUp(row);
+      await this.buildRow(row);
+    }
+    this.unbuilt = later;
+    this.toBuild = new Set();
+    const rowOf = new Map(later.map((row) => [this.holders.get(row), row]));
+    this.nearby = new IntersectionObserver((entries) => {
+      for (const {target, isIntersecting} of entries) if (isIntersecting) this.buildSoon(rowOf.get(target));
+    }, {rootMargin: NEARBY_MARGIN});
+    // The observer reports after the next frame is painted: the rows near the view are built after it.
+    for (const row of later) {
+      this.holdPlace(row);
+      row.properties.visible.change.connect(() => this.holdPlace(row));
+    }
+    const {notifications} = this.doc.config;
+    if (notifications != null) (await this.views.build_view(notifications)).build(plots);
+  }
+
+  holdPlace(row) {
+    // An unbuilt row holds its place, so that the page scrolls as far and the rows below it are where they
+    // will be; a hidden one is built once it is shown near the view (observed again, it reports itself).
+    if (!this.unbuilt.includes(row)) return;
+    const holder = this.holders.get(row);
+    holder.style.height = row.visible ? `${row.height ?? LEGEND_HEIGHT_PX}px` : "0";
+    this.nearby.unobserve(holder);
+    this.nearby.observe(holder);
+  }
+
+  buildSoon(row) {
+    // One row a task, top to bottom, so that a scroll that brings several goes on between them.
+    if (!row.visible || this.toBuild.has(row)) return;
+    this.toBuild.add(row);
+    if (this.toBuild.size > 1) return;
+    const next = async () => {
+      if (this.stopped) return;
+      const [first] = this.unbuilt.filter((row) => this.toBuild.has(row));
+      await this.buildRow(first);
+      this.toBuild.delete(first);
+      if (this.toBuild.size > 0) setTimeout(next, 0);
+    };
+    setTimeout(next, 0);
+  }
+
+  async buildRow(row) {
+    if (this.stopped) return;
+    const view = await this.views.build_view(row);
+    if (this.stopped) {
+      view.remove();
+      return;
+    }
+    const holder = this.holders.get(row);
+    if (this.unbuilt?.includes(row)) {
+      this.unbuilt.splice(this.unbuilt.indexOf(row), 1);
+      this.nearby.unobserve(holder);
+      holder.style.height = "";
+    }
+    const paused = this.outOfView.has(row);
+    if (paused) view.pause();
+    view.build(holder);
+    if (paused) view.el.style.contentVisibility = "hidden";
+    const legend = this.legends.find((legend) => `${legend.name}-html` === row.name);
+    if (legend) view.el.addEventListener("click", (event) => this.toggleLegendItem(legend, event));
+    if (this.played.has(row) || row === this.characteristicFigure) {
+      this.plotViews.set(view.el, view);
+      this.viewport.observe(view.el);
+    }
+  }
+
+  watchViewport() {
     // A plot scrolled out of view, or hidden, is neither filled nor painted (Bokeh's pause): at 1366×768 a
     // change of the run or a frame of the playback fills and paints the two plots in view, not all five.  Nor
     // does the browser render it (content-visibility): each of its two canvases otherwise cost every frame
     // of the page about 2 ms more to commit, painted or not (measured: 17 ms a commit with all six plots'
     // canvases, 6 ms with those in view).  Back in view, it catches up with the run, then paints.
+    this.plotViews = new Map();
     this.viewport = new IntersectionObserver((entries) => {
       for (const {target, isIntersecting} of entries) {
         const view = this.plotViews.get(target);
@@ -243,12 +331,6 @@ class BenchPlayer {
         }
       }
     });
-    this.plotViews = new Map();
-    for (const figure of [...this.runFigures, this.characteristicFigure]) {
-      const view = this.views.find_one(figure);
-      this.plotViews.set(view.el, view);
-      this.viewport.observe(view.el);
-    }
   }
 
   setPresentation() {
@@ -363,8 +445,10 @@ class BenchPlayer {
   }
 
   stop() {
+    this.stopped = true;
     document.removeEventListener("keydown", this.onKey);
     this.viewport?.disconnect();
+    this.nearby?.disconnect();
     if (this.frame !== null) cancelAnimationFrame(this.frame);
     this.frame = null;
     for (const view of this.views ?? []) view.remove();

@@ -1,9 +1,12 @@
 """The Bokeh figures of a run, built once per process and drawn by the browser, with no Panel import.
 
-The server never holds these figures.  ``figures_spec`` serialises them once
-(``bokeh.embed.json_item``); each page builds its own copy in the browser
-(``bench_view.js``), fills it from the data the server sends, and plays the
-run into it.  Every data source carries the model's column names
+The server never holds these figures.  ``figures_spec`` serialises them once,
+as a Bokeh document whose roots are the page's rows in their order (each
+figure under the Div of its legend); each page builds its own copy in the
+browser (``bench_view.js``), fills it from the data the server sends, and
+plays the run into it.  As separate roots, the rows in view are built and
+painted first, and the others once they come near the view.  Every data
+source carries the model's column names
 (``time_s``, ``turbine_speed_rpm``, ...) and values in the schema's units;
 the unit toggles only swap the transform that scales a glyph's field and
 the axis labels, so the data stay what the CSV download holds.
@@ -33,8 +36,8 @@ import json
 import math
 from typing import NamedTuple
 
-from bokeh.embed import json_item
-from bokeh.layouts import column
+from bokeh.document import Document
+from bokeh.embed.util import standalone_docs_json
 from bokeh.models import (
     ColumnDataSource,
     CustomJSTransform,
@@ -244,7 +247,8 @@ class _Builder:
         fig.legend.name = "characteristic-legend"
         return fig
 
-    def layout(self):
+    def rows(self):
+        """The page's rows, top to bottom: each figure under the Div of its legend."""
         figures = {plot.key: self.run_figure(plot) for plot in RUN_PLOTS}
         figures["speeds"].add_layout(LabelSet(x="time_s", y=4, y_units="screen", text="label", source=self.events,
                                               angle=math.pi / 2, text_font_size="8pt", x_offset=-3,
@@ -267,10 +271,14 @@ class _Builder:
             fig.center = [model for model in fig.center if not isinstance(model, Legend)]
             rows += [Div(name=f"{key}-legend-html", sizing_mode="stretch_width", margin=(4, 5, 0, 50),
                          visible=fig.visible, tags=legends), fig]
-        return column(*rows, sizing_mode="stretch_width")
+        return rows
 
 
 @functools.cache
 def figures_spec(height=210):
-    """The figures as the JSON text of ``bokeh.embed.json_item``, for the browser to build."""
-    return json.dumps(json_item(_Builder(height).layout()))
+    """The figures as the JSON text of a Bokeh document, one root per row, for the browser to build."""
+    document = Document()
+    for row in _Builder(height).rows():
+        document.add_root(row)
+    [document_json] = standalone_docs_json([document]).values()
+    return json.dumps(document_json)

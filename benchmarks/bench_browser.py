@@ -7,6 +7,9 @@ Serves the dashboard (``python -m app``) and the one-figure baseline app
 alternates between them ``--rounds`` times:
 
 - page ready: a fresh page, from ``goto`` until its data are in the browser and painted;
+- a plot scrolled to: the dashboard builds a plot below the first screen once it comes near the
+  view; from a scroll to the end of the page until the last plot is built and painted (the dashboard
+  only);
 - change redrawn: the oil fill (the baseline's one input) set in the page, until
   the new run has arrived and a frame has been painted after it, ``--changes``
   times per page (2 by default: the first after the load, and one more);
@@ -54,6 +57,17 @@ DRAG = """async (steps) => {
   return times;
 }"""
 """Move the fill slider down one percent at a time, each step once the previous is drawn [ms per step]."""
+SCROLLED_TO = """async () => {
+  const last = window.Bokeh.documents.map((d) => d.get_model_by_name('characteristic')).find((m) => m);
+  const start = performance.now();
+  window.scrollTo(0, document.documentElement.scrollHeight);
+  return await new Promise((resolve) => {
+    const look = () => window.Bokeh.index.find_one(last)?.has_finished() ? resolve(performance.now() - start) :
+      requestAnimationFrame(look);
+    requestAnimationFrame(look);
+  });
+}"""
+"""Scroll to the end of the page; resolves when the last plot has been built and painted [ms]."""
 
 
 APPS = {"baseline": (BASELINE_READY, BASELINE_CHANGE, (2.0, 3.0)), "dashboard": (READY, CHANGE, (60.0, 70.0))}
@@ -85,7 +99,7 @@ def main():
         baseline = Server([sys.executable, str(ROOT / "benchmarks" / "baseline_app.py"), str(ports[1])], ports[1],
                           logs)
         figures = {name: {"ready": [], "change": []} for name in ("dashboard", "baseline")}
-        drag = []
+        drag, scrolled = [], []
         try:
             with sync_playwright() as playwright:
                 browser = playwright.chromium.launch(executable_path=CHROMIUM, args=ARGS)
@@ -94,6 +108,7 @@ def main():
                         context, page, seconds, changes = measure_page(browser, url, name, args.changes)
                         if name == "dashboard":
                             steps = page.evaluate(DRAG, 20)
+                            scrolled_to = page.evaluate(SCROLLED_TO)
                         context.close()
                         if round_ == 0:
                             continue  # the first round warms caches on both sides
@@ -101,6 +116,7 @@ def main():
                         figures[name]["change"] += changes
                         if name == "dashboard":
                             drag += [step / 1000 for step in steps]
+                            scrolled.append(scrolled_to / 1000)
                 browser.close()
         finally:
             dashboard.stop()
@@ -113,6 +129,8 @@ def main():
     if drag:
         print(f"  {'drag step':15} dashboard {1e3 * statistics.median(drag):7.0f} ms   (median of {len(drag)} "
               "steps, each sent once the previous was drawn)")
+        print(f"  {'plot scrolled to':15} dashboard {1e3 * statistics.median(scrolled):7.0f} ms   (from a scroll to "
+              "the end of the page until its last plot, built then, is painted)")
 
 
 if __name__ == "__main__":

@@ -5,11 +5,14 @@ import pytest
 from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
 
 from model import simulate
-from tests.ui.conftest import column, live, wait_for_data
+from tests.ui.conftest import VIEWPORT, column, live, named, wait_for_data
 
 VIEW = """(name) => window.Bokeh.index.find_one(
     window.Bokeh.documents.map((d) => d.get_model_by_name(name)).find((m) => m))"""
-PAUSED = f"(name) => ({VIEW})(name).is_paused"
+PAUSED = f"(name) => ({VIEW})(name)?.is_paused === true"
+BUILT = f"(name) => ({VIEW})(name) != null"
+SCROLL_HEIGHT = "() => document.documentElement.scrollHeight"
+FIGURES = "window.Bokeh.documents.flatMap((d) => [...d.all_models]).filter((m) => m.type === 'Figure')"
 CSS_VARIABLES_SET = """() => {
   const set = [];
   for (const view of window.Bokeh.index.query((v) => v.visuals != null)) {
@@ -48,12 +51,33 @@ def _settled(page, element):
     pytest.fail("the plot's picture never settled")
 
 
+def test_a_plot_below_the_view_is_built_once_scrolled_near_and_holds_its_place_till_then(browser, server):
+    page = browser.new_page(viewport={"width": 1366, "height": 768})
+    page.set_default_timeout(20_000)
+    page.goto(server)
+    wait_for_data(page)
+    page.wait_for_function(f"() => ({BUILT})('torques')")  # near the view: built after the first paint
+    _frames(page)
+    assert not page.evaluate(BUILT, "characteristic"), "the last plot, far below the view, is not built yet"
+    height = page.evaluate(SCROLL_HEIGHT)
+    page.evaluate("() => window.scrollTo(0, document.documentElement.scrollHeight)")
+    page.wait_for_function(f"() => ({VIEW})('characteristic')?.has_finished() === true")
+    curve = page.evaluate(f"() => Array.from({named('characteristic_curve')}.data.torque_Nm)")
+    assert len(curve) == 101 and max(curve) > 0, "built, it draws the run's characteristic"
+    assert abs(page.evaluate(SCROLL_HEIGHT) - height) < 40, "its place was held: the page did not grow"
+    assert not page.evaluate(BUILT, "energy"), "a hidden plot is built once shown"
+    page.get_by_role("button", name="Energy plot", exact=True).click()
+    page.evaluate("() => window.scrollTo(0, document.documentElement.scrollHeight)")
+    page.wait_for_function(f"() => ({VIEW})('energy')?.has_finished() === true")
+    page.close()
+
+
 def test_a_plot_out_of_view_waits_and_paints_the_present_run_once_scrolled_in(browser, server):
     page = browser.new_page(viewport={"width": 1366, "height": 768})
     page.set_default_timeout(20_000)
     page.goto(server)
     wait_for_data(page)
-    names = ["speeds", "torques", "characteristic", "energy"]
+    names = ["speeds", "torques"]
     where = (f"(names) => names.map((name) => [name, ({VIEW})(name).el.getBoundingClientRect().top, "
              f"({PAUSED})(name), window.Bokeh.documents.length])")
     try:
@@ -61,7 +85,7 @@ def test_a_plot_out_of_view_waits_and_paints_the_present_run_once_scrolled_in(br
     except PlaywrightTimeoutError:
         pytest.fail(f"the torques plot, out of view, was never paused: {page.evaluate(where, names)}")
     paused = {name: page.evaluate(PAUSED, name) for name in names}
-    assert paused == {"speeds": False, "torques": True, "characteristic": True, "energy": True}
+    assert paused == {"speeds": False, "torques": True}
 
     before = column(page, "turbine_torque_Nm")
     expected = simulate("braking", fill=0.55)
@@ -94,11 +118,14 @@ def test_a_plot_out_of_view_waits_and_paints_the_present_run_once_scrolled_in(br
 def test_no_stylesheet_sets_what_bokeh_would_draw_with_and_a_plots_font_size_holds(browser, server, query):
     """The page has Bokeh skip its CSS variables and read a plot's font size once: both must be what
     Bokeh would have read, in the normal and the presentation layout."""
-    page = browser.new_page(viewport={"width": 1366, "height": 768})
+    page = browser.new_page(viewport=VIEWPORT)  # every plot in view: all built, once the energy plot is shown
     page.set_default_timeout(20_000)
     page.goto(server + query)
     wait_for_data(page)
+    page.get_by_role("button", name="Energy plot", exact=True).click()
+    shown = page.evaluate(f"() => {FIGURES}.filter((figure) => figure.visible).map((figure) => figure.name)")
+    page.wait_for_function(f"(names) => names.every((name) => ({VIEW})(name)?.has_finished())", arg=shown)
     assert page.evaluate(CSS_VARIABLES_SET) == []
     sizes = page.evaluate(FONT_SIZES)
-    assert len(sizes) >= 6 and all(css == cached for css, cached in sizes), sizes
+    assert len(sizes) >= len(shown) >= 3 and all(css == cached for css, cached in sizes), sizes
     page.close()
