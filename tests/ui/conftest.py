@@ -34,8 +34,8 @@ def home(tmp_path_factory):
 
 
 VIEWPORT = {"width": 1280, "height": 2400}
-"""Every plot of the page in view: a plot out of view is filled and painted only once scrolled into view
-(bench_view.js); the tests of that open pages of their own size."""
+"""Every plot of the page in view: a plot below the view is built once scrolled near it, and filled and
+painted only once in view (bench_view.js); the tests of that open pages of their own size."""
 
 
 @pytest.fixture(scope="session")
