@@ -244,8 +244,8 @@ class BenchPlayer {
       if (this.outOfView.delete(row)) this.catchUp(row);
       await this.buildRow(row);
     }
-    this.unbuilt = later;
-    this.toBuild = new Set();
+    this.unbuilt = new Set(later);
+    this.building = Promise.resolve();
     const rowOf = new Map(later.map((row) => [this.holders.get(row), row]));
     this.nearby = new IntersectionObserver((entries) => {
       for (const {target, isIntersecting} of entries) if (isIntersecting) this.buildSoon(rowOf.get(target));
@@ -262,7 +262,7 @@ class BenchPlayer {
   holdPlace(row) {
     // An unbuilt row holds its place, so that the page scrolls as far and the rows below it are where they
     // will be; a hidden one is built once it is shown near the view (observed again, it reports itself).
-    if (!this.unbuilt.includes(row)) return;
+    if (!this.unbuilt.has(row)) return;
     const holder = this.holders.get(row);
     holder.style.height = row.visible ? `${row.height ?? LEGEND_HEIGHT_PX}px` : "0";
     this.nearby.unobserve(holder);
@@ -270,18 +270,11 @@ class BenchPlayer {
   }
 
   buildSoon(row) {
-    // One row a task, top to bottom, so that a scroll that brings several goes on between them.
-    if (!row.visible || this.toBuild.has(row)) return;
-    this.toBuild.add(row);
-    if (this.toBuild.size > 1) return;
-    const next = async () => {
-      if (this.stopped) return;
-      const [first] = this.unbuilt.filter((row) => this.toBuild.has(row));
-      await this.buildRow(first);
-      this.toBuild.delete(first);
-      if (this.toBuild.size > 0) setTimeout(next, 0);
-    };
-    setTimeout(next, 0);
+    // One row a task, in the order they come near (top to bottom), so that a scroll goes on between them.
+    if (!row.visible || !this.unbuilt.delete(row)) return;
+    this.nearby.unobserve(this.holders.get(row));
+    this.building = this.building.then(() => new Promise((next) => setTimeout(next, 0)))
+      .then(() => this.buildRow(row));
   }
 
   async buildRow(row) {
@@ -292,11 +285,7 @@ class BenchPlayer {
       return;
     }
     const holder = this.holders.get(row);
-    if (this.unbuilt?.includes(row)) {
-      this.unbuilt.splice(this.unbuilt.indexOf(row), 1);
-      this.nearby.unobserve(holder);
-      holder.style.height = "";
-    }
+    holder.style.height = "";  // the place it held
     const paused = this.outOfView.has(row);
     if (paused) view.pause();
     view.build(holder);

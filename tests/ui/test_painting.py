@@ -78,7 +78,7 @@ def test_a_plot_out_of_view_waits_and_paints_the_present_run_once_scrolled_in(br
     page.goto(server)
     wait_for_data(page)
     names = ["speeds", "torques"]
-    where = (f"(names) => names.map((name) => [name, ({VIEW})(name).el.getBoundingClientRect().top, "
+    where = (f"(names) => names.map((name) => [name, ({VIEW})(name)?.el.getBoundingClientRect().top, "
              f"({PAUSED})(name), window.Bokeh.documents.length])")
     try:
         page.wait_for_function(f"() => ({PAUSED})('torques')")  # the viewport's first report
