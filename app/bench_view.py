@@ -71,13 +71,16 @@ class BenchView(pn.viewable.Viewer):
     def __init__(self, **params):
         super().__init__(**params)
         self.canvas = BenchCanvas(
-            spec=figures_spec(), schematic=asset("bench.svg").read_text(encoding="utf-8"),
+            spec=figures_spec(),
+            schematic=asset("bench.svg").read_text(encoding="utf-8"),
             run=ColumnDataSource({"packed": []}, name="run_rows"),
             run_events=ColumnDataSource(event_data([]), name="run_events"),
             measured=ColumnDataSource(run_data(columns=PLOTTED), name="measured_rows"),
-            characteristic=ColumnDataSource({"slip": [], "torque_Nm": [], "compared_torque_Nm": []},
-                                            name="characteristic_rows"),
-            sizing_mode="stretch_width")
+            characteristic=ColumnDataSource(
+                {"slip": [], "torque_Nm": [], "compared_torque_Nm": []}, name="characteristic_rows"
+            ),
+            sizing_mode="stretch_width",
+        )
         self._characteristic_key = None
         self._characteristic_names = ()
         self.canvas.param.watch(self._on_request, "request")
@@ -96,8 +99,9 @@ class BenchView(pn.viewable.Viewer):
         # One buffer, not one per column: each buffer is a websocket frame of its own, and each frame costs the
         # server a write and the page a message to decode.
         columns = run_data(run)
-        canvas.run.data = {"packed": np.concatenate([np.asarray(columns[name][first:], dtype=float)
-                                                     for name in canvas.columns])}
+        canvas.run.data = {
+            "packed": np.concatenate([np.asarray(columns[name][first:], dtype=float) for name in canvas.columns])
+        }
         canvas.run_events.data = event_data(run.events)
         params = run.parameters
         key = (params["fill"], params["L"], params["characteristic"])
@@ -106,15 +110,25 @@ class BenchView(pn.viewable.Viewer):
             curves = s.steady_curves(slips=np.linspace(0.0, 1.0, 101))
             self._characteristic_names = curves["names"]
             # As lists, inside the JSON message: three buffers would be six more websocket frames.
-            canvas.characteristic.data = {name: curves[name].tolist()
-                                          for name in ("slip", "torque_Nm", "compared_torque_Nm")}
+            canvas.characteristic.data = {
+                name: curves[name].tolist() for name in ("slip", "torque_Nm", "compared_torque_Nm")
+            }
         canvas.directive = {
-            "revision": s.revision, "keep": keep, "status": s.status, "time": s.time, "ghost": s.ghost,
-            "end": s.end_time, "manual": s.is_manual, "title": s.scenario.title,
-            "user_actions": s.user_actions, "plug_temperature": s.plug_temperature,
-            "brake_setting": params["brake_torque"], "characteristic_speed": CHARACTERISTIC_SPEED_RPM,
+            "revision": s.revision,
+            "keep": keep,
+            "status": s.status,
+            "time": s.time,
+            "ghost": s.ghost,
+            "end": s.end_time,
+            "manual": s.is_manual,
+            "title": s.scenario.title,
+            "user_actions": s.user_actions,
+            "plug_temperature": s.plug_temperature,
+            "brake_setting": params["brake_torque"],
+            "characteristic_speed": CHARACTERISTIC_SPEED_RPM,
             "characteristic_names": self._named_characteristics(),
-            "initial": {name: s.initial_bench[name] for name in BENCH_STATE}}
+            "initial": {name: s.initial_bench[name] for name in BENCH_STATE},
+        }
 
     def ask_hold(self):
         self.canvas.hold = self.state.hold
@@ -133,9 +147,11 @@ class BenchView(pn.viewable.Viewer):
     def show_phases(self, phases):
         """Shade a lesson's ``phases`` ({start_s, end_s, label: {language: text}}) on the run's plots."""
         language = self.state.language
-        self.canvas.phases = {"start_s": [phase["start_s"] for phase in phases],
-                              "end_s": [phase["end_s"] for phase in phases],
-                              "label": [phase["label"][language] for phase in phases]}
+        self.canvas.phases = {
+            "start_s": [phase["start_s"] for phase in phases],
+            "end_s": [phase["end_s"] for phase in phases],
+            "label": [phase["label"][language] for phase in phases],
+        }
 
     def set_speed(self):
         self.canvas.speed = self.state.playback

@@ -30,8 +30,15 @@ from .state import SAMPLE_INTERVAL, BenchSession, check_input, model_values
 PALETTE = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b")
 """The pinned runs' colours, one each."""
 MAX_PINS = len(PALETTE)
-SWEEP_RANGES = {"fill_percent": (50.0, 90.0), "J1": (0.03, 0.12), "J2": (0.3, 1.0), "L": (1.0, 4.0),
-                "Phi": (0.1, 0.6), "motor_torque": (10.0, 40.0), "brake_torque": (10.0, 40.0)}
+SWEEP_RANGES = {
+    "fill_percent": (50.0, 90.0),
+    "J1": (0.03, 0.12),
+    "J2": (0.3, 1.0),
+    "L": (1.0, 4.0),
+    "Phi": (0.1, 0.6),
+    "motor_torque": (10.0, 40.0),
+    "brake_torque": (10.0, 40.0),
+}
 """The parameters a sweep can vary, each with a range to offer first [the input's unit], around its default."""
 STEPS = (2, 10)
 """The fewest and the most runs of a sweep."""
@@ -87,8 +94,11 @@ def pin_labels(pins):
     labels = []
     for pin in pins:
         parts = [pin["mode"]] if "mode" in varying else []
-        parts += [describe(field, pin[field]) for field in PARAMETER_INPUTS
-                  if field in varying or not _same(pin[field], defaults[field])]
+        parts += [
+            describe(field, pin[field])
+            for field in PARAMETER_INPUTS
+            if field in varying or not _same(pin[field], defaults[field])
+        ]
         label = ", ".join(parts) or ("as default" if pin["mode"] == defaults["mode"] else pin["mode"])
         repeats = labels.count(label) + sum(other.startswith(label + " (") for other in labels)
         labels.append(f"{label} ({repeats + 1})" if repeats else label)
@@ -191,25 +201,31 @@ class Families(param.Parameterized):
         self._drop_jobs()
         base = self.bench.model_parameters()
         self._scenario = self.bench.scenario_with_actions()
-        self._queue = collections.deque((value, colour, {**base, **model_values({field: value})})
-                                        for value, colour in zip(values, _ramp(len(values)), strict=True))
+        self._queue = collections.deque(
+            (value, colour, {**base, **model_values({field: value})})
+            for value, colour in zip(values, _ramp(len(values)), strict=True)
+        )
         self.sweep = []
         self.sweep_field = field
         try:
             self._submit()
         except workers.BusyError as error:
             self._queue.clear()
-            self.param.update(error=str(error), sweep_status="idle", progress=(0, 0), busy=False,
-                              revision=self.revision + 1)
+            self.param.update(
+                error=str(error), sweep_status="idle", progress=(0, 0), busy=False, revision=self.revision + 1
+            )
             return
-        self.param.update(error="", sweep_status="running", progress=(0, len(values)), busy=True,
-                          revision=self.revision + 1)
+        self.param.update(
+            error="", sweep_status="running", progress=(0, len(values)), busy=True, revision=self.revision + 1
+        )
 
     def _sweep_values(self, field, low, high, steps):
         """The values of a sweep [the input's unit], or None with ``error`` saying why there are none."""
         if self.bench.is_manual:
-            self.error = ("the manual bench has no script to run again: choose a mode to sweep "
-                          f"(the sweep runs its scenario {STEPS[0]} to {STEPS[1]} times)")
+            self.error = (
+                "the manual bench has no script to run again: choose a mode to sweep "
+                f"(the sweep runs its scenario {STEPS[0]} to {STEPS[1]} times)"
+            )
             return None
         if field not in SWEEP_RANGES:
             self.error = f"{field!r} cannot be swept; choose one of {', '.join(SWEEP_RANGES)}"
@@ -271,8 +287,7 @@ class Families(param.Parameterized):
             self._jobs.remove(entry)
             label = "sweep: " + describe(self.sweep_field, value)
             if job.state == "done":
-                self.sweep.append(Run(label, colour, job.result["columns"], value=value,
-                                      summary=job.result["summary"]))
+                self.sweep.append(Run(label, colour, job.result["columns"], value=value, summary=job.result["summary"]))
                 taken = True
             elif job.state == "refused":
                 problems.append(f"{label}: {job.message}")
@@ -325,18 +340,22 @@ class Families(param.Parameterized):
         """The sweep's figure ``key`` (``model.summary.SUMMARIES``) against the swept value, in order of value:
         ``{"value": [...], "figure": [...], "label": [...], "colour": [...]}``."""
         runs = self.swept
-        return {"value": [run.value for run in runs], "figure": [run.summary[key] for run in runs],
-                "label": [run.label for run in runs], "colour": [run.colour for run in runs]}
+        return {
+            "value": [run.value for run in runs],
+            "figure": [run.summary[key] for run in runs],
+            "label": [run.label for run in runs],
+            "colour": [run.colour for run in runs],
+        }
 
     def csv(self):
         """Every pinned and swept run as CSV text: a ``run`` column (its label), then the model's schema."""
         import pandas as pd
 
-        frames = [pd.DataFrame({"run": run.label, **{name: run.columns[name] for name in COLUMN_NAMES}})
-                  for run in self.runs]
+        frames = [
+            pd.DataFrame({"run": run.label, **{name: run.columns[name] for name in COLUMN_NAMES}}) for run in self.runs
+        ]
         frame = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["run", *COLUMN_NAMES])
         return frame.to_csv(index=False, float_format=CSV_FLOAT_FORMAT)
 
     def csv_filename(self):
         return "family-of-runs.csv"
-

@@ -77,24 +77,45 @@ SWATCH = '<span style="display:inline-block;width:14px;height:14px;background:{c
 
 def _family_figures(source, text):
     """Turbine speed over turbine torque against time, one line per run of ``source``; the legend on the first."""
-    speed = figure(title=text["family"], height=240, frame_width=FRAME_WIDTH, min_border_left=70,
-                   y_axis_label=text["speed"], tools=TOOLS)
-    torque = figure(height=220, frame_width=FRAME_WIDTH, min_border_left=70, x_range=speed.x_range,
-                    x_axis_label=text["time"], y_axis_label=text["torque"], tools=TOOLS)
+    speed = figure(
+        title=text["family"],
+        height=240,
+        frame_width=FRAME_WIDTH,
+        min_border_left=70,
+        y_axis_label=text["speed"],
+        tools=TOOLS,
+    )
+    torque = figure(
+        height=220,
+        frame_width=FRAME_WIDTH,
+        min_border_left=70,
+        x_range=speed.x_range,
+        x_axis_label=text["time"],
+        y_axis_label=text["torque"],
+        tools=TOOLS,
+    )
     # Outside the frame, so that it hides no curve; the second plot's frame is as wide, with no legend.
     # Twelve rows fit the plot's height: a full family (six pins, ten swept runs) takes two columns.
-    speed.add_layout(Legend(label_text_font_size="9pt", label_height=14, glyph_height=14, spacing=0, padding=4,
-                            nrows=12), "right")
-    speed.multi_line(xs="time_s", ys="turbine_speed_rpm", line_color="colour", line_width=2, source=source,
-                     legend_field="label", name="family_speed")
-    torque.multi_line(xs="time_s", ys="turbine_torque_Nm", line_color="colour", line_width=2, source=source,
-                      name="family_torque")
+    speed.add_layout(
+        Legend(label_text_font_size="9pt", label_height=14, glyph_height=14, spacing=0, padding=4, nrows=12), "right"
+    )
+    speed.multi_line(
+        xs="time_s",
+        ys="turbine_speed_rpm",
+        line_color="colour",
+        line_width=2,
+        source=source,
+        legend_field="label",
+        name="family_speed",
+    )
+    torque.multi_line(
+        xs="time_s", ys="turbine_torque_Nm", line_color="colour", line_width=2, source=source, name="family_torque"
+    )
     return column(speed, torque)
 
 
 def _summary_figure(source, text):
-    plot = figure(title=text["summary"], height=300, width=460, x_axis_label=text["swept"],
-                  tools=TOOLS)
+    plot = figure(title=text["summary"], height=300, width=460, x_axis_label=text["swept"], tools=TOOLS)
     plot.line(x="value", y="figure", source=source, line_color="#777777")
     points = plot.scatter(x="value", y="figure", source=source, color="colour", size=9)
     plot.add_tools(HoverTool(renderers=[points], tooltips="@label: @figure{0.[0000]}"))
@@ -115,8 +136,11 @@ class FamilyPanel(pn.viewable.Viewer):
         self.pin.on_click(lambda _: f.pin())
         self.pin_rows = pn.Column(sizing_mode="stretch_width")
         self._pins_key = None
-        self.field = pn.widgets.Select(label=text["parameter"], value="fill_percent",
-                                       options={BY_KEY[field].text(self.language): field for field in SWEEP_RANGES})
+        self.field = pn.widgets.Select(
+            label=text["parameter"],
+            value="fill_percent",
+            options={BY_KEY[field].text(self.language): field for field in SWEEP_RANGES},
+        )
         low, high = SWEEP_RANGES["fill_percent"]
         self.low = pn.widgets.FloatInput(value=low, width=110)
         self.high = pn.widgets.FloatInput(value=high, width=110)
@@ -124,8 +148,9 @@ class FamilyPanel(pn.viewable.Viewer):
         self.field.param.watch(self._on_field, "value")
         self._on_field()
         self.sweep = pn.widgets.Button(label=text["sweep"], color="primary")
-        self.sweep.on_click(lambda _: f.start_sweep(self.field.value, self.low.value, self.high.value,
-                                                    self.steps.value))
+        self.sweep.on_click(
+            lambda _: f.start_sweep(self.field.value, self.low.value, self.high.value, self.steps.value)
+        )
         self.cancel = pn.widgets.Button(label=text["cancel"], color="warning", disabled=True)
         self.cancel.on_click(lambda _: f.cancel_sweep())
         self.progress = pn.pane.Str("", sizing_mode="stretch_width")
@@ -133,13 +158,16 @@ class FamilyPanel(pn.viewable.Viewer):
         self.runs_source = ColumnDataSource(self._runs_data(), name="family_runs")
         self.summary_source = ColumnDataSource(name="family_summary")
         self.figure_choice = pn.widgets.Select(
-            label=text["figure"], options={summary.label[self.language]: summary.key for summary in SUMMARIES},
-            width=260)
+            label=text["figure"],
+            options={summary.label[self.language]: summary.key for summary in SUMMARIES},
+            width=260,
+        )
         self.figure_choice.param.watch(self._draw_summary, "value")
         self.family_plot = _family_figures(self.runs_source, text)
         self.summary_plot = _summary_figure(self.summary_source, text)
-        self.download = pn.widgets.FileDownload(callback=lambda: io.StringIO(f.csv()), filename=f.csv_filename(),
-                                                label=text["download"], color="light")
+        self.download = pn.widgets.FileDownload(
+            callback=lambda: io.StringIO(f.csv()), filename=f.csv_filename(), label=text["download"], color="light"
+        )
         f.param.watch(self._draw, "revision")
         f.param.watch(self._on_sweep, ["progress", "sweep_status", "busy"])
         f.param.watch(self._on_error, "error")
@@ -155,8 +183,9 @@ class FamilyPanel(pn.viewable.Viewer):
 
     def _runs_data(self):
         runs = [run for run in self.families.runs if run.visible]
-        data = {name: [run.columns[name] for run in runs]
-                for name in ("time_s", "turbine_speed_rpm", "turbine_torque_Nm")}
+        data = {
+            name: [run.columns[name] for run in runs] for name in ("time_s", "turbine_speed_rpm", "turbine_torque_Nm")
+        }
         return {**data, "colour": [run.colour for run in runs], "label": [run.label for run in runs]}
 
     def _draw(self, *_):
@@ -173,8 +202,9 @@ class FamilyPanel(pn.viewable.Viewer):
         with unlocked():
             self.summary_source.data = f.summary_points(summary.key)
             self.summary_plot.yaxis.axis_label = f"{summary.label[self.language]} [{summary.unit}]"
-            self.summary_plot.xaxis.axis_label = (BY_KEY[f.sweep_field].text(self.language) if f.sweep_field
-                                                  else self.text["swept"])
+            self.summary_plot.xaxis.axis_label = (
+                BY_KEY[f.sweep_field].text(self.language) if f.sweep_field else self.text["swept"]
+            )
 
     def _draw_pins(self):
         """The pins' rows, built again only when a pin comes, goes, is renamed or is hidden."""
@@ -184,7 +214,8 @@ class FamilyPanel(pn.viewable.Viewer):
             return
         self._pins_key = key
         self.pin_rows.objects = [self._pin_row(index, pin) for index, pin in enumerate(pins)] or [
-            pn.pane.Str(self.text["no_pins"])]
+            pn.pane.Str(self.text["no_pins"])
+        ]
 
     def _pin_row(self, index, pin):
         f = self.families
@@ -192,8 +223,12 @@ class FamilyPanel(pn.viewable.Viewer):
         shown.param.watch(lambda event: f.set_visible(index, event.new), "value")
         remove = pn.widgets.Button(label=self.text["remove"], color="light", width=90, align="center")
         remove.on_click(lambda _: f.remove(index))
-        return pn.Row(pn.pane.HTML(SWATCH.format(colour=pin.colour), width=24, align="center"),
-                      pn.pane.Str(pin.label, width=320, align="center"), shown, remove)
+        return pn.Row(
+            pn.pane.HTML(SWATCH.format(colour=pin.colour), width=24, align="center"),
+            pn.pane.Str(pin.label, width=320, align="center"),
+            shown,
+            remove,
+        )
 
     def _on_sweep(self, *_):
         f = self.families
@@ -211,10 +246,22 @@ class FamilyPanel(pn.viewable.Viewer):
         self.error.visible = bool(self.families.error)
 
     def __panel__(self):
-        sweep = pn.Row(self.field, self.low, self.high, self.steps, self.sweep, self.cancel,
-                       sizing_mode="stretch_width")
+        sweep = pn.Row(
+            self.field, self.low, self.high, self.steps, self.sweep, self.cancel, sizing_mode="stretch_width"
+        )
         # Side by side where the page is wide enough, else one under the other.
-        plots = pn.FlexBox(pn.pane.Bokeh(self.family_plot),
-                           pn.Column(self.figure_choice, pn.pane.Bokeh(self.summary_plot)))
-        return pn.Card(self.error, self.pin, self.pin_rows, sweep, self.progress, plots, self.download,
-                       title=self.text["title"], collapsed=False, sizing_mode="stretch_width")
+        plots = pn.FlexBox(
+            pn.pane.Bokeh(self.family_plot), pn.Column(self.figure_choice, pn.pane.Bokeh(self.summary_plot))
+        )
+        return pn.Card(
+            self.error,
+            self.pin,
+            self.pin_rows,
+            sweep,
+            self.progress,
+            plots,
+            self.download,
+            title=self.text["title"],
+            collapsed=False,
+            sizing_mode="stretch_width",
+        )

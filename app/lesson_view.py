@@ -27,10 +27,13 @@ class LessonPanel(pn.viewable.Viewer):
         super().__init__(**params)
         # Its parts are built when a first lesson starts: most pages never open one.  Till then it holds a
         # spacer, as Bokeh warns of an empty layout.
-        self.body = pn.Column(pn.Spacer(height=0, margin=0), sizing_mode="stretch_width", visible=False,
-                              css_classes=["bench-lesson"],
-                              styles={"border": "2px solid #f0c040", "border-radius": "6px",
-                                      "background": "#fffbea", "padding": "4px"})
+        self.body = pn.Column(
+            pn.Spacer(height=0, margin=0),
+            sizing_mode="stretch_width",
+            visible=False,
+            css_classes=["bench-lesson"],
+            styles={"border": "2px solid #f0c040", "border-radius": "6px", "background": "#fffbea", "padding": "4px"},
+        )
         self.action = None
         self.lesson.param.watch(self.render, ["stage", "step", "choice"])
         self.param.watch(self.render, "language")
@@ -41,16 +44,24 @@ class LessonPanel(pn.viewable.Viewer):
         self.title = pn.pane.Markdown("", margin=margin, styles={"font-weight": "bold", "font-size": "1.15em"})
         self.header = pn.pane.Markdown("", margin=margin)
         self.text = rich_text("")
-        self.choices = pn.widgets.RadioButtonGroup(options=[], value=None, orientation="vertical",
-                                                   button_type="default", button_style="outline", margin=margin)
+        self.choices = pn.widgets.RadioButtonGroup(
+            options=[], value=None, orientation="vertical", button_type="default", button_style="outline", margin=margin
+        )
         self.choices.param.watch(self._on_choice, "value")
         self.note = pn.pane.Markdown("", margin=margin)
         self.verdict = pn.pane.Alert("", margin=margin)
         self.explanation = rich_text("")
         self.action = pn.widgets.Button(name="", button_type="primary", margin=margin)
         self.action.on_click(self._on_action)
-        self.body.objects = [pn.Row(self.title, self.header), self.text, self.choices, self.note, self.verdict,
-                             self.explanation, self.action]
+        self.body.objects = [
+            pn.Row(self.title, self.header),
+            self.text,
+            self.choices,
+            self.note,
+            self.verdict,
+            self.explanation,
+            self.action,
+        ]
 
     def _on_choice(self, event):
         session = self.lesson
@@ -113,12 +124,14 @@ class LessonPanel(pn.viewable.Viewer):
                 self.note.object = say("lesson_playing")
                 return {"note"}
             self.note.object = say("lesson_your_choice", choice=chosen) + (
-                "  \n" + say("lesson_playing") if stage == "playing" else "")
+                "  \n" + say("lesson_playing") if stage == "playing" else ""
+            )
             return {"text", "choices", "note"}
         right = session.choice == step.answer
-        self.verdict.param.update(object=say("lesson_right" if right else "lesson_wrong",
-                                             answer=labels[step.answer]),
-                                  alert_type="success" if right else "warning")
+        self.verdict.param.update(
+            object=say("lesson_right" if right else "lesson_wrong", answer=labels[step.answer]),
+            alert_type="success" if right else "warning",
+        )
         self.explanation.object = to_html(step.text[language])
         return {"text", "choices", "verdict", "explanation"}
 

@@ -103,8 +103,16 @@ def _step(table, index, where):
         _texts({"choice": choice}, "choice", f"{where}, choice {number + 1}")
     if check.get("column") not in COLUMN_NAMES or check.get("trend") not in TRENDS:
         raise LessonError(f"{where}: check needs a schema column and a trend, one of {', '.join(TRENDS)}")
-    return Step(_texts(table, "phase", where), start, end, _texts(table, "question", where), choices, answer,
-                _texts(table, "text", where), check)
+    return Step(
+        _texts(table, "phase", where),
+        start,
+        end,
+        _texts(table, "question", where),
+        choices,
+        answer,
+        _texts(table, "text", where),
+        check,
+    )
 
 
 def parse_lesson(name, data):
@@ -121,8 +129,15 @@ def parse_lesson(name, data):
     for before, after in zip(steps, steps[1:], strict=False):
         if after.start < before.end:
             raise LessonError(f"{where}: a step starts at {after.start:g} s, before the previous ends")
-    return Lesson(name, data["mode"], int(data.get("order", 99)), _texts(data, "title", where),
-                  _texts(data, "intro", where), dict(settings), steps)
+    return Lesson(
+        name,
+        data["mode"],
+        int(data.get("order", 99)),
+        _texts(data, "title", where),
+        _texts(data, "intro", where),
+        dict(settings),
+        steps,
+    )
 
 
 def check_settings(inputs):
@@ -130,8 +145,9 @@ def check_settings(inputs):
     for lesson in lessons():
         for key, value in lesson.settings.items():
             if key not in inputs or inputs[key].is_choice or not inputs[key].accepts(value):
-                raise LessonError(f"lesson {lesson.name}: setting {key} = {value!r} is not a number input "
-                                  "inside its range")
+                raise LessonError(
+                    f"lesson {lesson.name}: setting {key} = {value!r} is not a number input inside its range"
+                )
 
 
 def read_lesson(path):
@@ -146,14 +162,16 @@ def read_lesson(path):
 @functools.cache
 def lessons():
     """Every lesson, in the picker's order."""
-    return tuple(sorted((read_lesson(path) for path in assets("lessons", "*.toml")),
-                        key=lambda lesson: (lesson.order, lesson.name)))
+    return tuple(
+        sorted(
+            (read_lesson(path) for path in assets("lessons", "*.toml")), key=lambda lesson: (lesson.order, lesson.name)
+        )
+    )
 
 
 def lesson_choices():
     """``{identifier: {language: label}}`` for the picker, "no lesson" first."""
-    return {NO_LESSON: {"en": "No lesson", "fr": "Pas de leçon"},
-            **{lesson.name: lesson.title for lesson in lessons()}}
+    return {NO_LESSON: {"en": "No lesson", "fr": "Pas de leçon"}, **{lesson.name: lesson.title for lesson in lessons()}}
 
 
 def by_name(name):
@@ -171,10 +189,12 @@ def shows(columns, start, end, check):
     change = CHANGE * span
     # Exclusive: a rise ends near its top and a fall near its bottom; what passes a higher top in between peaks.
     peak = np.max(inside) - max(first, last) >= change
-    shown = {"rises": last - first >= change and not peak,
-             "falls": first - last >= change and last - np.min(inside) < change,
-             "holds": np.ptp(inside) <= STEADY * span,
-             "peaks": peak}[check["trend"]]
+    shown = {
+        "rises": last - first >= change and not peak,
+        "falls": first - last >= change and last - np.min(inside) < change,
+        "holds": np.ptp(inside) <= STEADY * span,
+        "peaks": peak,
+    }[check["trend"]]
     return bool(shown and mean < check.get("below", np.inf) and mean > check.get("above", -np.inf))
 
 
@@ -256,8 +276,9 @@ class LessonSession(param.Parameterized):
             return
         if bench.status == "finished" and self._target is None:
             self.stage = "done"
-        elif bench.status in ("paused", "finished") and self._target is not None and \
-                bench.time >= self._target - ARRIVED:
+        elif (
+            bench.status in ("paused", "finished") and self._target is not None and bench.time >= self._target - ARRIVED
+        ):
             self._arrived()
 
     def _arrived(self):

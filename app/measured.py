@@ -108,8 +108,9 @@ class MeasuredSession(param.Parameterized):
         self._reader = None
         self.reading = ""
         if job.state != "done":
-            self.error = f"{filename}: " + (job.message if job.state == "refused" else
-                                            "the file could not be read; the failure has been logged")
+            self.error = f"{filename}: " + (
+                job.message if job.state == "refused" else "the file could not be read; the failure has been logged"
+            )
             return job.message if job.state == "failed" else None
         self.recording = job.result
         self.param.update(filename=filename, report=self.recording.report(), error="")
@@ -160,8 +161,15 @@ class MeasuredSession(param.Parameterized):
         names = list(self.fit_names)
         fixed = {k: v for k, v in self.bench.model_parameters().items() if k not in names}
         try:
-            self._fitter = Job(fit, self.recording, self.bench.scenario_with_actions(), names, offset=self.offset,
-                               reports_progress=True, **fixed)
+            self._fitter = Job(
+                fit,
+                self.recording,
+                self.bench.scenario_with_actions(),
+                names,
+                offset=self.offset,
+                reports_progress=True,
+                **fixed,
+            )
         except ModelInputError as error:
             self.error = str(error)
             return
@@ -200,8 +208,9 @@ class MeasuredSession(param.Parameterized):
             self.fit_result = job.result
             self.param.update(fit_status="done", fit_message="; ".join(self.fit_result.lines()))
         elif job.state == "cancelled":
-            self.param.update(fit_status="cancelled",
-                              fit_message=f"fit cancelled after {self.fit_evaluations} simulations")
+            self.param.update(
+                fit_status="cancelled", fit_message=f"fit cancelled after {self.fit_evaluations} simulations"
+            )
         else:
             message = job.message if job.state == "refused" else "the fit failed on the server; it has been logged"
             self.param.update(fit_status="failed", fit_message=message)
@@ -213,8 +222,12 @@ class MeasuredSession(param.Parameterized):
         if self.fit_result is None:
             self.error = "run a fit first"
             return
-        self.bench.param.update(**{BY_PARAMETER[name].key: value * BY_PARAMETER[name].scale
-                                   for name, value in self.fit_result.values.items()})
+        self.bench.param.update(
+            **{
+                BY_PARAMETER[name].key: value * BY_PARAMETER[name].scale
+                for name, value in self.fit_result.values.items()
+            }
+        )
 
     def stop(self):
         """The session is closing: stop its workers."""

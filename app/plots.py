@@ -59,11 +59,25 @@ from bokeh.transform import transform
 
 from model.schema import RPM
 
-PLOTTED = ("time_s", "motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm", "fluid_velocity_m_s",
-           "motor_torque_Nm", "pump_torque_Nm", "turbine_torque_Nm", "brake_torque_Nm", "oil_temperature_C",
-           "slip")
-ENERGY_SPLIT = (("energy_brake_J", "brake work", "#8c564b"), ("energy_hydraulic_loss_J", "hydraulic loss", "#9467bd"),
-                ("energy_clutch_loss_J", "clutch loss", "#bcbd22"), ("energy_kinetic_J", "kinetic energy", "#aec7e8"))
+PLOTTED = (
+    "time_s",
+    "motor_speed_rpm",
+    "pump_speed_rpm",
+    "turbine_speed_rpm",
+    "fluid_velocity_m_s",
+    "motor_torque_Nm",
+    "pump_torque_Nm",
+    "turbine_torque_Nm",
+    "brake_torque_Nm",
+    "oil_temperature_C",
+    "slip",
+)
+ENERGY_SPLIT = (
+    ("energy_brake_J", "brake work", "#8c564b"),
+    ("energy_hydraulic_loss_J", "hydraulic loss", "#9467bd"),
+    ("energy_clutch_loss_J", "clutch loss", "#bcbd22"),
+    ("energy_kinetic_J", "kinetic energy", "#aec7e8"),
+)
 """Where the energy goes, stacked: (column, legend, colour)."""
 ENERGY_IN = "energy_in_J"
 """Motor work plus the kinetic energy at the start: what the stack adds up to while energy closes."""
@@ -106,16 +120,38 @@ class RunPlot(NamedTuple):
 
 # c2 and slip share a plot (on two axes): one canvas fewer to lay out and paint, and slip drives c2.
 RUN_PLOTS = (
-    RunPlot("speeds", "Speeds", "speed", "speed", (("motor_speed_rpm", "motor", "#1f77b4"),
-                                                 ("pump_speed_rpm", "pump", "#ff7f0e"),
-                                                 ("turbine_speed_rpm", "turbine", "#2ca02c"))),
-    RunPlot("fluid", "Fluid velocity c2 and coupling slip", "c2 [m/s]", None,
-            (("fluid_velocity_m_s", "c2 (left axis)", "#9467bd"),),
-            "slip [-]", (("slip", "slip (right axis)", "#17becf"),)),
-    RunPlot("torques", "Torques", "torque", "torque", (("pump_torque_Nm", "M_P (meter 4)", "#111111"),
-                                                    ("turbine_torque_Nm", "M_T (meter 7)", "#d62728"),
-                                                    ("motor_torque_Nm", "motor", "#1f77b4"),
-                                                    ("brake_torque_Nm", "brake", "#8c564b"))),
+    RunPlot(
+        "speeds",
+        "Speeds",
+        "speed",
+        "speed",
+        (
+            ("motor_speed_rpm", "motor", "#1f77b4"),
+            ("pump_speed_rpm", "pump", "#ff7f0e"),
+            ("turbine_speed_rpm", "turbine", "#2ca02c"),
+        ),
+    ),
+    RunPlot(
+        "fluid",
+        "Fluid velocity c2 and coupling slip",
+        "c2 [m/s]",
+        None,
+        (("fluid_velocity_m_s", "c2 (left axis)", "#9467bd"),),
+        "slip [-]",
+        (("slip", "slip (right axis)", "#17becf"),),
+    ),
+    RunPlot(
+        "torques",
+        "Torques",
+        "torque",
+        "torque",
+        (
+            ("pump_torque_Nm", "M_P (meter 4)", "#111111"),
+            ("turbine_torque_Nm", "M_T (meter 7)", "#d62728"),
+            ("motor_torque_Nm", "motor", "#1f77b4"),
+            ("brake_torque_Nm", "brake", "#8c564b"),
+        ),
+    ),
     RunPlot("temperature", "Oil temperature", "temperature [°C]", None, (("oil_temperature_C", "oil", "#e377c2"),)),
 )
 
@@ -130,14 +166,18 @@ def run_data(result=None, columns=SENT):
 
 def event_data(events):
     """A run's logged events: when, the mark's label, and the bench state after each (for the schematic)."""
-    return {"time_s": [event["time_s"] for event in events], "label": [event["label"] for event in events],
-            **{name: [event["modes"][name] for event in events] for name in BENCH_STATE}}
+    return {
+        "time_s": [event["time_s"] for event in events],
+        "label": [event["label"] for event in events],
+        **{name: [event["modes"][name] for event in events] for name in BENCH_STATE},
+    }
 
 
 def _scale(kind, unit):
     factor = UNITS[kind][unit]
-    return CustomJSTransform(name=f"{kind}:{unit}", args={"k": factor}, func="return x * k",
-                             v_func="return xs.map((x) => x * k)")
+    return CustomJSTransform(
+        name=f"{kind}:{unit}", args={"k": factor}, func="return x * k", v_func="return xs.map((x) => x * k)"
+    )
 
 
 class _Builder:
@@ -148,8 +188,10 @@ class _Builder:
         self.transforms = {kind: {unit: _scale(kind, unit) for unit in units} for kind, units in UNITS.items()}
         energy = ("time_s", *STACKED, ENERGY_IN)
         per_plot = [(f"{kind}-{plot.key}", plot.columns) for plot in RUN_PLOTS for kind in ("live", "ghost")]
-        self.sources = {name: ColumnDataSource({column: [] for column in columns}, name=name)
-                        for name, columns in (*per_plot, ("measured", PLOTTED), ("energy_live", energy))}
+        self.sources = {
+            name: ColumnDataSource({column: [] for column in columns}, name=name)
+            for name, columns in (*per_plot, ("measured", PLOTTED), ("energy_live", energy))
+        }
         self.events = ColumnDataSource({"time_s": [], "label": []}, name="events")
         self.phases = ColumnDataSource({"start_s": [], "end_s": [], "label": []}, name="phases")
         self.x_range = Range1d(0.0, 6.0, name="time_range")
@@ -163,8 +205,12 @@ class _Builder:
         renderers = []
         for lines, range_name, kind in ((plot.lines, "default", plot.unit_kind), (plot.right_lines, "right", None)):
             for column_name, _, colour in lines:
-                renderer = GlyphRenderer(data_source=source, glyph=glyph(self._glyph_y(column_name, kind), colour),
-                                         y_range_name=range_name, tags=[kind] if kind else [])
+                renderer = GlyphRenderer(
+                    data_source=source,
+                    glyph=glyph(self._glyph_y(column_name, kind), colour),
+                    y_range_name=range_name,
+                    tags=[kind] if kind else [],
+                )
                 if on_figure:
                     fig.renderers.append(renderer)
                 renderers.append(renderer)
@@ -173,33 +219,66 @@ class _Builder:
     def run_figure(self, plot):
         # Fixed y ranges, which the browser sets from each whole run (bench_view.js, fitRanges): the curves grow
         # into a still frame, and no frame of the playback pays for auto-ranging and new tick labels.
-        fig = figure(title=plot.title, height=self.height, sizing_mode="stretch_width", x_range=self.x_range,
-                     y_range=Range1d(0.0, 1.0), tools="xpan,xwheel_zoom,reset", toolbar_location="right",
-                     x_axis_label="time [s]", y_axis_label=plot.y_label, name=plot.key)
+        fig = figure(
+            title=plot.title,
+            height=self.height,
+            sizing_mode="stretch_width",
+            x_range=self.x_range,
+            y_range=Range1d(0.0, 1.0),
+            tools="xpan,xwheel_zoom,reset",
+            toolbar_location="right",
+            x_axis_label="time [s]",
+            y_axis_label=plot.y_label,
+            name=plot.key,
+        )
         fig.yaxis[0].name = f"{plot.key}-axis"
         if plot.right_lines:
             fig.extra_y_ranges = {"right": Range1d(0.0, 1.0)}
-            fig.add_layout(LinearAxis(y_range_name="right", axis_label=plot.right_label,
-                                      axis_label_text_color=plot.right_lines[0][2]), "right")
+            fig.add_layout(
+                LinearAxis(
+                    y_range_name="right", axis_label=plot.right_label, axis_label_text_color=plot.right_lines[0][2]
+                ),
+                "right",
+            )
             fig.yaxis[0].axis_label_text_color = plot.lines[0][2]
-        fig.add_glyph(self.phases, VStrip(x0="start_s", x1="end_s", fill_color="#ffd54f", fill_alpha=0.22,
-                                          line_alpha=0.0))
+        fig.add_glyph(
+            self.phases, VStrip(x0="start_s", x1="end_s", fill_color="#ffd54f", fill_alpha=0.22, line_alpha=0.0)
+        )
         fig.add_glyph(self.events, VSpan(x="time_s", line_color="#888888", line_dash="dotted"))
-        self._lines(fig, plot, self.sources[f"ghost-{plot.key}"], lambda y, colour: Line(
-            x="time_s", y=y, line_color=colour, line_alpha=0.25, line_width=2, line_dash="dashed"))
+        self._lines(
+            fig,
+            plot,
+            self.sources[f"ghost-{plot.key}"],
+            lambda y, colour: Line(
+                x="time_s", y=y, line_color=colour, line_alpha=0.25, line_width=2, line_dash="dashed"
+            ),
+        )
         # Off the figure, in the document by their legend item, till a recording comes: the page puts them on
         # it then (bench_view.js, copyMeasured): ten renderers fewer to build with every page (about 30 ms).
-        dots = self._lines(fig, plot, self.sources["measured"], lambda y, colour: Scatter(
-            x="time_s", y=y, size=3, fill_color=colour, line_color="#000000", line_alpha=0.4, fill_alpha=0.5),
-            on_figure=False)
-        live = self._lines(fig, plot, self.sources[f"live-{plot.key}"], lambda y, colour: Line(
-            x="time_s", y=y, line_color=colour, line_width=2))
+        dots = self._lines(
+            fig,
+            plot,
+            self.sources["measured"],
+            lambda y, colour: Scatter(
+                x="time_s", y=y, size=3, fill_color=colour, line_color="#000000", line_alpha=0.4, fill_alpha=0.5
+            ),
+            on_figure=False,
+        )
+        live = self._lines(
+            fig,
+            plot,
+            self.sources[f"live-{plot.key}"],
+            lambda y, colour: Line(x="time_s", y=y, line_color=colour, line_width=2),
+        )
         for renderer, (column_name, _, _) in zip(live, plot.every_line, strict=True):
             renderer.name = column_name
-        fig.add_tools(HoverTool(renderers=live, mode="vline",
-                                tooltips=[("t", "@time_s{0.000} s"), ("value", "$y{0.000}")]))
-        items = [LegendItem(label=legend, renderers=[renderer])
-                 for renderer, (_, legend, _) in zip(live, plot.every_line, strict=True)]
+        fig.add_tools(
+            HoverTool(renderers=live, mode="vline", tooltips=[("t", "@time_s{0.000} s"), ("value", "$y{0.000}")])
+        )
+        items = [
+            LegendItem(label=legend, renderers=[renderer])
+            for renderer, (_, legend, _) in zip(live, plot.every_line, strict=True)
+        ]
         items.append(LegendItem(label="measured", renderers=dots, visible=False, name=f"{plot.key}-measured"))
         # Shown as HTML above the plot (module docstring, "Legends").
         fig.add_layout(Legend(items=items, visible=False, name=f"{plot.key}-legend"))
@@ -210,38 +289,81 @@ class _Builder:
         start: the stack meets that line while the energy balance closes.  Hidden until the page's Energy plot
         button shows it."""
         # Its own time axis and no event marks: a hidden figure with an input that changes is redrawn too.
-        fig = figure(title="Where the energy goes", height=self.height, sizing_mode="stretch_width",
-                     x_range=Range1d(0.0, 6.0, name="energy_time_range"), y_range=Range1d(0.0, 1.0),
-                     tools="xpan,xwheel_zoom,reset",
-                     x_axis_label="time [s]", y_axis_label="energy [J]", name="energy", tags=["from-zero"],
-                     visible=False)
+        fig = figure(
+            title="Where the energy goes",
+            height=self.height,
+            sizing_mode="stretch_width",
+            x_range=Range1d(0.0, 6.0, name="energy_time_range"),
+            y_range=Range1d(0.0, 1.0),
+            tools="xpan,xwheel_zoom,reset",
+            x_axis_label="time [s]",
+            y_axis_label="energy [J]",
+            name="energy",
+            tags=["from-zero"],
+            visible=False,
+        )
         fig.yaxis[0].name = "energy-axis"
         live = self.sources["energy_live"]
-        areas = fig.varea_stack(stackers=list(STACKED), x="time_s", source=live,
-                                color=[colour for _, _, colour in ENERGY_SPLIT], fill_alpha=0.8)
-        supplied = fig.add_glyph(live, Line(x="time_s", y=ENERGY_IN, line_color="#111111", line_width=2,
-                                            line_dash="dashed"))
+        areas = fig.varea_stack(
+            stackers=list(STACKED),
+            x="time_s",
+            source=live,
+            color=[colour for _, _, colour in ENERGY_SPLIT],
+            fill_alpha=0.8,
+        )
+        supplied = fig.add_glyph(
+            live, Line(x="time_s", y=ENERGY_IN, line_color="#111111", line_width=2, line_dash="dashed")
+        )
         supplied.name = ENERGY_IN
-        items = [LegendItem(label=legend, renderers=[area]) for area, (_, legend, _) in zip(areas, ENERGY_SPLIT,
-                                                                                           strict=True)]
+        items = [
+            LegendItem(label=legend, renderers=[area]) for area, (_, legend, _) in zip(areas, ENERGY_SPLIT, strict=True)
+        ]
         items.append(LegendItem(label="motor work + kinetic energy at the start", renderers=[supplied]))
         fig.add_layout(Legend(items=items, visible=False, name="energy-legend"))
         return fig
 
     def characteristic_figure(self):
-        fig = figure(title="Steady characteristic", height=260, sizing_mode="stretch_width",
-                     x_axis_label="slip [-]", y_axis_label="torque [N·m]", x_range=(0, 1),
-                     tools="pan,wheel_zoom,reset", name="characteristic")
+        fig = figure(
+            title="Steady characteristic",
+            height=260,
+            sizing_mode="stretch_width",
+            x_axis_label="slip [-]",
+            y_axis_label="torque [N·m]",
+            x_range=(0, 1),
+            tools="pan,wheel_zoom,reset",
+            name="characteristic",
+        )
         fig.yaxis[0].name = "characteristic-axis"
         scale = self.transforms["torque"][DEFAULT_UNITS["torque"]]
         curve = ColumnDataSource({"slip": [], "torque_Nm": [], "compared_torque_Nm": []}, name="characteristic_curve")
         point = ColumnDataSource({"slip": [], "torque_Nm": []}, name="operating_point")
-        for renderer in (fig.line("slip", transform("torque_Nm", scale), source=curve, line_width=2, color="#333333",
-                                  legend_label="steady torque"),
-                         fig.line("slip", transform("compared_torque_Nm", scale), source=curve, line_width=1.5,
-                                  color="#1f77b4", line_dash="dashed", legend_label="the other characteristic"),
-                         fig.scatter("slip", transform("torque_Nm", scale), source=point, size=11,
-                                     color="#d62728", legend_label="operating point now")):
+        for renderer in (
+            fig.line(
+                "slip",
+                transform("torque_Nm", scale),
+                source=curve,
+                line_width=2,
+                color="#333333",
+                legend_label="steady torque",
+            ),
+            fig.line(
+                "slip",
+                transform("compared_torque_Nm", scale),
+                source=curve,
+                line_width=1.5,
+                color="#1f77b4",
+                line_dash="dashed",
+                legend_label="the other characteristic",
+            ),
+            fig.scatter(
+                "slip",
+                transform("torque_Nm", scale),
+                source=point,
+                size=11,
+                color="#d62728",
+                legend_label="operating point now",
+            ),
+        ):
             renderer.tags = ["torque"]  # the unit toggle's mark; given to fig.line, tags would land on the glyph
         fig.legend.visible = False
         fig.legend.name = "characteristic-legend"
@@ -250,16 +372,37 @@ class _Builder:
     def rows(self):
         """The page's rows, top to bottom: each figure under the Div of its legend."""
         figures = {plot.key: self.run_figure(plot) for plot in RUN_PLOTS}
-        figures["speeds"].add_layout(LabelSet(x="time_s", y=4, y_units="screen", text="label", source=self.events,
-                                              angle=math.pi / 2, text_font_size="8pt", x_offset=-3,
-                                              text_color="#555555"))
-        figures["torques"].add_layout(LabelSet(x="start_s", y=4, y_units="screen", text="label", source=self.phases,
-                                               text_font_size="9pt", x_offset=3, text_color="#7a5c00"))
+        figures["speeds"].add_layout(
+            LabelSet(
+                x="time_s",
+                y=4,
+                y_units="screen",
+                text="label",
+                source=self.events,
+                angle=math.pi / 2,
+                text_font_size="8pt",
+                x_offset=-3,
+                text_color="#555555",
+            )
+        )
+        figures["torques"].add_layout(
+            LabelSet(
+                x="start_s",
+                y=4,
+                y_units="screen",
+                text="label",
+                source=self.phases,
+                text_font_size="9pt",
+                x_offset=3,
+                text_color="#7a5c00",
+            )
+        )
         # A glyph rather than a Span, so that the y range always reaches the limit.
         plug = ColumnDataSource({"time_s": [0.0, 1e6], "oil_temperature_C": [140.0, 140.0]}, name="plug_limit")
         temperature = figures["temperature"]
-        limit = temperature.add_glyph(plug, Line(x="time_s", y="oil_temperature_C", line_color="#d62728",
-                                                 line_dash="dashed", line_width=2))
+        limit = temperature.add_glyph(
+            plug, Line(x="time_s", y="oil_temperature_C", line_color="#d62728", line_dash="dashed", line_width=2)
+        )
         temperature.legend.items.insert(-1, LegendItem(label="fusible plug", renderers=[limit]))
         # Every transform is in the document, so that the browser can swap them.
         figures["speeds"].tags = [transform for units in self.transforms.values() for transform in units.values()]
@@ -269,8 +412,16 @@ class _Builder:
         for key, fig in figures.items():
             legends = [model for model in fig.center if isinstance(model, Legend)]
             fig.center = [model for model in fig.center if not isinstance(model, Legend)]
-            rows += [Div(name=f"{key}-legend-html", sizing_mode="stretch_width", margin=(4, 5, 0, 50),
-                         visible=fig.visible, tags=legends), fig]
+            rows += [
+                Div(
+                    name=f"{key}-legend-html",
+                    sizing_mode="stretch_width",
+                    margin=(4, 5, 0, 50),
+                    visible=fig.visible,
+                    tags=legends,
+                ),
+                fig,
+            ]
         return rows
 
 

@@ -51,8 +51,10 @@ class LoopLag:
 
     def summary(self):
         ordered = sorted(self.lags) or [0.0]
-        return {"loop_lag_p95_ms": round(1000 * ordered[int(0.95 * (len(ordered) - 1))], 1),
-                "loop_lag_max_ms": round(1000 * ordered[-1], 1)}
+        return {
+            "loop_lag_p95_ms": round(1000 * ordered[int(0.95 * (len(ordered) - 1))], 1),
+            "loop_lag_max_ms": round(1000 * ordered[-1], 1),
+        }
 
 
 LOOP_LAG = LoopLag()
@@ -66,10 +68,14 @@ class StatusHandler(web.RequestHandler):
         sessions = self.application.get_sessions("/")
         self.set_header("Content-Type", "application/json")
         self.set_header("Cache-Control", "no-store")
-        self.write({"sessions": len(sessions),
-                    "session_callbacks": sum(len(session.document.session_callbacks) for session in sessions),
-                    "dashboards_alive": len(ALIVE),
-                    **LOOP_LAG.summary()})
+        self.write(
+            {
+                "sessions": len(sessions),
+                "session_callbacks": sum(len(session.document.session_callbacks) for session in sessions),
+                "dashboards_alive": len(ALIVE),
+                **LOOP_LAG.summary(),
+            }
+        )
 
 
 def allowed_origins(cli_origins, environ=os.environ):
@@ -81,8 +87,9 @@ def allowed_origins(cli_origins, environ=os.environ):
     return listed or None
 
 
-def serve(port, address="localhost", websocket_origin=None, num_procs=1, show=False, threaded=False,
-          max_sessions=MAX_SESSIONS):
+def serve(
+    port, address="localhost", websocket_origin=None, num_procs=1, show=False, threaded=False, max_sessions=MAX_SESSIONS
+):
     """Serve the dashboard at ``/``, a liveness check at ``/liveness`` and ``/status``; blocks unless ``threaded``."""
     # Bokeh checks each new document's integrity, 40-65 ms of server time per page on a 2-core machine;
     # the test suite runs the same checks on the dashboard. BOKEH_VALIDATE_DOC=true turns them back on.
@@ -101,25 +108,43 @@ def serve(port, address="localhost", websocket_origin=None, num_procs=1, show=Fa
     gc.collect()
     gc.freeze()
     IOLoop.current().add_callback(LOOP_LAG.start)
-    return pn.serve({"/": lambda: create_app(max_sessions)}, port=port, address=address,
-                    websocket_origin=websocket_origin, num_procs=num_procs, show=show, threaded=threaded,
-                    title="Fluid-coupling test bench", liveness=LIVENESS_PATH,
-                    extra_patterns=[("/status", StatusHandler)],
-                    check_unused_sessions_milliseconds=SESSION_CHECK_MS,
-                    unused_session_lifetime_milliseconds=SESSION_LIFETIME_MS)
+    return pn.serve(
+        {"/": lambda: create_app(max_sessions)},
+        port=port,
+        address=address,
+        websocket_origin=websocket_origin,
+        num_procs=num_procs,
+        show=show,
+        threaded=threaded,
+        title="Fluid-coupling test bench",
+        liveness=LIVENESS_PATH,
+        extra_patterns=[("/status", StatusHandler)],
+        check_unused_sessions_milliseconds=SESSION_CHECK_MS,
+        unused_session_lifetime_milliseconds=SESSION_LIFETIME_MS,
+    )
 
 
 def build_parser():
     parser = argparse.ArgumentParser(prog="python -m app", description="Serve the fluid-coupling test bench.")
     parser.add_argument("--port", type=int, default=5006, help="port to listen on (default 5006)")
     parser.add_argument("--address", default="localhost", help="address to bind (default localhost)")
-    parser.add_argument("--allow-websocket-origin", action="append", default=[], metavar="HOST[:PORT]",
-                        help="a host allowed to open the websocket, for classroom use (repeatable; default "
-                             f"${ORIGINS_VARIABLE}, comma-separated, else only the address served)")
-    parser.add_argument("--num-procs", type=int, default=1,
-                        help="worker processes sharing the port (default 1; 0 for one per core)")
-    parser.add_argument("--max-sessions", type=int, default=MAX_SESSIONS,
-                        help=f"open sessions per process before new pages are turned away (default {MAX_SESSIONS})")
+    parser.add_argument(
+        "--allow-websocket-origin",
+        action="append",
+        default=[],
+        metavar="HOST[:PORT]",
+        help="a host allowed to open the websocket, for classroom use (repeatable; default "
+        f"${ORIGINS_VARIABLE}, comma-separated, else only the address served)",
+    )
+    parser.add_argument(
+        "--num-procs", type=int, default=1, help="worker processes sharing the port (default 1; 0 for one per core)"
+    )
+    parser.add_argument(
+        "--max-sessions",
+        type=int,
+        default=MAX_SESSIONS,
+        help=f"open sessions per process before new pages are turned away (default {MAX_SESSIONS})",
+    )
     parser.add_argument("--show", action="store_true", help="open a browser tab")
     return parser
 
@@ -134,9 +159,17 @@ def main(argv=None):
     if args.max_sessions < 1:
         parser.error(f"--max-sessions must be at least 1, not {args.max_sessions}")
     try:
-        serve(port=args.port, address=args.address, websocket_origin=allowed_origins(args.allow_websocket_origin),
-              num_procs=args.num_procs, show=args.show, max_sessions=args.max_sessions)
+        serve(
+            port=args.port,
+            address=args.address,
+            websocket_origin=allowed_origins(args.allow_websocket_origin),
+            num_procs=args.num_procs,
+            show=args.show,
+            max_sessions=args.max_sessions,
+        )
     except OSError as error:
-        print(f"python -m app: error: cannot serve on {args.address}:{args.port}: {error.strerror or error}",
-              file=sys.stderr)
+        print(
+            f"python -m app: error: cannot serve on {args.address}:{args.port}: {error.strerror or error}",
+            file=sys.stderr,
+        )
         sys.exit(2)

@@ -50,8 +50,13 @@ CHARACTERISTIC_SPEED_RPM = 1000.0
 
 def manual_scenario():
     """The bench at rest, motor off, clutch open, brake released, with no script."""
-    return Scenario(MANUAL, MANUAL_DURATION, InitialState(), title="Manual bench",
-                    description="Everything at rest; run the bench with its buttons.")
+    return Scenario(
+        MANUAL,
+        MANUAL_DURATION,
+        InitialState(),
+        title="Manual bench",
+        description="Everything at rest; run the bench with its buttons.",
+    )
 
 
 @functools.cache
@@ -70,8 +75,10 @@ def check_input(field, value):
 
 def model_values(fields):
     """Model parameters (fill as a fraction) from input values ``{field: value}``."""
-    return {BY_KEY[field].parameter: value if BY_KEY[field].is_choice else value / BY_KEY[field].scale
-            for field, value in fields.items()}
+    return {
+        BY_KEY[field].parameter: value if BY_KEY[field].is_choice else value / BY_KEY[field].scale
+        for field, value in fields.items()
+    }
 
 
 def _declaration(spec):
@@ -88,8 +95,9 @@ _Inputs = type("_Inputs", (param.Parameterized,), {spec.key: _declaration(spec) 
 class BenchSession(_Inputs):
     """One user's bench: choices, the computed run, the browser's playback, the messages."""
 
-    status = param.Selector(default="ready", objects=list(STATUSES), constant=True,
-                            doc="The browser's playback, as it last reported it.")
+    status = param.Selector(
+        default="ready", objects=list(STATUSES), constant=True, doc="The browser's playback, as it last reported it."
+    )
     error = param.String(default="", doc="The last rejected input or request, as a message.")
     warnings = param.List(default=[], doc="Warnings of the run on show.")
     revision = param.Integer(default=0, doc="Increments whenever the run is published anew.")
@@ -169,8 +177,12 @@ class BenchSession(_Inputs):
         params = self._simulator.params
         other = CHARACTERISTICS[1] if params.characteristic == PAPER else PAPER
         curve = characteristic(params, pump_speed_rpm=CHARACTERISTIC_SPEED_RPM, fill=params.fill, slips=slips)
-        compared = characteristic(make_parameters(params, characteristic=other),
-                                  pump_speed_rpm=CHARACTERISTIC_SPEED_RPM, fill=params.fill, slips=slips)
+        compared = characteristic(
+            make_parameters(params, characteristic=other),
+            pump_speed_rpm=CHARACTERISTIC_SPEED_RPM,
+            fill=params.fill,
+            slips=slips,
+        )
         return {**curve, "compared_torque_Nm": compared["torque_Nm"], "names": (params.characteristic, other)}
 
     # --- runs -------------------------------------------------------------
@@ -228,7 +240,7 @@ class BenchSession(_Inputs):
         until = max(self._horizon(time), self.computed_until)
         index = bisect.bisect_right([checkpoint.time for checkpoint in self._checkpoints], time) - 1
         self._simulator.restore(self._checkpoints[index])
-        del self._checkpoints[index + 1:]
+        del self._checkpoints[index + 1 :]
         self._simulator.advance(time)
         try:
             self._simulator.apply(action, **values)
@@ -337,8 +349,9 @@ class BenchSession(_Inputs):
 
     @param.depends(*PARAMETER_INPUTS, watch=True)
     def _on_parameter(self):
-        changed = {field: getattr(self, field) for field in PARAMETER_INPUTS
-                   if getattr(self, field) != self._good[field]}
+        changed = {
+            field: getattr(self, field) for field in PARAMETER_INPUTS if getattr(self, field) != self._good[field]
+        }
         if not changed:
             return
         problems = [message for field, value in changed.items() if (message := check_input(field, value))]

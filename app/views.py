@@ -37,8 +37,10 @@ ALIVE = weakref.WeakSet()
 URL_FIELDS = {spec.key: spec.link_key for spec in INPUTS}
 LABELS = {language: {spec.label["en"]: spec.label[language] for spec in INPUTS} for language in LANGUAGES}
 """An input's English label -> its label in each language, for the messages that name it."""
-VISUALLY_HIDDEN = (":host .bk-slider-title {position: absolute; width: 1px; height: 1px; overflow: hidden; "
-                   "clip-path: inset(50%); white-space: nowrap;}")
+VISUALLY_HIDDEN = (
+    ":host .bk-slider-title {position: absolute; width: 1px; height: 1px; overflow: hidden; "
+    "clip-path: inset(50%); white-space: nowrap;}"
+)
 """A slider's title is its box's label again: kept for screen readers (bench_view.js names the handle by it),
 not shown."""
 
@@ -93,8 +95,19 @@ def input_widgets(state, spec, language="en"):
     if spec.slider is None:
         return [box]
     low, high = spec.slider
-    return [box, Slider.from_param(parameter, name=label, start=low, end=high, step=(high - low) / 200,
-                                   show_value=False, margin=(0, 10, 8, 10), stylesheets=[VISUALLY_HIDDEN])]
+    return [
+        box,
+        Slider.from_param(
+            parameter,
+            name=label,
+            start=low,
+            end=high,
+            step=(high - low) / 200,
+            show_value=False,
+            margin=(0, 10, 8, 10),
+            stylesheets=[VISUALLY_HIDDEN],
+        ),
+    ]
 
 
 class Controls(pn.viewable.Viewer):
@@ -106,8 +119,12 @@ class Controls(pn.viewable.Viewer):
         super().__init__(**params)
         s = self.state
         self.widgets = {spec.key: input_widgets(s, spec, s.language) for spec in INPUTS}
-        self.download = pn.widgets.FileDownload(callback=lambda: io.StringIO(s.csv()), filename=s.csv_filename(),
-                                                label=word("download_run", s.language), button_type="light")
+        self.download = pn.widgets.FileDownload(
+            callback=lambda: io.StringIO(s.csv()),
+            filename=s.csv_filename(),
+            label=word("download_run", s.language),
+            button_type="light",
+        )
         self.heading = pn.pane.Markdown(f"**{word('units_and_view', s.language)}**", margin=(10, 5, 0, 5))
         s.param.watch(lambda _: setattr(self.download, "filename", s.csv_filename()), "mode")
 
@@ -136,15 +153,18 @@ class MeasuredPanel(pn.viewable.Viewer):
     def __init__(self, **params):
         super().__init__(**params)
         m = self.measured
-        self.dropper = pn.widgets.FileDropper(accepted_filetypes=[".csv", ".txt"],
-                                              max_file_size=f"{MAX_BYTES // 2**20}MB", multiple=False,
-                                              sizing_mode="stretch_width")
+        self.dropper = pn.widgets.FileDropper(
+            accepted_filetypes=[".csv", ".txt"],
+            max_file_size=f"{MAX_BYTES // 2**20}MB",
+            multiple=False,
+            sizing_mode="stretch_width",
+        )
         self.dropper.param.watch(self._on_upload, "value")
         self.file = pn.pane.Str("", sizing_mode="stretch_width")
         self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
         self.mapping = pn.widgets.TextAreaInput.from_param(
-            m.param.mapping, height=70, description="Drehzahl T [U/min]=turbine_speed_rpm",
-            sizing_mode="stretch_width")
+            m.param.mapping, height=70, description="Drehzahl T [U/min]=turbine_speed_rpm", sizing_mode="stretch_width"
+        )
         self.remap = pn.widgets.Button(button_type="default")
         self.remap.on_click(lambda _: m.remap())
         self.offset = number_input(m.param.offset, "", 0.05, width=150)
@@ -161,10 +181,18 @@ class MeasuredPanel(pn.viewable.Viewer):
         self.progress = pn.indicators.Progress(active=False, value=-1, width=200, visible=False)
         self.fit_text = pn.pane.Str("", sizing_mode="stretch_width")
         self.card = pn.Card(
-            self.dropper, self.file, self.error, pn.Row(self.mapping, self.remap),
-            pn.Row(self.offset, self.align), self.table,
-            pn.Row(self.fit_names, self.fit, self.cancel, self.apply), self.progress, self.fit_text,
-            collapsed=False, sizing_mode="stretch_width")
+            self.dropper,
+            self.file,
+            self.error,
+            pn.Row(self.mapping, self.remap),
+            pn.Row(self.offset, self.align),
+            self.table,
+            pn.Row(self.fit_names, self.fit, self.cancel, self.apply),
+            self.progress,
+            self.fit_text,
+            collapsed=False,
+            sizing_mode="stretch_width",
+        )
         m.param.watch(self._on_recording, ["report", "filename", "reading"])
         m.param.watch(self._on_error, "error")
         m.param.watch(self._on_table, "table")
@@ -210,8 +238,10 @@ class MeasuredPanel(pn.viewable.Viewer):
     def _on_table(self, *_):
         import pandas as pd
 
-        rows = {channel: {"RMSE": row["rmse"], "max error": row["max_error"], "R²": row["r2"],
-                          "samples": row["samples"]} for channel, row in self.measured.table.items()}
+        rows = {
+            channel: {"RMSE": row["rmse"], "max error": row["max_error"], "R²": row["r2"], "samples": row["samples"]}
+            for channel, row in self.measured.table.items()
+        }
         self.table.object = pd.DataFrame.from_dict(rows, orient="index") if rows else None
 
     def _on_fit(self, *_):
@@ -224,8 +254,10 @@ class MeasuredPanel(pn.viewable.Viewer):
         elif m.fit_status == "done":
             result = m.fit_result
             was = word("measured_was", self.language)
-            lines = [f"{line}   ({was} {result.initial[name]:.6g})" for name, line in zip(result.values, result.lines(),
-                                                                                         strict=True)]
+            lines = [
+                f"{line}   ({was} {result.initial[name]:.6g})"
+                for name, line in zip(result.values, result.lines(), strict=True)
+            ]
             lines += [word("measured_rmse", self.language)]
             lines += [f"  {c}: {result.before[c]['rmse']:.4g} -> {row['rmse']:.4g}" for c, row in result.after.items()]
             self.fit_text.object = "\n".join(lines)
@@ -270,11 +302,26 @@ class Dashboard(pn.viewable.Viewer):
         self.header = pn.pane.Markdown(f"## {word('title', s.language)}", margin=(0, 10), styles={"color": "white"})
         # Folds the inputs away, in the browser alone: on a tablet the plots take the width.
         self.sidebar = pn.Column(self.controls, margin=(0, 0, 0, 5))
-        self.fold = pn.widgets.Toggle(name=word("inputs", s.language), value=True, width=110, margin=(8, 10),
-                                      button_type="light")
+        self.fold = pn.widgets.Toggle(
+            name=word("inputs", s.language), value=True, width=110, margin=(8, 10), button_type="light"
+        )
         self.fold.jslink(self.sidebar, value="visible")
-        s.param.watch(self._on_state, ["revision", "hold", "cue", "playback", "error", "warnings", "torque_unit",
-                                       "speed_unit", "present", "mode", "language"])
+        s.param.watch(
+            self._on_state,
+            [
+                "revision",
+                "hold",
+                "cue",
+                "playback",
+                "error",
+                "warnings",
+                "torque_unit",
+                "speed_unit",
+                "present",
+                "mode",
+                "language",
+            ],
+        )
         self._on_messages()
 
     def _on_state(self, *events):
@@ -385,16 +432,30 @@ class Dashboard(pn.viewable.Viewer):
 
         self.state.param.watch(update, list(URL_FIELDS))
         # Once loaded, or the page's own query (an old link's labels, say) would overwrite it.
-        pn.state.onload(lambda: location.update_query(**{key: getattr(self.state, field)
-                                                          for field, key in URL_FIELDS.items()}))
+        pn.state.onload(
+            lambda: location.update_query(**{key: getattr(self.state, field) for field, key in URL_FIELDS.items()})
+        )
 
     def __panel__(self):
-        bar = pn.Row(self.fold, self.header, sizing_mode="stretch_width", margin=0,
-                     styles={"background": "#2f4f6f", "color": "white", "align-items": "center"})
-        main = pn.Column(self.error, self.warning, self.lesson_panel, self.bench, self.measured_slot,
-                         self.family_slot, sizing_mode="stretch_width")
-        return pn.Column(bar, pn.Row(self.sidebar, main, sizing_mode="stretch_width"), sizing_mode="stretch_width",
-                         margin=0)
+        bar = pn.Row(
+            self.fold,
+            self.header,
+            sizing_mode="stretch_width",
+            margin=0,
+            styles={"background": "#2f4f6f", "color": "white", "align-items": "center"},
+        )
+        main = pn.Column(
+            self.error,
+            self.warning,
+            self.lesson_panel,
+            self.bench,
+            self.measured_slot,
+            self.family_slot,
+            sizing_mode="stretch_width",
+        )
+        return pn.Column(
+            bar, pn.Row(self.sidebar, main, sizing_mode="stretch_width"), sizing_mode="stretch_width", margin=0
+        )
 
 
 def report_failure(exception):
@@ -402,8 +463,10 @@ def report_failure(exception):
     LOG.error("a callback of a session failed", exc_info=exception)
     dashboard = _DASHBOARDS.get(pn.state.curdoc)
     if dashboard is not None:
-        dashboard.state.error = (f"Something went wrong on the server ({type(exception).__name__}); it has been "
-                                 "logged. The last good run stays: change a control or reload the page.")
+        dashboard.state.error = (
+            f"Something went wrong on the server ({type(exception).__name__}); it has been "
+            "logged. The last good run stays: change a control or reload the page."
+        )
 
 
 def create_app(max_sessions):
@@ -417,8 +480,11 @@ def create_app(max_sessions):
         return pn.pane.Markdown(word("bench_full", language if language in LANGUAGES else "en", sessions=max_sessions))
     # The link's values are checked like the inputs' before the first run, so that a link costs one run.
     fields = {key: field for field, key in URL_FIELDS.items()}
-    link = {fields[key]: values[-1].decode("utf-8", "replace")
-            for key, values in (pn.state.session_args or {}).items() if key in fields and values}
+    link = {
+        fields[key]: values[-1].decode("utf-8", "replace")
+        for key, values in (pn.state.session_args or {}).items()
+        if key in fields and values
+    }
     dashboard = Dashboard(state=BenchSession.from_link(link, names=URL_FIELDS))
     document = pn.state.curdoc
     _DASHBOARDS[document] = dashboard
@@ -427,6 +493,7 @@ def create_app(max_sessions):
         dashboard.link_to(pn.state.location)
     COLLECTOR.session_opened()
     pn.state.onload(COLLECTOR.session_ready)
-    pn.state.on_session_destroyed(lambda _context: (dashboard.close(), _DASHBOARDS.pop(document, None),
-                                                    COLLECTOR.session_closed()))
+    pn.state.on_session_destroyed(
+        lambda _context: (dashboard.close(), _DASHBOARDS.pop(document, None), COLLECTOR.session_closed())
+    )
     return dashboard

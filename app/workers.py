@@ -54,8 +54,9 @@ class Job:
 
     def __init__(self, function, *args, reports_progress=False, **kwargs):
         if _working() >= MAX_RUNNING and len(_waiting) >= MAX_WAITING:
-            raise BusyError(f"the server is busy with {_working() + len(_waiting)} uploads and fits; "
-                            "try again in a minute")
+            raise BusyError(
+                f"the server is busy with {_working() + len(_waiting)} uploads and fits; try again in a minute"
+            )
         self._call = (function, args, kwargs, reports_progress)
         self.state, self.result, self.message, self.progress = "waiting", None, "", None
         self._process = self._connection = None

@@ -20,13 +20,16 @@ CHARACTERISTICS = {"paper": "paper's loop (L = 2)", "example": "table 'example' 
 
 def modes():
     figure, axes = plt.subplots(2, 4, figsize=(19, 8), sharex=False, constrained_layout=True)
-    for ax in axes.flat[len(BUILTIN_NAMES):]:
+    for ax in axes.flat[len(BUILTIN_NAMES) :]:
         ax.set_visible(False)
     for ax, name in zip(axes.flat, BUILTIN_NAMES, strict=False):
         result = simulate(name)
         t = result["time_s"]
-        for column, label in (("motor_speed_rpm", "motor"), ("pump_speed_rpm", "pump"),
-                              ("turbine_speed_rpm", "turbine")):
+        for column, label in (
+            ("motor_speed_rpm", "motor"),
+            ("pump_speed_rpm", "pump"),
+            ("turbine_speed_rpm", "turbine"),
+        ):
             ax.plot(t, result[column], label=f"n {label}")
         ax.set_ylabel("speed [rpm]")
         ax.set_xlabel("time [s]")
@@ -60,8 +63,11 @@ def characteristics():
     steady.axhline(26.6, color="0.6", lw=0.8, ls=":")
     steady.set(xlabel="slip [-]", ylabel="steady torque [N m]", title="Steady characteristic at 1436 rpm, 80 % fill")
     steady.legend(fontsize=9)
-    start.set(xlabel="time [s]", ylabel="motor speed [rpm]",
-              title="Locked start: motor speed (solid), current (dashed), relay trip (dotted)")
+    start.set(
+        xlabel="time [s]",
+        ylabel="motor speed [rpm]",
+        title="Locked start: motor speed (solid), current (dashed), relay trip (dotted)",
+    )
     current.set_ylabel("motor current [A]")
     figure.savefig(HERE / "characteristics.png", dpi=80)
 

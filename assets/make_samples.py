@@ -44,9 +44,14 @@ def mode2(rng):
     result = simulate("mode2", sample_interval=0.005, **HIDDEN)
     columns = ("pump_speed_rpm", "turbine_speed_rpm", "pump_torque_Nm", "turbine_torque_Nm")
     values = noisy(result, columns, rng)
-    lines = ["# SYNTHETIC recording: made by the fluid-coupling simulator with hidden parameters and sensor noise",
-             "Recorder,Real-time analyzer (bench item 12)", "Test,Start-up mode 2", "Sample rate,200 Hz", "",
-             "Time [ms],Pump speed [rpm],Turbine speed [rpm],Pump torque [N.m],Turbine torque [N.m]"]
+    lines = [
+        "# SYNTHETIC recording: made by the fluid-coupling simulator with hidden parameters and sensor noise",
+        "Recorder,Real-time analyzer (bench item 12)",
+        "Test,Start-up mode 2",
+        "Sample rate,200 Hz",
+        "",
+        "Time [ms],Pump speed [rpm],Turbine speed [rpm],Pump torque [N.m],Turbine torque [N.m]",
+    ]
     for i in range(len(result)):
         cells = [1000.0 * result["time_s"][i], *(values[c][i] for c in columns)]
         lines.append(",".join(f"{v:.3f}" for v in cells))

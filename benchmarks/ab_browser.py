@@ -37,8 +37,9 @@ def main():
                 port = free_port()
                 servers[name] = Server([sys.executable, "-m", "app", "--port", str(port)], port, logs, cwd=tree)
             port = free_port()
-            servers["baseline"] = Server([sys.executable, str(ROOT / "benchmarks" / "baseline_app.py"), str(port)],
-                                         port, logs)
+            servers["baseline"] = Server(
+                [sys.executable, str(ROOT / "benchmarks" / "baseline_app.py"), str(port)], port, logs
+            )
             figures = {name: {"ready": [], "change": []} for name in servers}
             with sync_playwright() as playwright:
                 browser = playwright.chromium.launch(executable_path=CHROMIUM, args=ARGS)
@@ -55,12 +56,15 @@ def main():
             for server in servers.values():
                 server.stop()
     print(f"{args.rounds} rounds, {args.changes} changes per page, load average {load_average():.2f}")
-    medians = {name: {figure: statistics.median(values) for figure, values in by.items()}
-               for name, by in figures.items()}
+    medians = {
+        name: {figure: statistics.median(values) for figure, values in by.items()} for name, by in figures.items()
+    }
     for name, tree in (*trees.items(), ("baseline", "benchmarks/baseline_app.py")):
         ready, change = medians[name]["ready"], medians[name]["change"]
-        print(f"  {name:8} page ready {ready:5.2f} s ({ready / medians['baseline']['ready']:.2f}x)   "
-              f"change redrawn {1e3 * change:4.0f} ms ({change / medians['baseline']['change']:.2f}x)   {tree}")
+        print(
+            f"  {name:8} page ready {ready:5.2f} s ({ready / medians['baseline']['ready']:.2f}x)   "
+            f"change redrawn {1e3 * change:4.0f} ms ({change / medians['baseline']['change']:.2f}x)   {tree}"
+        )
 
 
 if __name__ == "__main__":

@@ -26,8 +26,7 @@ def create_app():
     plot = figure(height=300, sizing_mode="stretch_width")
     plot.line("x", "y", source=source)
     number = NumberInput(name="a", value=1.0)
-    number.param.watch(lambda event: setattr(source, "data", {"x": TIMES, "y": np.sin(event.new * TIMES)}),
-                       "value")
+    number.param.watch(lambda event: setattr(source, "data", {"x": TIMES, "y": np.sin(event.new * TIMES)}), "value")
     return pn.Column(number, pn.pane.Bokeh(plot))
 
 

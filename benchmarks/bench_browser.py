@@ -96,8 +96,7 @@ def main():
     with tempfile.TemporaryDirectory() as logs:
         ports = free_port(), free_port()
         dashboard = Server([sys.executable, "-m", "app", "--port", str(ports[0])], ports[0], logs)
-        baseline = Server([sys.executable, str(ROOT / "benchmarks" / "baseline_app.py"), str(ports[1])], ports[1],
-                          logs)
+        baseline = Server([sys.executable, str(ROOT / "benchmarks" / "baseline_app.py"), str(ports[1])], ports[1], logs)
         figures = {name: {"ready": [], "change": []} for name in ("dashboard", "baseline")}
         drag, scrolled = [], []
         try:
@@ -124,13 +123,19 @@ def main():
     print(f"{args.rounds} rounds, {args.changes} changes per page, load average {load_average():.2f}")
     for figure, budget in (("ready", 1.5), ("change", 1.3)):
         ours, theirs = (statistics.median(figures[name][figure]) for name in ("dashboard", "baseline"))
-        print(f"  {'page ready' if figure == 'ready' else 'change redrawn':15} dashboard {1e3 * ours:7.0f} ms   "
-              f"baseline {1e3 * theirs:7.0f} ms   ratio {ours / theirs:5.2f}   budget {budget}")
+        print(
+            f"  {'page ready' if figure == 'ready' else 'change redrawn':15} dashboard {1e3 * ours:7.0f} ms   "
+            f"baseline {1e3 * theirs:7.0f} ms   ratio {ours / theirs:5.2f}   budget {budget}"
+        )
     if drag:
-        print(f"  {'drag step':15} dashboard {1e3 * statistics.median(drag):7.0f} ms   (median of {len(drag)} "
-              "steps, each sent once the previous was drawn)")
-        print(f"  {'plot scrolled to':15} dashboard {1e3 * statistics.median(scrolled):7.0f} ms   (from a scroll to "
-              "the end of the page until its last plot, built then, is painted)")
+        print(
+            f"  {'drag step':15} dashboard {1e3 * statistics.median(drag):7.0f} ms   (median of {len(drag)} "
+            "steps, each sent once the previous was drawn)"
+        )
+        print(
+            f"  {'plot scrolled to':15} dashboard {1e3 * statistics.median(scrolled):7.0f} ms   (from a scroll to "
+            "the end of the page until its last plot, built then, is painted)"
+        )
 
 
 if __name__ == "__main__":

@@ -36,8 +36,9 @@ def baseline(params):
         r1e_sq = coupling.inner_radius_sq(p.r1, p.r2, fill)
         fluid = coupling.fluid_torque(c2, w1, w2, p.rho, area, r1e_sq, p.r2)
         loss = coupling.loss_power(c2, w1, w2, p.rho, area, r1e_sq, p.r2, p.L)
-        drive = motor.induction_torque(wm, p.motor_voltage, p.motor_frequency, p.motor_pole_pairs,
-                                       p.Rs, p.Rr, p.Ls, p.Lr, p.Lm)
+        drive = motor.induction_torque(
+            wm, p.motor_voltage, p.motor_frequency, p.motor_pole_pairs, p.Rs, p.Rr, p.Ls, p.Lr, p.Lm
+        )
         return fluid, loss, drive, r1e_sq
 
     relay_tau = relay.time_constant(float(p.relay_class))
@@ -48,13 +49,24 @@ def baseline(params):
         dw = (drive - fluid) / (p.J_motor + p.J1)
         brake = LOAD if turning else fluid
         dw2 = (fluid - brake) / p.J2 if turning else 0.0
-        current = motor.stator_current(wm, p.motor_voltage, p.motor_frequency, p.motor_pole_pairs,
-                                       p.Rs, p.Rr, p.Ls, p.Lr, p.Lm)
-        return [coupling.fluid_acceleration(c2, w1, w2, r1e_sq, p.r2, p.Phi, p.L), dw, dw, dw2,
-                thermal.oil_temperature_rate(temperature, loss, p.heat_capacity, p.cooling_conductance,
-                                             p.ambient_temperature),
-                0.0, drive * wm, brake * w2, loss, 0.0,
-                relay.heating_rate(y[10], current, p.relay_current, relay_tau)]
+        current = motor.stator_current(
+            wm, p.motor_voltage, p.motor_frequency, p.motor_pole_pairs, p.Rs, p.Rr, p.Ls, p.Lr, p.Lm
+        )
+        return [
+            coupling.fluid_acceleration(c2, w1, w2, r1e_sq, p.r2, p.Phi, p.L),
+            dw,
+            dw,
+            dw2,
+            thermal.oil_temperature_rate(
+                temperature, loss, p.heat_capacity, p.cooling_conductance, p.ambient_temperature
+            ),
+            0.0,
+            drive * wm,
+            brake * w2,
+            loss,
+            0.0,
+            relay.heating_rate(y[10], current, p.relay_current, relay_tau),
+        ]
 
     def breakaway(t, y, turning):
         return LOAD - abs(forces(y)[0])
@@ -63,11 +75,21 @@ def baseline(params):
     breakaway.direction = -1
     y0 = np.zeros(11)
     y0[4], y0[5] = p.ambient_temperature, p.fill
-    held = solve_ivp(rhs, (0.0, DURATION), y0, method="RK45", rtol=RTOL, atol=ATOL, args=(False,),
-                     events=breakaway, dense_output=True)
+    held = solve_ivp(
+        rhs,
+        (0.0, DURATION),
+        y0,
+        method="RK45",
+        rtol=RTOL,
+        atol=ATOL,
+        args=(False,),
+        events=breakaway,
+        dense_output=True,
+    )
     t_break = held.t[-1]
-    turning = solve_ivp(rhs, (t_break, DURATION), held.y[:, -1], method="RK45", rtol=RTOL, atol=ATOL,
-                        args=(True,), dense_output=True)
+    turning = solve_ivp(
+        rhs, (t_break, DURATION), held.y[:, -1], method="RK45", rtol=RTOL, atol=ATOL, args=(True,), dense_output=True
+    )
     before = TIMES <= t_break
     return np.concatenate([held.sol(TIMES[before])[3], turning.sol(TIMES[~before])[3]]) * 30 / np.pi
 

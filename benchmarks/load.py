@@ -58,8 +58,15 @@ SHORT_REPRS = {"threshold": 8, "edgeitems": 2}
 """NumPy's print options, which are per thread: each student's thread sets them."""
 
 ROOT = Path(__file__).resolve().parents[1]
-ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
-        "--disable-sync", "--no-first-run", "--disable-dev-shm-usage"]
+ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+    "--disable-dev-shm-usage",
+]
 CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
 SAMPLE = ROOT / "assets" / "synthetic-braking.csv"
 TIMEOUT = 15.0
@@ -75,9 +82,11 @@ CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
 
 TURBINE = "window.Bokeh.documents.map((d) => d.get_model_by_name('turbine_speed_rpm')).find((m) => m)"
 LIVE = f"{TURBINE}?.data_source"
-READY = (f"() => {{ const turbine = {TURBINE}; return turbine !== undefined && "
-         "turbine.data_source.data.time_s.length > 0 && "
-         "window.Bokeh.index.find_one(turbine)?.has_finished() === true; }")
+READY = (
+    f"() => {{ const turbine = {TURBINE}; return turbine !== undefined && "
+    "turbine.data_source.data.time_s.length > 0 && "
+    "window.Bokeh.index.find_one(turbine)?.has_finished() === true; }"
+)
 """The page is ready: the run's data are in the browser, and the turbine's line has been painted with them."""
 BASELINE_READY = """() => {
   const doc = window.Bokeh?.documents[0], line = doc?.get_model_by_name('line');
@@ -85,8 +94,7 @@ BASELINE_READY = """() => {
   return line?.data.x.length > 0 && window.Bokeh.index.find_one(renderer)?.has_finished() === true;
 }"""
 """As load.READY, for the baseline app's line."""
-FIND_FILL = ("[...window.Bokeh.documents[0].all_models].find((m) => m.type === 'Spinner' && "
-             "m.title === 'Oil fill [%]')")
+FIND_FILL = "[...window.Bokeh.documents[0].all_models].find((m) => m.type === 'Spinner' && m.title === 'Oil fill [%]')"
 """The fill's number box (its slider has the same title)."""
 CHANGE = f"""async (value) => {{
   const rows = window.Bokeh.documents[0].get_model_by_name('run_rows');
@@ -323,8 +331,11 @@ class Student:
             await self.request("play", time=0.0)
             self.playing_since = time.monotonic()
             await self.pause(1.0)
-            await self.timed(self.request("act", action=self.random.choice(["brake_release", "brake_lock"]),
-                                          time=self.playback_time()))
+            await self.timed(
+                self.request(
+                    "act", action=self.random.choice(["brake_release", "brake_lock"]), time=self.playback_time()
+                )
+            )
             await self.pause(1.0)
             await self.timed(self.set_fill())
             await self.pause(1.0)
@@ -395,7 +406,9 @@ async def browser_student(browser, url, name, phase, record):
         await page.locator("input[type=file]").first.set_input_files(str(SAMPLE))
         await page.wait_for_function(
             "() => window.Bokeh.documents.map((d) => d.get_model_by_name('measured')).find((m) => m)"
-            "?.data.time_s.length > 0", timeout=TIMEOUT * 1000)
+            "?.data.time_s.length > 0",
+            timeout=TIMEOUT * 1000,
+        )
         fills = iter(FILLS * 1000)
         await phase.wait_for_all()
         while phase.working():
@@ -443,8 +456,13 @@ async def browsers(url, count, phase, record, ramp):
 
 def status(urls):
     """Open sessions and callbacks summed over the backends, and the worst event-loop lag among them."""
-    totals = {"sessions": 0, "session_callbacks": 0, "dashboards_alive": 0, "loop_lag_p95_ms": 0.0,
-              "loop_lag_max_ms": 0.0}
+    totals = {
+        "sessions": 0,
+        "session_callbacks": 0,
+        "dashboards_alive": 0,
+        "loop_lag_p95_ms": 0.0,
+        "loop_lag_max_ms": 0.0,
+    }
     for url in urls:
         for key, value in get_json(url + "status").items():
             totals[key] = max(totals[key], value) if key.startswith("loop_lag") else totals[key] + value
@@ -469,10 +487,13 @@ def run_class(args, url, pids, seconds, record, name):
     """
     bulk = args.sessions - args.browsers
     phase = Phase(seconds)
-    threads = [threading.Thread(target=Student(url, f"{name} {i}", phase, record, seed=hash((name, i))).run,
-                                daemon=True) for i in range(bulk)]
+    threads = [
+        threading.Thread(target=Student(url, f"{name} {i}", phase, record, seed=hash((name, i))).run, daemon=True)
+        for i in range(bulk)
+    ]
     browser_thread = threading.Thread(
-        target=lambda: asyncio.run(browsers(url, args.browsers, phase, record, args.ramp)), daemon=True)
+        target=lambda: asyncio.run(browsers(url, args.browsers, phase, record, args.ramp)), daemon=True
+    )
     arrival = time.monotonic()
     browser_thread.start()
     for thread in threads:
@@ -519,30 +540,42 @@ def load(args, url, pids, status_urls):
     errors += record.errors
     sessions = record.peak
     summary = {
-        "sessions": sessions, "errors": len(errors),
+        "sessions": sessions,
+        "errors": len(errors),
         "change_p50_ms": 1000 * percentile(record.changes, 0.5),
         "change_p95_ms": 1000 * percentile(record.changes, 0.95),
         "browser_change_p50_ms": 1000 * percentile(record.browser_changes, 0.5),
         "browser_change_p95_ms": 1000 * percentile(record.browser_changes, 0.95),
         "browser_arrival_p95_ms": 1000 * percentile(record.browser_arrivals, 0.95),
-        "open_p50_ms": 1000 * percentile(record.opens, 0.5), "open_p95_ms": 1000 * percentile(record.opens, 0.95),
+        "open_p50_ms": 1000 * percentile(record.opens, 0.5),
+        "open_p95_ms": 1000 * percentile(record.opens, 0.95),
         "browser_open_p95_ms": 1000 * percentile(record.browser_opens, 0.95),
-        "frame_p50_ms": percentile(record.frames, 0.5), "frame_p95_ms": percentile(record.frames, 0.95),
-        "changes": len(record.changes) + len(record.browser_changes), "all_in_s": figures["all_in_s"],
-        "driver_cpu_pct": figures["driver_cpu_pct"], "browser_cpu_pct": figures["browser_cpu_pct"],
-        "loop_lag_p95_ms": lag["loop_lag_p95_ms"], "loop_lag_max_ms": lag["loop_lag_max_ms"],
-        "leaked_sessions": left["sessions"], "leaked_callbacks": left["session_callbacks"],
+        "frame_p50_ms": percentile(record.frames, 0.5),
+        "frame_p95_ms": percentile(record.frames, 0.95),
+        "changes": len(record.changes) + len(record.browser_changes),
+        "all_in_s": figures["all_in_s"],
+        "driver_cpu_pct": figures["driver_cpu_pct"],
+        "browser_cpu_pct": figures["browser_cpu_pct"],
+        "loop_lag_p95_ms": lag["loop_lag_p95_ms"],
+        "loop_lag_max_ms": lag["loop_lag_max_ms"],
+        "leaked_sessions": left["sessions"],
+        "leaked_callbacks": left["session_callbacks"],
         "leaked_dashboards": left["dashboards_alive"],
         "load_average": figures["load_average"],
     }
     if pids:
         after = rss_mib(pids)
-        summary.update({
-            "server_cpu_pct": figures["server_cpu_pct"],
-            "server_cpu_per_session_pct": figures["server_cpu_pct"] / max(1, sessions),
-            "rss_cold_mib": cold, "rss_baseline_mib": baseline,
-            "rss_per_session_mib": (figures["rss_peak_mib"] - baseline) / max(1, sessions),
-            "rss_after_close_mib": after, "rss_after_close_pct": 100 * (after / baseline - 1)})
+        summary.update(
+            {
+                "server_cpu_pct": figures["server_cpu_pct"],
+                "server_cpu_per_session_pct": figures["server_cpu_pct"] / max(1, sessions),
+                "rss_cold_mib": cold,
+                "rss_baseline_mib": baseline,
+                "rss_per_session_mib": (figures["rss_peak_mib"] - baseline) / max(1, sessions),
+                "rss_after_close_mib": after,
+                "rss_after_close_pct": 100 * (after / baseline - 1),
+            }
+        )
     return summary, errors
 
 
@@ -622,8 +655,15 @@ def budgets(dashboard, log_dir, loads):
                 opens["baseline"] += page_open_cpu(new_page, baseline.url, baseline.pids, BASELINE_READY, 1)
                 opens["dashboard"] += page_open_cpu(new_page, dashboard.url, dashboard.pids, READY, 1)
             base_open, dash_open = statistics.median(opens["baseline"]), statistics.median(opens["dashboard"])
-            rows.append(("server CPU per page open", f"{1000 * dash_open:.0f} ms",
-                         f"{1000 * base_open:.0f} ms", f"{dash_open / base_open:.2f}x", "<= 2.5x"))
+            rows.append(
+                (
+                    "server CPU per page open",
+                    f"{1000 * dash_open:.0f} ms",
+                    f"{1000 * base_open:.0f} ms",
+                    f"{dash_open / base_open:.2f}x",
+                    "<= 2.5x",
+                )
+            )
 
             context, page = new_page()
             page.goto(dashboard.url)
@@ -643,12 +683,26 @@ def budgets(dashboard, log_dir, loads):
 
         dash_change = statistics.mean(change_cpu(dashboard.url, dashboard.pids, set_fill, 60))
         base_change = statistics.mean(change_cpu(baseline.url, baseline.pids, set_baseline_input, 60))
-        rows.append(("server CPU per change", f"{1000 * dash_change:.1f} ms", f"{1000 * base_change:.1f} ms",
-                     f"{dash_change / base_change:.2f}x" if base_change else "-", "<= 20 ms"))
+        rows.append(
+            (
+                "server CPU per change",
+                f"{1000 * dash_change:.1f} ms",
+                f"{1000 * base_change:.1f} ms",
+                f"{dash_change / base_change:.2f}x" if base_change else "-",
+                "<= 20 ms",
+            )
+        )
         dash_memory = idle_memory(dashboard.url, dashboard.pids, 20)
         base_memory = idle_memory(baseline.url, baseline.pids, 20)
-        rows.append(("memory per idle session", f"{dash_memory:.2f} MiB", f"{base_memory:.2f} MiB",
-                     f"{dash_memory / base_memory:.2f}x" if base_memory > 0 else "-", "<= 2 MiB"))
+        rows.append(
+            (
+                "memory per idle session",
+                f"{dash_memory:.2f} MiB",
+                f"{base_memory:.2f} MiB",
+                f"{dash_memory / base_memory:.2f}x" if base_memory > 0 else "-",
+                "<= 2 MiB",
+            )
+        )
     finally:
         baseline.stop()
     print(f"\nBudgets (load average {load_average():.2f}; baseline: the one-figure app, same run)")
@@ -668,8 +722,12 @@ def main():
     parser.add_argument("--pids", default="", help="with --url: the server's process ids, for CPU and memory")
     parser.add_argument("--status-urls", default="", help="with --url: each backend's base URL, for /status")
     parser.add_argument("--budgets", action="store_true", help="first measure the budgets against the baseline app")
-    parser.add_argument("--no-warm-up", dest="warm_up", action="store_false",
-                        help="skip the class that first comes and goes, setting the memory baseline")
+    parser.add_argument(
+        "--no-warm-up",
+        dest="warm_up",
+        action="store_false",
+        help="skip the class that first comes and goes, setting the memory baseline",
+    )
     args = parser.parse_args()
     if not 0 <= args.browsers <= args.sessions:
         parser.error("--browsers must be between 0 and --sessions")
@@ -681,11 +739,24 @@ def main():
             status_urls = [u.rstrip("/") + "/" for u in args.status_urls.split(",") if u] or [url]
         else:
             port = free_port()
-            server = Server([sys.executable, *os.environ.get("LOAD_SERVER", "-m app").split(), "--port", str(port),
-                             "--max-sessions", str(args.sessions + 50)], port, log_dir)
+            server = Server(
+                [
+                    sys.executable,
+                    *os.environ.get("LOAD_SERVER", "-m app").split(),
+                    "--port",
+                    str(port),
+                    "--max-sessions",
+                    str(args.sessions + 50),
+                ],
+                port,
+                log_dir,
+            )
             url, pids, status_urls = server.url, server.pids, [server.url]
-        print(f"load.py: {args.sessions} sessions ({args.browsers} in Chromium) for {args.seconds:g} s against "
-              f"{url} (load average {load_average():.2f})", flush=True)
+        print(
+            f"load.py: {args.sessions} sessions ({args.browsers} in Chromium) for {args.seconds:g} s against "
+            f"{url} (load average {load_average():.2f})",
+            flush=True,
+        )
         try:
             if args.budgets:
                 if server is None:
@@ -701,11 +772,18 @@ def main():
                 server.stop()
     for error in errors[:20]:
         print("error:", error)
-    print(" ".join(f"{key}={value:.3g}" if isinstance(value, float) else f"{key}={value}"
-                   for key, value in summary.items()))
+    print(
+        " ".join(
+            f"{key}={value:.3g}" if isinstance(value, float) else f"{key}={value}" for key, value in summary.items()
+        )
+    )
     leaks = summary["leaked_sessions"] + summary["leaked_callbacks"] + summary["leaked_dashboards"]
-    failed = summary["errors"] or leaks or summary["sessions"] < args.sessions or (
-        summary.get("rss_after_close_pct", 0.0) > MEMORY_MARGIN_PCT)
+    failed = (
+        summary["errors"]
+        or leaks
+        or summary["sessions"] < args.sessions
+        or (summary.get("rss_after_close_pct", 0.0) > MEMORY_MARGIN_PCT)
+    )
     sys.exit(1 if failed else 0)
 
 

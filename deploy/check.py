@@ -76,7 +76,7 @@ class Target:
         self.tls = parts.scheme == "https"
         self.host = parts.hostname
         self.port = parts.port or (443 if self.tls else 80)
-        self.netloc = parts.netloc                          # Host and Origin exactly as a browser sends them
+        self.netloc = parts.netloc  # Host and Origin exactly as a browser sends them
         self.origin = f"{parts.scheme}://{parts.netloc}"
         self.path = parts.path.rstrip("/") + "/"
         self.url = f"{self.origin}{self.path}"
@@ -100,17 +100,23 @@ class Target:
     def connection(self, source=None):
         address = (source, 0) if source else None
         if self.tls:
-            return http.client.HTTPSConnection(self.connect_host, self.port, timeout=TIMEOUT, source_address=address,
-                                               context=self.ssl_context)
+            return http.client.HTTPSConnection(
+                self.connect_host, self.port, timeout=TIMEOUT, source_address=address, context=self.ssl_context
+            )
         return http.client.HTTPConnection(self.connect_host, self.port, timeout=TIMEOUT, source_address=address)
 
     def ws_request(self, headers, source=None):
         url = self.ws_url
         if self.connect_host != self.host:
             url = url.replace(f"//{self.netloc}", f"//{self.connect_host}:{self.port}", 1)
-        return HTTPRequest(url, headers={"Host": self.netloc, **headers}, network_interface=source,
-                           connect_timeout=TIMEOUT, request_timeout=TIMEOUT,
-                           validate_cert=self.ssl_context.verify_mode != ssl.CERT_NONE)
+        return HTTPRequest(
+            url,
+            headers={"Host": self.netloc, **headers},
+            network_interface=source,
+            connect_timeout=TIMEOUT,
+            request_timeout=TIMEOUT,
+            validate_cert=self.ssl_context.verify_mode != ssl.CERT_NONE,
+        )
 
 
 def http_get(target, path, source=None, cookies=None, accept="*/*"):
@@ -190,25 +196,37 @@ async def browser_session(target, source):
     ws_headers = {"Origin": target.origin}
     if cookies:
         ws_headers["Cookie"] = "; ".join(f"{key}={value}" for key, value in cookies.items())
-    ws = await websocket_connect(target.ws_request(ws_headers, source), subprotocols=["bokeh", token],
-                                 max_message_size=20 * 1024 * 1024)
+    ws = await websocket_connect(
+        target.ws_request(ws_headers, source), subprotocols=["bokeh", token], max_message_size=20 * 1024 * 1024
+    )
     try:
         ws_upstream = ws.headers.get("X-Upstream")
         doc = await pull_document(ws)
     finally:
         ws.close()
     pulled_ids = [root["id"] for root in doc.get("roots", [])]
-    return {"source": source, "cookies": cookies, "page": page_upstream, "static": static_upstream,
-            "ws": ws_upstream, "root_ids": root_ids, "pulled_ids": pulled_ids, "models": count_models(doc),
-            "cdn": json.dumps(doc).count(PANEL_CDN)}
+    return {
+        "source": source,
+        "cookies": cookies,
+        "page": page_upstream,
+        "static": static_upstream,
+        "ws": ws_upstream,
+        "root_ids": root_ids,
+        "pulled_ids": pulled_ids,
+        "models": count_models(doc),
+        "cdn": json.dumps(doc).count(PANEL_CDN),
+    }
 
 
 def check_liveness(target):
     try:
         status, headers, body = http_get(target, "/liveness")
         ok = status == 200 and json.loads(body) == {"/liveness": True}
-        report("liveness", ok, f"GET {target.url}liveness -> {status} {body.decode().strip()} "
-                               f"(X-Upstream {headers.get('X-Upstream')})")
+        report(
+            "liveness",
+            ok,
+            f"GET {target.url}liveness -> {status} {body.decode().strip()} (X-Upstream {headers.get('X-Upstream')})",
+        )
     except Exception as error:  # noqa: BLE001 - any failure is a FAIL line
         report("liveness", False, f"GET {target.url}liveness: {error!r}")
 
@@ -216,8 +234,11 @@ def check_liveness(target):
 def check_static(target):
     try:
         status, headers, body = http_get(target, "/static/js/bokeh.min.js")
-        report("static", status == 200 and len(body) > 100_000,
-               f"GET /static/js/bokeh.min.js -> {status}, {len(body)} bytes (X-Upstream {headers.get('X-Upstream')})")
+        report(
+            "static",
+            status == 200 and len(body) > 100_000,
+            f"GET /static/js/bokeh.min.js -> {status}, {len(body)} bytes (X-Upstream {headers.get('X-Upstream')})",
+        )
     except Exception as error:  # noqa: BLE001
         report("static", False, f"GET /static/js/bokeh.min.js: {error!r}")
 
@@ -263,12 +284,18 @@ async def check_browsers(target, count, max_count, expect_backends):
         i += 1
     good = [s for s in sessions if s["root_ids"] == s["pulled_ids"] and s["models"] > 10 and not s["cdn"]]
     rebuilt = [s for s in sessions if s["root_ids"] != s["pulled_ids"] or s["cdn"]]
-    report("browser-sessions", not errors and len(good) == i,
-           f"{len(good)}/{i} pages pulled their own document over /ws "
-           f"(models per document {sorted({s['models'] for s in sessions})})"
-           + (f"; {len(rebuilt)} got a document rebuilt by another process (new root ids, stylesheets from "
-              f"{PANEL_CDN})" if rebuilt else "")
-           + (f"; errors: {errors[:3]}" if errors else ""))
+    report(
+        "browser-sessions",
+        not errors and len(good) == i,
+        f"{len(good)}/{i} pages pulled their own document over /ws "
+        f"(models per document {sorted({s['models'] for s in sessions})})"
+        + (
+            f"; {len(rebuilt)} got a document rebuilt by another process (new root ids, stylesheets from {PANEL_CDN})"
+            if rebuilt
+            else ""
+        )
+        + (f"; errors: {errors[:3]}" if errors else ""),
+    )
 
     if not sessions:
         report("sticky", False, "no session to look at")
@@ -276,21 +303,30 @@ async def check_browsers(target, count, max_count, expect_backends):
         return
     if all(s["page"] for s in sessions):
         split = [s for s in sessions if not (s["page"] == s["ws"] == (s["static"] or s["page"]))]
-        report("sticky", not split,
-               f"{len(sessions) - len(split)}/{len(sessions)} sessions had page, static file and websocket on one "
-               "backend (X-Upstream)" + (f"; split: {[(s['page'], s['static'], s['ws']) for s in split][:3]}"
-                                         if split else ""))
+        report(
+            "sticky",
+            not split,
+            f"{len(sessions) - len(split)}/{len(sessions)} sessions had page, static file and websocket on one "
+            "backend (X-Upstream)"
+            + (f"; split: {[(s['page'], s['static'], s['ws']) for s in split][:3]}" if split else ""),
+        )
     else:
         report("sticky", False, "no X-Upstream header: add `add_header X-Upstream $upstream_addr always;` to nginx")
     spread = Counter(s["page"] for s in sessions)
     cookie = any("bench_backend" in s["cookies"] for s in sessions)
     clients = "one client address" if target.sources == [None] else f"client addresses 127.0.0.10-{9 + i}"
     how = f"{'cookie bench_backend, ' if cookie else 'no balancing cookie, '}{clients}"
-    hint = ("" if len(spread) >= expect_backends or cookie else
-            "; nginx hashes client addresses (ip_hash groups a whole /24, as 127.0.0.x)")
-    report("spread", len(spread) >= expect_backends,
-           f"{i} fresh browsers ({how}) on {len(spread)} backend(s), expected >= {expect_backends}: "
-           f"{dict(sorted(spread.items()))}{hint}")
+    hint = (
+        ""
+        if len(spread) >= expect_backends or cookie
+        else "; nginx hashes client addresses (ip_hash groups a whole /24, as 127.0.0.x)"
+    )
+    report(
+        "spread",
+        len(spread) >= expect_backends,
+        f"{i} fresh browsers ({how}) on {len(spread)} backend(s), expected >= {expect_backends}: "
+        f"{dict(sorted(spread.items()))}{hint}",
+    )
 
 
 async def check_origin(target):
@@ -305,9 +341,12 @@ async def check_origin(target):
             outcomes[origin] = error.code
         except Exception as error:  # noqa: BLE001
             outcomes[origin] = repr(error)
-    report("origin", outcomes[FOREIGN_ORIGIN] == 403 and outcomes[target.origin] == 101,
-           f"websocket upgrade with Origin {FOREIGN_ORIGIN} -> {outcomes[FOREIGN_ORIGIN]} (want 403), "
-           f"with Origin {target.origin} -> {outcomes[target.origin]} (want 101)")
+    report(
+        "origin",
+        outcomes[FOREIGN_ORIGIN] == 403 and outcomes[target.origin] == 101,
+        f"websocket upgrade with Origin {FOREIGN_ORIGIN} -> {outcomes[FOREIGN_ORIGIN]} (want 403), "
+        f"with Origin {target.origin} -> {outcomes[target.origin]} (want 101)",
+    )
 
 
 async def check_async(target, args):
@@ -320,12 +359,21 @@ def main(argv=None):
     parser.add_argument("--url", default="http://localhost:8080/", help="public URL (default http://localhost:8080/)")
     parser.add_argument("--sessions", type=int, default=6, help="bokeh.client.pull_session sessions (default 6)")
     parser.add_argument("--browsers", type=int, default=8, help="browser-like page+websocket sessions (default 8)")
-    parser.add_argument("--max-browsers", type=int, default=24,
-                        help="keep opening browsers up to this many until --expect-backends are seen (default 24)")
-    parser.add_argument("--expect-backends", type=int, default=2,
-                        help="distinct backends the browsers must reach (default 2; 1 to skip)")
-    parser.add_argument("--one-client-address", action="store_true",
-                        help="do not give each browser its own 127.0.0.N client address")
+    parser.add_argument(
+        "--max-browsers",
+        type=int,
+        default=24,
+        help="keep opening browsers up to this many until --expect-backends are seen (default 24)",
+    )
+    parser.add_argument(
+        "--expect-backends",
+        type=int,
+        default=2,
+        help="distinct backends the browsers must reach (default 2; 1 to skip)",
+    )
+    parser.add_argument(
+        "--one-client-address", action="store_true", help="do not give each browser its own 127.0.0.N client address"
+    )
     parser.add_argument("--insecure", action="store_true", help="do not verify an https URL's certificate")
     args = parser.parse_args(argv)
     target = Target(args.url, not args.one_client_address, args.insecure)
@@ -336,8 +384,11 @@ def main(argv=None):
     check_static(target)
     check_pull_sessions(target, args.sessions)
     asyncio.run(check_async(target, args))
-    print(f"{'FAIL' if failures else 'PASS'} all: {len(failures)} check(s) failed" +
-          (f": {', '.join(failures)}" if failures else ""), flush=True)
+    print(
+        f"{'FAIL' if failures else 'PASS'} all: {len(failures)} check(s) failed"
+        + (f": {', '.join(failures)}" if failures else ""),
+        flush=True,
+    )
     return 1 if failures else 0
 
 

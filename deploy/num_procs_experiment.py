@@ -35,8 +35,9 @@ USERS = re.compile(r"pid=(\d+)")
 def server_pid(server_port, client_port):
     """The pid owning the server end of the TCP connection from local client_port to server_port."""
     query = f"( sport = :{server_port} and dport = :{client_port} )"
-    out = subprocess.run(["ss", "-tnpH", "state", "established", query], capture_output=True, text=True,
-                         check=False).stdout
+    out = subprocess.run(
+        ["ss", "-tnpH", "state", "established", query], capture_output=True, text=True, check=False
+    ).stdout
     match = USERS.search(out)
     return int(match.group(1)) if match else None
 
@@ -49,8 +50,11 @@ async def browser_session(target):
     page_pid = server_pid(target.port, connection.sock.getsockname()[1])
     connection.close()
     item = json.loads(check.RENDER_ITEMS.search(body).group(1))[0]
-    ws = await websocket_connect(target.ws_request({"Origin": target.origin}),
-                                 subprotocols=["bokeh", item["token"]], max_message_size=20 * 1024 * 1024)
+    ws = await websocket_connect(
+        target.ws_request({"Origin": target.origin}),
+        subprotocols=["bokeh", item["token"]],
+        max_message_size=20 * 1024 * 1024,
+    )
     try:
         ws_pid = server_pid(target.port, ws.protocol.stream.socket.getsockname()[1])
         doc = await check.pull_document(ws)
@@ -67,9 +71,12 @@ async def browsers(target, count):
             page_pid, ws_pid, own, cdn = await browser_session(target)
             rows.append((page_pid, ws_pid, own, cdn))
             pulled = "the page's own document" if own else "a NEW document (the session was built again)"
-            print(f"browser {i + 1:2d}: page on pid {page_pid}, websocket on pid {ws_pid}: "
-                  f"{'same process' if page_pid == ws_pid else 'DIFFERENT process'}, pulled {pulled}, "
-                  f"{cdn} stylesheet(s) from {check.PANEL_CDN}", flush=True)
+            print(
+                f"browser {i + 1:2d}: page on pid {page_pid}, websocket on pid {ws_pid}: "
+                f"{'same process' if page_pid == ws_pid else 'DIFFERENT process'}, pulled {pulled}, "
+                f"{cdn} stylesheet(s) from {check.PANEL_CDN}",
+                flush=True,
+            )
         except Exception as error:  # noqa: BLE001
             rows.append((None, None, None, None))
             print(f"browser {i + 1:2d}: FAILED {error!r}", flush=True)
@@ -91,9 +98,11 @@ def main(argv=None):
     rebuilt = sum(1 for _, _, own, _ in done if not own)
     cdn = sum(1 for *_, refs in done if refs)
     pids = Counter(pid for row in done for pid in row[:2])
-    print(f"summary: {len(done)}/{len(rows)} browser sessions worked; {split} had page and websocket on different "
-          f"processes; {rebuilt} pulled a rebuilt document instead of the page's; {cdn} refer to stylesheets on "
-          f"{check.PANEL_CDN}; connections per pid {dict(pids)}")
+    print(
+        f"summary: {len(done)}/{len(rows)} browser sessions worked; {split} had page and websocket on different "
+        f"processes; {rebuilt} pulled a rebuilt document instead of the page's; {cdn} refer to stylesheets on "
+        f"{check.PANEL_CDN}; connections per pid {dict(pids)}"
+    )
     return 0
 
 

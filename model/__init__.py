@@ -12,6 +12,19 @@ from .scenario import BUILTIN_NAMES, Scenario, load_scenario
 from .simulator import Simulator, simulate
 from .steady import capacity_factor, characteristic, operating_point
 
-__all__ = ["BUILTIN_NAMES", "BenchParameters", "ModelInputError", "ParameterError", "Result", "Scenario",
-           "ScenarioError", "Simulator", "capacity_factor", "characteristic", "load_scenario", "make_parameters",
-           "operating_point", "simulate"]
+__all__ = [
+    "BUILTIN_NAMES",
+    "BenchParameters",
+    "ModelInputError",
+    "ParameterError",
+    "Result",
+    "Scenario",
+    "ScenarioError",
+    "Simulator",
+    "capacity_factor",
+    "characteristic",
+    "load_scenario",
+    "make_parameters",
+    "operating_point",
+    "simulate",
+]

@@ -40,17 +40,59 @@ def layout(names):
     return collections.namedtuple("Layout", names)(*range(len(names)))
 
 
-STATE = ("fluid_velocity", "motor_speed", "pump_speed", "turbine_speed", "oil_temperature", "fill",
-         "energy_motor", "energy_brake", "energy_hydraulic_loss", "energy_clutch_loss", "relay_heat")
+STATE = (
+    "fluid_velocity",
+    "motor_speed",
+    "pump_speed",
+    "turbine_speed",
+    "oil_temperature",
+    "fill",
+    "energy_motor",
+    "energy_brake",
+    "energy_hydraulic_loss",
+    "energy_clutch_loss",
+    "relay_heat",
+)
 S = layout(STATE)
 N_STATE = len(STATE)
 
-PACKED_PARAMETERS = ("rho", "r1", "r2", "A2", "Phi", "L", "J1", "J2", "J_flywheel", "J_motor",
-                     "motor_model", "motor_torque", "motor_voltage", "motor_frequency",
-                     "motor_pole_pairs", "Rs", "Rr", "Ls", "Lr", "Lm", "clutch_capacity",
-                     "brake_torque", "brake_lock_torque", "heat_capacity", "cooling_conductance",
-                     "ambient_temperature", "plug_temperature", "drain_time", "relay_time_constant", "relay_current",
-                     "coupling", "characteristic", "table_service_fill", "table_fill_exponent", "table_points")
+PACKED_PARAMETERS = (
+    "rho",
+    "r1",
+    "r2",
+    "A2",
+    "Phi",
+    "L",
+    "J1",
+    "J2",
+    "J_flywheel",
+    "J_motor",
+    "motor_model",
+    "motor_torque",
+    "motor_voltage",
+    "motor_frequency",
+    "motor_pole_pairs",
+    "Rs",
+    "Rr",
+    "Ls",
+    "Lr",
+    "Lm",
+    "clutch_capacity",
+    "brake_torque",
+    "brake_lock_torque",
+    "heat_capacity",
+    "cooling_conductance",
+    "ambient_temperature",
+    "plug_temperature",
+    "drain_time",
+    "relay_time_constant",
+    "relay_current",
+    "coupling",
+    "characteristic",
+    "table_service_fill",
+    "table_fill_exponent",
+    "table_points",
+)
 P = layout(PACKED_PARAMETERS)
 TABLE_SLIPS = len(PACKED_PARAMETERS)
 """Where the packed characteristic table starts: ``MAX_POINTS`` slips, then as many capacity factors."""
@@ -64,12 +106,27 @@ RELAY_OFF = 0.0
 """``relay_time_constant`` packed, from ``relay_class`` (``relay.time_constant``) [s]: 0 when the relay is off."""
 MOTOR_CONSTANT = 1.0
 
-MODES = ("motor_on", "clutch_engaged", "clutch_slip", "brake_locked", "brake_slip", "plug_melted", "drained",
-         "relay_tripped")
+MODES = (
+    "motor_on",
+    "clutch_engaged",
+    "clutch_slip",
+    "brake_locked",
+    "brake_slip",
+    "plug_melted",
+    "drained",
+    "relay_tripped",
+)
 M = layout(MODES)
 
-OBSERVED = ("motor_torque", "pump_torque", "fluid_torque", "brake_torque", "turbine_torque", "loss_power",
-            "motor_current")
+OBSERVED = (
+    "motor_torque",
+    "pump_torque",
+    "fluid_torque",
+    "brake_torque",
+    "turbine_torque",
+    "loss_power",
+    "motor_current",
+)
 OBS = layout(OBSERVED)
 N_OBS = len(OBSERVED)
 
@@ -90,8 +147,17 @@ def motor_drive(speed, p, m):
         return 0.0, 0.0
     if p[P.motor_model] == MOTOR_CONSTANT:
         return _constant_torque(speed, p[P.motor_torque], p[P.motor_frequency], p[P.motor_pole_pairs]), np.nan
-    return _induction_circuit(speed, p[P.motor_voltage], p[P.motor_frequency], p[P.motor_pole_pairs],
-                              p[P.Rs], p[P.Rr], p[P.Ls], p[P.Lr], p[P.Lm])
+    return _induction_circuit(
+        speed,
+        p[P.motor_voltage],
+        p[P.motor_frequency],
+        p[P.motor_pole_pairs],
+        p[P.Rs],
+        p[P.Rr],
+        p[P.Ls],
+        p[P.Lr],
+        p[P.Lm],
+    )
 
 
 @jit
@@ -106,9 +172,19 @@ def loss_coefficient(w1, w2, r1e_sq, area, fill, p):
     if p[P.characteristic] != CHARACTERISTIC_TABLE:
         return p[P.L]
     n = int(p[P.table_points])
-    return _table_loss_coefficient(w1, w2, r1e_sq, p[P.r2], area, fill, p[TABLE_SLIPS:TABLE_SLIPS + n],
-                                   p[TABLE_FACTORS:TABLE_FACTORS + n], p[P.table_service_fill],
-                                   p[P.table_fill_exponent], p[P.L])
+    return _table_loss_coefficient(
+        w1,
+        w2,
+        r1e_sq,
+        p[P.r2],
+        area,
+        fill,
+        p[TABLE_SLIPS : TABLE_SLIPS + n],
+        p[TABLE_FACTORS : TABLE_FACTORS + n],
+        p[P.table_service_fill],
+        p[P.table_fill_exponent],
+        p[P.L],
+    )
 
 
 @jit
@@ -177,8 +253,9 @@ def evaluate(y, p, m, dydt, obs):
 @jit
 def _oil_rate(y, loss, p):
     """The oil temperature's rate [K/s] with ``loss`` [W] dissipated in it."""
-    return _oil_temperature_rate(y[S.oil_temperature], loss, p[P.heat_capacity], p[P.cooling_conductance],
-                                 p[P.ambient_temperature])
+    return _oil_temperature_rate(
+        y[S.oil_temperature], loss, p[P.heat_capacity], p[P.cooling_conductance], p[P.ambient_temperature]
+    )
 
 
 @jit

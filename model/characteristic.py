@@ -84,11 +84,12 @@ def read_table(path):
         data = tomllib.loads(path.read_text(encoding="utf-8"))
         slip = np.asarray(data["slip"], dtype=float)
         factors = np.asarray(data["capacity_factor"], dtype=float)
-        table = Table(str(data["source"]), float(data["service_fill"]), float(data["fill_exponent"]),
-                      slip, factors)
+        table = Table(str(data["source"]), float(data["service_fill"]), float(data["fill_exponent"]), slip, factors)
     except (OSError, tomllib.TOMLDecodeError, KeyError, TypeError, ValueError) as error:
-        raise ModelInputError(f"characteristic table {path.name}: {error}; it needs source, service_fill, "
-                              "fill_exponent, slip and capacity_factor") from None
+        raise ModelInputError(
+            f"characteristic table {path.name}: {error}; it needs source, service_fill, "
+            "fill_exponent, slip and capacity_factor"
+        ) from None
     problems = []
     if slip.ndim != 1 or slip.shape != factors.shape or not 3 <= slip.size <= MAX_POINTS:
         problems.append(f"slip and capacity_factor must be two lists of 3 to {MAX_POINTS} numbers")
@@ -116,6 +117,16 @@ def loss_coefficient(w1, w2, fill, params):
     if params.characteristic == PAPER:
         return params.L
     table = TABLES[params.characteristic]
-    return table_loss_coefficient(w1, w2, coupling.inner_radius_sq(params.r1, params.r2, fill), params.r2,
-                                  coupling.circulating_area(params.A2, fill), fill, table.slip,
-                                  table.capacity_factor, table.service_fill, table.fill_exponent, params.L)
+    return table_loss_coefficient(
+        w1,
+        w2,
+        coupling.inner_radius_sq(params.r1, params.r2, fill),
+        params.r2,
+        coupling.circulating_area(params.A2, fill),
+        fill,
+        table.slip,
+        table.capacity_factor,
+        table.service_fill,
+        table.fill_exponent,
+        params.L,
+    )

@@ -57,8 +57,9 @@ def _run(args):
     interval = _number(args.sample_interval, "--sample-interval")
     if duration is not None and not 0.0 < duration <= 1e5:
         raise ModelInputError(f"--duration must be in (0, 100000] s, not {args.duration}")
-    result = simulate(args.mode or args.scenario, duration=duration, method=args.method,
-                      sample_interval=interval, **overrides)
+    result = simulate(
+        args.mode or args.scenario, duration=duration, method=args.method, sample_interval=interval, **overrides
+    )
     try:
         result.to_csv(args.out)
     except OSError as error:
@@ -66,9 +67,11 @@ def _run(args):
     for warning in result.warnings:
         print(f"warning: {warning}", file=sys.stderr)
     last = result.row(len(result) - 1)
-    print(f"{result.scenario}: {len(result)} rows to {args.out}; at t = {last['time_s']:g} s: "
-          f"pump {last['pump_speed_rpm']:.0f} rpm, turbine {last['turbine_speed_rpm']:.0f} rpm, "
-          f"M_P {last['pump_torque_Nm']:.2f} N m, M_T {last['turbine_torque_Nm']:.2f} N m")
+    print(
+        f"{result.scenario}: {len(result)} rows to {args.out}; at t = {last['time_s']:g} s: "
+        f"pump {last['pump_speed_rpm']:.0f} rpm, turbine {last['turbine_speed_rpm']:.0f} rpm, "
+        f"M_P {last['pump_torque_Nm']:.2f} N m, M_T {last['turbine_torque_Nm']:.2f} N m"
+    )
     for event in result.events:
         print(f"  t = {event['time_s']:8.4f} s  {event['label']}")
 
@@ -92,8 +95,9 @@ def _recording(path, args):
 def _metrics_lines(table):
     lines = [f"  {'channel':20} {'RMSE':>10} {'max error':>10} {'R^2':>8} {'samples':>8}"]
     for channel, row in table.items():
-        lines.append(f"  {channel:20} {row['rmse']:10.4g} {row['max_error']:10.4g} {row['r2']:8.4f} "
-                     f"{row['samples']:8d}")
+        lines.append(
+            f"  {channel:20} {row['rmse']:10.4g} {row['max_error']:10.4g} {row['r2']:8.4f} {row['samples']:8d}"
+        )
     return lines
 
 
@@ -162,8 +166,13 @@ def _add_source(parser):
 
 def _add_recording(parser, name):
     parser.add_argument(name, metavar="MEASURED.csv", help="a recorder CSV")
-    parser.add_argument("--map", action="append", default=[], metavar="SOURCE_COLUMN=channel",
-                        help="map a column, named exactly as in the file, to a schema channel")
+    parser.add_argument(
+        "--map",
+        action="append",
+        default=[],
+        metavar="SOURCE_COLUMN=channel",
+        help="map a column, named exactly as in the file, to a schema channel",
+    )
 
 
 def _add_offset(parser):
@@ -200,8 +209,11 @@ def build_parser():
     _add_source(fitter)
     _add_offset(fitter)
     fitter.add_argument("--fit", required=True, metavar="NAME,NAME", help="parameters to fit, such as L,Phi,J2")
-    fitter.add_argument("--fit-offset", action="store_true",
-                        help="fit the recorder's time offset too, starting from --offset or --align")
+    fitter.add_argument(
+        "--fit-offset",
+        action="store_true",
+        help="fit the recorder's time offset too, starting from --offset or --align",
+    )
     fitter.set_defaults(handler=_fit)
     return parser
 

@@ -10,8 +10,17 @@ from .errors import ModelInputError
 from .schema import RPM
 from .steady import steady_velocity
 
-COMPARED = ("motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm", "fluid_velocity_m_s", "motor_torque_Nm",
-            "pump_torque_Nm", "turbine_torque_Nm", "brake_torque_Nm", "oil_temperature_C")
+COMPARED = (
+    "motor_speed_rpm",
+    "pump_speed_rpm",
+    "turbine_speed_rpm",
+    "fluid_velocity_m_s",
+    "motor_torque_Nm",
+    "pump_torque_Nm",
+    "turbine_torque_Nm",
+    "brake_torque_Nm",
+    "oil_temperature_C",
+)
 """Channels that metrics and fits consider, when both runs have them."""
 
 
@@ -36,9 +45,12 @@ def metrics(recording, result, offset=0.0, channels=None):
             continue
         error = simulated[keep] - measured[keep]
         spread = np.sum((measured[keep] - measured[keep].mean()) ** 2)
-        table[channel] = {"rmse": float(np.sqrt(np.mean(error ** 2))), "max_error": float(np.max(np.abs(error))),
-                          "r2": float(1.0 - np.sum(error ** 2) / spread) if spread > 0 else float("nan"),
-                          "samples": int(keep.sum())}
+        table[channel] = {
+            "rmse": float(np.sqrt(np.mean(error**2))),
+            "max_error": float(np.max(np.abs(error))),
+            "r2": float(1.0 - np.sum(error**2) / spread) if spread > 0 else float("nan"),
+            "samples": int(keep.sum()),
+        }
     return table
 
 
@@ -100,7 +112,7 @@ def _fluid_velocity(time_s, w1, w2, params, r1e_sq, c0):
     """``c2`` [m/s] from the fluid line of Eq. (16) with the measured speeds, by the implicit trapezoidal
     rule: each step solves ``c + k c|c| = rhs`` in closed form, stable for any sample interval.  The loss
     coefficient is ``params.characteristic``'s at each sample."""
-    drive = 0.5 * (params.r2 ** 2 - r1e_sq) * (w1 * w1 - w2 * w2) / params.Phi
+    drive = 0.5 * (params.r2**2 - r1e_sq) * (w1 * w1 - w2 * w2) / params.Phi
     damping = np.array([loss_coefficient(a, b, params.fill, params) for a, b in zip(w1, w2, strict=True)])
     damping *= 0.5 / params.Phi
     c2 = np.empty_like(w1)
@@ -135,8 +147,9 @@ def torques_from_speeds(time_s, pump_speed_rpm, turbine_speed_rpm, params, fluid
     dt = float(np.median(np.diff(time_s)))
     turbine_inertia = params.J2 - params.J_flywheel
     if window is None:
-        window = max(smoothing_window(speed_noise(w1), dt, params.J1),
-                     smoothing_window(speed_noise(w2), dt, turbine_inertia))
+        window = max(
+            smoothing_window(speed_noise(w1), dt, params.J1), smoothing_window(speed_noise(w2), dt, turbine_inertia)
+        )
     window = min(window, len(time_s) - (1 - len(time_s) % 2))
     if window < 3:
         raise ModelInputError(f"torques from speeds need at least 3 samples, not {len(time_s)}")
@@ -148,7 +161,15 @@ def torques_from_speeds(time_s, pump_speed_rpm, turbine_speed_rpm, params, fluid
         fluid_velocity_m_s = steady_velocity(smooth[0][0], smooth[1][0], params)
     c2 = _fluid_velocity(time_s, *smooth, params, r1e_sq, fluid_velocity_m_s)
     area = coupling.circulating_area(params.A2, params.fill)
-    fluid = np.array([coupling.fluid_torque(c, a, b, params.rho, area, r1e_sq, params.r2)
-                      for c, a, b in zip(c2, *smooth, strict=True)])
-    return {"fluid_velocity_m_s": c2, "pump_torque_Nm": params.J1 * rates[0] + fluid,
-            "turbine_torque_Nm": fluid - turbine_inertia * rates[1], "window": window}
+    fluid = np.array(
+        [
+            coupling.fluid_torque(c, a, b, params.rho, area, r1e_sq, params.r2)
+            for c, a, b in zip(c2, *smooth, strict=True)
+        ]
+    )
+    return {
+        "fluid_velocity_m_s": c2,
+        "pump_torque_Nm": params.J1 * rates[0] + fluid,
+        "turbine_torque_Nm": fluid - turbine_inertia * rates[1],
+        "window": window,
+    }

@@ -31,8 +31,9 @@ def jit(func):
     """``func`` compiled in nopython mode, cached on disk under ``SOURCES_DIGEST``."""
     module = func.__module__.rpartition(".")[2]
     if module not in COMPILED_MODULES:
-        raise RuntimeError(f"{func.__module__} is compiled but not in COMPILED_MODULES, so its edits would not "
-                           "recompile its callers")
+        raise RuntimeError(
+            f"{func.__module__} is compiled but not in COMPILED_MODULES, so its edits would not recompile its callers"
+        )
     dispatcher = numba.njit(cache=True)(func)
     # numba keeps no public hook for the cache's freshness stamp; a numba without this attribute
     # compiles afresh in every process rather than risk stale physics.

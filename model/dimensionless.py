@@ -48,13 +48,14 @@ def groups(params, w0, *, pump_inertia=None, turbine_inertia=None, fill=None):
     """
     fill = params.fill if fill is None else fill
     if not fill > 0.0:
-        raise ModelInputError(f"fill = {fill!r}: the groups of Eq. (17) scale with the circulating oil, "
-                              "so they need a fill above 0")
+        raise ModelInputError(
+            f"fill = {fill!r}: the groups of Eq. (17) scale with the circulating oil, so they need a fill above 0"
+        )
     pump_inertia = params.J1 if pump_inertia is None else pump_inertia
     turbine_inertia = params.J2 if turbine_inertia is None else turbine_inertia
-    inertia_scale = params.rho * circulating_area(params.A2, fill) * params.r2 ** 3
+    inertia_scale = params.rho * circulating_area(params.A2, fill) * params.r2**3
     return Groups(
-        a_sq=inner_radius_sq(params.r1, params.r2, fill) / params.r2 ** 2,
+        a_sq=inner_radius_sq(params.r1, params.r2, fill) / params.r2**2,
         p=params.Phi / params.r2,
         L=params.L,
         Q1=pump_inertia / inertia_scale,
@@ -79,9 +80,7 @@ def rhs(t11, state, g, T1, T2):
     """Right-hand side of Eq. (17): ``d(x, y, z)/dt11`` for constant torques ``T1``, ``T2`` [-]."""
     x, y, z = state
     force = fluid_torque(x, y, z, g.a_sq)
-    return np.array([fluid_rate(x, y, z, g),
-                     (T1 - force) / g.Q1,
-                     (force - T2) / g.Q2])
+    return np.array([fluid_rate(x, y, z, g), (T1 - force) / g.Q1, (force - T2) / g.Q2])
 
 
 def paper_scheme(x0, y0, z0, t11_end, dt11, g, T1, T2):

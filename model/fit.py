@@ -11,8 +11,23 @@ from .parameters import describe, make_parameters
 from .scenario import load_scenario
 from .simulator import simulate
 
-FITTABLE = ("L", "Phi", "A2", "J1", "J2", "J_flywheel", "J_motor", "fill", "rho", "r1", "r2", "brake_torque",
-            "brake_lock_torque", "clutch_capacity", "motor_torque")
+FITTABLE = (
+    "L",
+    "Phi",
+    "A2",
+    "J1",
+    "J2",
+    "J_flywheel",
+    "J_motor",
+    "fill",
+    "rho",
+    "r1",
+    "r2",
+    "brake_torque",
+    "brake_lock_torque",
+    "clutch_capacity",
+    "motor_torque",
+)
 SAMPLE_INTERVAL = 0.005
 """Row spacing of the simulations a fit compares [s]."""
 
@@ -68,8 +83,19 @@ def _check_names(names):
         raise ModelInputError("each parameter may be fitted once")
 
 
-def fit(recording, scenario, names, *, offset=0.0, fit_offset=False, channels=None, progress=None, cancelled=None,
-        max_evaluations=200, **fixed):
+def fit(
+    recording,
+    scenario,
+    names,
+    *,
+    offset=0.0,
+    fit_offset=False,
+    channels=None,
+    progress=None,
+    cancelled=None,
+    max_evaluations=200,
+    **fixed,
+):
     """Fit parameters ``names`` so that ``scenario`` reproduces ``recording``.
 
     Residuals are simulated minus measured, each channel divided by its
@@ -89,8 +115,10 @@ def fit(recording, scenario, names, *, offset=0.0, fit_offset=False, channels=No
     scenario = load_scenario(scenario)
     base = make_parameters(scenario.parameters, **fixed).as_dict()
     if "L" in names and base["characteristic"] != "paper":
-        raise ModelInputError(f"L has no effect with the characteristic table {base['characteristic']!r}, which "
-                              "sets the loss coefficient itself; fit Phi, or use characteristic = 'paper'")
+        raise ModelInputError(
+            f"L has no effect with the characteristic table {base['characteristic']!r}, which "
+            "sets the loss coefficient itself; fit Phi, or use characteristic = 'paper'"
+        )
     channels = [c for c in (channels or COMPARED) if c in recording.columns]
     if not channels:
         raise ModelInputError("the recording has no channel to fit: it needs a speed, torque or temperature")
@@ -111,8 +139,9 @@ def fit(recording, scenario, names, *, offset=0.0, fit_offset=False, channels=No
     last_good = {}
 
     def unpack(x):
-        values = dict(base, **{name: float(v) for name, v in zip(names, x[:len(names)] * scale[:len(names)],
-                                                                  strict=True)})
+        values = dict(
+            base, **{name: float(v) for name, v in zip(names, x[: len(names)] * scale[: len(names)], strict=True)}
+        )
         return values, offset + (float(x[-1]) if fit_offset else 0.0)
 
     def run(x):
@@ -142,8 +171,9 @@ def fit(recording, scenario, names, *, offset=0.0, fit_offset=False, channels=No
 
     first = np.append(np.ones(len(names)), 0.0) if fit_offset else np.ones(len(names))
     before = metrics(recording, run(first), offset, channels)
-    solution = least_squares(residuals, first, bounds=(low, high), x_scale="jac", diff_step=1e-4,
-                             max_nfev=max_evaluations)
+    solution = least_squares(
+        residuals, first, bounds=(low, high), x_scale="jac", diff_step=1e-4, max_nfev=max_evaluations
+    )
     values, fitted_offset = unpack(solution.x)
     values = {name: values[name] for name in names}
     dof = max(1, solution.fun.size - solution.x.size)
@@ -164,8 +194,15 @@ def fit(recording, scenario, names, *, offset=0.0, fit_offset=False, channels=No
         elif solution.active_mask[index] > 0 or high[index] - solution.x[index] <= near[index]:
             at_bound[name] = "upper"
     after = metrics(recording, run(solution.x), fitted_offset, channels)
-    return FitResult(values, {name: float(e) for name, e in zip(names, errors, strict=False)},
-                     {name: base[name] for name in names}, before, after, evaluations, solution.message,
-                     correlation={(a, b): float(correlation[i, j]) for i, a in enumerate(names)
-                                  for j, b in enumerate(names)},
-                     at_bound=at_bound, offset=fitted_offset if fit_offset else None)
+    return FitResult(
+        values,
+        {name: float(e) for name, e in zip(names, errors, strict=False)},
+        {name: base[name] for name in names},
+        before,
+        after,
+        evaluations,
+        solution.message,
+        correlation={(a, b): float(correlation[i, j]) for i, a in enumerate(names) for j, b in enumerate(names)},
+        at_bound=at_bound,
+        offset=fitted_offset if fit_offset else None,
+    )

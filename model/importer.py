@@ -38,23 +38,66 @@ from .schema import COLUMN_NAMES, CSV_FLOAT_FORMAT, UNITS
 MAX_BYTES = 20 * 1024 * 1024
 """Largest file accepted [bytes]."""
 
-KINDS = {"s": "time", "rpm": "speed", "N m": "torque", "degC": "temperature", "m/s": "velocity", "J": "energy",
-         "W": "power", "-": "ratio", "A": "current"}
-TARGET = {"time": "second", "speed": "revolution/minute", "torque": "newton*meter", "temperature": "degC",
-          "velocity": "meter/second", "energy": "joule", "power": "watt", "ratio": "dimensionless",
-          "current": "ampere"}
+KINDS = {
+    "s": "time",
+    "rpm": "speed",
+    "N m": "torque",
+    "degC": "temperature",
+    "m/s": "velocity",
+    "J": "energy",
+    "W": "power",
+    "-": "ratio",
+    "A": "current",
+}
+TARGET = {
+    "time": "second",
+    "speed": "revolution/minute",
+    "torque": "newton*meter",
+    "temperature": "degC",
+    "velocity": "meter/second",
+    "energy": "joule",
+    "power": "watt",
+    "ratio": "dimensionless",
+    "current": "ampere",
+}
 _SPELLINGS = {
-    "speed": {"rpm": "revolution/minute", "1/min": "revolution/minute", "min-1": "revolution/minute",
-              "min^-1": "revolution/minute", "u/min": "revolution/minute", "rev/min": "revolution/minute",
-              "r/min": "revolution/minute", "rad/s": "radian/second", "rad/sec": "radian/second",
-              "hz": "revolution/second", "rps": "revolution/second", "1/s": "revolution/second"},
-    "torque": {"nm": "newton*meter", "n.m": "newton*meter", "n*m": "newton*meter", "n·m": "newton*meter",
-               "n m": "newton*meter", "n-m": "newton*meter", "danm": "decanewton*meter",
-               "dan.m": "decanewton*meter", "dan*m": "decanewton*meter", "dan·m": "decanewton*meter",
-               "dan m": "decanewton*meter", "knm": "kilonewton*meter", "kn.m": "kilonewton*meter",
-               "kn*m": "kilonewton*meter", "kn·m": "kilonewton*meter", "kgfm": "kilogram_force*meter",
-               "kgf.m": "kilogram_force*meter", "kgf*m": "kilogram_force*meter", "kgf·m": "kilogram_force*meter",
-               "kgf m": "kilogram_force*meter", "kpm": "kilogram_force*meter"},
+    "speed": {
+        "rpm": "revolution/minute",
+        "1/min": "revolution/minute",
+        "min-1": "revolution/minute",
+        "min^-1": "revolution/minute",
+        "u/min": "revolution/minute",
+        "rev/min": "revolution/minute",
+        "r/min": "revolution/minute",
+        "rad/s": "radian/second",
+        "rad/sec": "radian/second",
+        "hz": "revolution/second",
+        "rps": "revolution/second",
+        "1/s": "revolution/second",
+    },
+    "torque": {
+        "nm": "newton*meter",
+        "n.m": "newton*meter",
+        "n*m": "newton*meter",
+        "n·m": "newton*meter",
+        "n m": "newton*meter",
+        "n-m": "newton*meter",
+        "danm": "decanewton*meter",
+        "dan.m": "decanewton*meter",
+        "dan*m": "decanewton*meter",
+        "dan·m": "decanewton*meter",
+        "dan m": "decanewton*meter",
+        "knm": "kilonewton*meter",
+        "kn.m": "kilonewton*meter",
+        "kn*m": "kilonewton*meter",
+        "kn·m": "kilonewton*meter",
+        "kgfm": "kilogram_force*meter",
+        "kgf.m": "kilogram_force*meter",
+        "kgf*m": "kilogram_force*meter",
+        "kgf·m": "kilogram_force*meter",
+        "kgf m": "kilogram_force*meter",
+        "kpm": "kilogram_force*meter",
+    },
     "time": {"s": "second", "sec": "second", "ms": "millisecond", "min": "minute", "h": "hour"},
     "temperature": {"°c": "degC", "degc": "degC", "c": "degC", "deg c": "degC", "k": "kelvin"},
     "velocity": {"m/s": "meter/second"},
@@ -91,8 +134,10 @@ class RecordingError(ModelInputError):
 
     def worded(self, how_to_map):
         """The message, ``how_to_map(source, channel)`` telling how to map the suggested column."""
-        where = ", ".join(([f"row {self.row}"] if self.row is not None else [])
-                          + ([f"column {self.column!r}"] if self.column is not None else []))
+        where = ", ".join(
+            ([f"row {self.row}"] if self.row is not None else [])
+            + ([f"column {self.column!r}"] if self.column is not None else [])
+        )
         text = f"{where}: {self.problem}" if where else self.problem
         return f"{text}; {self.remedy.format(map=how_to_map(*self.suggested))}" if self.remedy else text
 
@@ -142,8 +187,11 @@ def decode(data):
     """Text from the bytes of a recorder file: BOMs, UTF-8, else Latin-1; binary data is refused."""
     if not data:
         raise RecordingError("the file is empty")
-    for bom, encoding in ((codecs.BOM_UTF8, "utf-8-sig"), (codecs.BOM_UTF16_LE, "utf-16"),
-                          (codecs.BOM_UTF16_BE, "utf-16")):
+    for bom, encoding in (
+        (codecs.BOM_UTF8, "utf-8-sig"),
+        (codecs.BOM_UTF16_LE, "utf-16"),
+        (codecs.BOM_UTF16_BE, "utf-16"),
+    ):
         if data.startswith(bom):
             try:
                 text = data.decode(encoding)
@@ -247,7 +295,7 @@ def find_table(lines, dialect=recorders.GENERIC):
         header = header[:-1]
     first, units = start + 1, None
     if dialect.units_row and first < len(lines):
-        candidate = _split(lines[first], syntax.separator)[:len(header)]
+        candidate = _split(lines[first], syntax.separator)[: len(header)]
         if len(candidate) == len(header) and not any(_is_number(cell, syntax) for cell in candidate if cell):
             first, units = first + 1, candidate
     rows, cells = [], []
@@ -303,8 +351,9 @@ def _locate_in(lines, dialect):
         raise RecordingError("the file has a header but no data rows")
     if best is None:
         separators = ", ".join("tab" if separator == "\t" else repr(separator) for separator in dialect.separators)
-        raise RecordingError("no table found: a CSV needs a header row naming its columns, and columns separated "
-                             f"by one of {separators}")
+        raise RecordingError(
+            f"no table found: a CSV needs a header row naming its columns, and columns separated by one of {separators}"
+        )
     return best[1], best[2]
 
 
@@ -326,13 +375,23 @@ def map_columns(table, mapping=None, dialect=recorders.GENERIC):
     mapping = dict(mapping or {})
     for source, channel in mapping.items():
         if channel not in COLUMN_NAMES:
-            raise RecordingError(f"the mapping reads column {source!r} as {channel!r}, which is not a channel; "
-                                 f"channels: {', '.join(COLUMN_NAMES)}", value=channel)
+            raise RecordingError(
+                f"the mapping reads column {source!r} as {channel!r}, which is not a channel; "
+                f"channels: {', '.join(COLUMN_NAMES)}",
+                value=channel,
+            )
         if source not in table.header:
-            raise RecordingError(f"the mapping names column {source!r}, which the file does not have; its columns: "
-                                 + ", ".join(repr(cell) for cell in table.header), value=source)
-    known = {_normalise(alias): channel for aliases in (recorders.CHANNELS, dialect.aliases)
-             for channel, names in aliases.items() for alias in names}
+            raise RecordingError(
+                f"the mapping names column {source!r}, which the file does not have; its columns: "
+                + ", ".join(repr(cell) for cell in table.header),
+                value=source,
+            )
+    known = {
+        _normalise(alias): channel
+        for aliases in (recorders.CHANNELS, dialect.aliases)
+        for channel, names in aliases.items()
+        for alias in names
+    }
     known.update({_normalise(name): name for name in COLUMN_NAMES})
     columns = []
     for index, cell in enumerate(table.header):
@@ -345,15 +404,19 @@ def map_columns(table, mapping=None, dialect=recorders.GENERIC):
     used = {}
     for column in columns:
         if column.channel in used:
-            raise RecordingError(f"columns {used[column.channel]!r} and {column.source!r} are both {column.channel}: "
-                                 "duplicated channel", remedy="to read one of them as another channel, {map}",
-                                 suggested=(column.source, "CHANNEL"))
+            raise RecordingError(
+                f"columns {used[column.channel]!r} and {column.source!r} are both {column.channel}: duplicated channel",
+                remedy="to read one of them as another channel, {map}",
+                suggested=(column.source, "CHANNEL"),
+            )
         if column.channel is not None:
             used[column.channel] = column.source
     if "time_s" not in used:
-        raise RecordingError("no time column: none of " + ", ".join(repr(cell) for cell in table.header)
-                             + " is recognised as time", remedy="name it 'Time [s]' or {map}",
-                             suggested=("COLUMN", "time_s"))
+        raise RecordingError(
+            "no time column: none of " + ", ".join(repr(cell) for cell in table.header) + " is recognised as time",
+            remedy="name it 'Time [s]' or {map}",
+            suggested=("COLUMN", "time_s"),
+        )
     return columns
 
 
@@ -361,8 +424,9 @@ def _parse_unit(kind, text, column):
     unit = _SPELLINGS[kind].get(text.strip().lower())
     if unit is None:
         known = ", ".join(sorted(key for key in _SPELLINGS[kind] if key))
-        raise RecordingError(f"unit {text!r} is not a {kind} unit this importer knows ({known})", column=column,
-                             value=text)
+        raise RecordingError(
+            f"unit {text!r} is not a {kind} unit this importer knows ({known})", column=column, value=text
+        )
     return unit
 
 
@@ -425,8 +489,9 @@ def convert(table, columns):
             values[column.channel] = _timestamps(cells, table.rows, column.source)
             conversions.append(f"time: timestamps -> s from {cells[0]}")
         else:
-            numbers, empty = _numbers(cells, table.rows, column.source, table.syntax,
-                                      allow_empty=column.channel != "time_s")
+            numbers, empty = _numbers(
+                cells, table.rows, column.source, table.syntax, allow_empty=column.channel != "time_s"
+            )
             missing += empty
             kind = KINDS[UNITS[column.channel]]
             unit = _parse_unit(kind, column.unit if column.unit is not None else UNITS[column.channel], column.source)
@@ -438,8 +503,13 @@ def convert(table, columns):
         conversions.append(f"{missing} empty cells read as missing values")
     ordered = [name for name in COLUMN_NAMES if name in values]
     ignored = [column.source for column in columns if column.channel is None]
-    return Recording({name: values[name] for name in ordered}, {name: sources[name] for name in ordered},
-                     conversions, table.skipped, ignored)
+    return Recording(
+        {name: values[name] for name in ordered},
+        {name: sources[name] for name in ordered},
+        conversions,
+        table.skipped,
+        ignored,
+    )
 
 
 def check(recording, rows):
@@ -448,8 +518,9 @@ def check(recording, rows):
     steps = np.diff(time)
     if np.any(steps <= 0):
         bad = int(np.argmax(steps <= 0)) + 1
-        raise RecordingError(f"time {time[bad]:g} s does not increase (previous {time[bad - 1]:g} s)", rows[bad],
-                             column, time[bad])
+        raise RecordingError(
+            f"time {time[bad]:g} s does not increase (previous {time[bad - 1]:g} s)", rows[bad], column, time[bad]
+        )
     if not np.all(np.isfinite(time)):
         raise RecordingError("time holds values that are not finite", column=column)
     return recording

@@ -52,69 +52,139 @@ class Quantity(param.Number):
 class BenchParameters(param.Parameterized):
     """Every parameter of the simulated bench (Fig. 4 of [1])."""
 
-    rho = Quantity(800.0, bounds=(500.0, 1500.0), unit="kg/m^3",
-                   doc="Oil density; 800 kg/m^3 from Table 1.")
-    r1 = Quantity(0.060, bounds=(0.005, 1.0), unit="m",
-                  doc="Inner radius of the mean streamline (pump inlet, turbine outlet).")
-    r2 = Quantity(0.135, bounds=(0.01, 1.5), unit="m",
-                  doc="Outer radius of the mean streamline; 2 r2 = 270 mm suits 4 kW at 1500 rpm.")
-    A2 = Quantity(7.7e-3, bounds=(1e-5, 1.0), unit="m^2",
-                  doc="Meridian flow section at the turbine inlet, set for 3.5 % rated slip.")
-    Phi = Quantity(0.30, bounds=(0.01, 10.0), unit="m",
-                   doc="Inertance length, integral of A2/A along the stream; about 2.3 dm^3 / A2.")
-    L = Quantity(2.0, bounds=(0.01, 100.0), unit="-",
-                 doc="Total friction coefficient of one full circulation (Eq. 9).")
-    characteristic = param.Selector(default="paper", objects=list(CHARACTERISTICS),
-                                    doc="Steady torque-slip curve: the 'paper' loop with L, or a capacity-factor "
-                                        "table (model/characteristics), with Phi's lag kept.")
-    J1 = Quantity(0.06, bounds=(1e-4, 100.0), unit="kg m^2",
-                  doc="Pump side with oil, without the motor rotor: wheel, shaft, clutch armature.")
-    J2 = Quantity(0.35, bounds=(1e-4, 100.0), unit="kg m^2",
-                  doc="Turbine side with oil, flywheel included: wheel, casing, flywheel.")
-    J_flywheel = Quantity(0.25, bounds=(0.0, 100.0), unit="kg m^2",
-                          doc="Share of J2 beyond torque meter 7: flywheel and brake disc.")
-    J_motor = Quantity(0.0131, bounds=(1e-4, 100.0), unit="kg m^2",
-                       doc="Motor rotor inertia of the 4 kW data set.")
-    fill = Quantity(SERVICE_FILL, bounds=(0.0, 1.0), unit="-", live=True,
-                    doc="Oil fill as a fraction of the 2.3 dm^3 working space; service 0.8.")
-    motor_model = param.Selector(default="induction", objects=list(MOTOR_MODELS),
-                                 doc="Motor torque: 'induction' curve or 'constant' motor_torque.")
-    motor_torque = Quantity(26.6, bounds=(-1000.0, 1000.0), unit="N m", live=True,
-                            doc="Motor torque when motor_model is 'constant' (the paper's M_p).")
-    motor_voltage = Quantity(400.0, bounds=(0.0, 1000.0), unit="V", live=True,
-                             doc="Line-to-line supply voltage of the induction motor.")
-    motor_frequency = Quantity(50.0, bounds=(1.0, 400.0), unit="Hz", live=True,
-                               doc="Supply frequency of the induction motor.")
-    motor_pole_pairs = Quantity(2.0, bounds=(1.0, 12.0), unit="-",
-                                doc="Pole pairs of the induction motor (2 for 4 poles); a whole number.")
+    rho = Quantity(800.0, bounds=(500.0, 1500.0), unit="kg/m^3", doc="Oil density; 800 kg/m^3 from Table 1.")
+    r1 = Quantity(
+        0.060, bounds=(0.005, 1.0), unit="m", doc="Inner radius of the mean streamline (pump inlet, turbine outlet)."
+    )
+    r2 = Quantity(
+        0.135,
+        bounds=(0.01, 1.5),
+        unit="m",
+        doc="Outer radius of the mean streamline; 2 r2 = 270 mm suits 4 kW at 1500 rpm.",
+    )
+    A2 = Quantity(
+        7.7e-3,
+        bounds=(1e-5, 1.0),
+        unit="m^2",
+        doc="Meridian flow section at the turbine inlet, set for 3.5 % rated slip.",
+    )
+    Phi = Quantity(
+        0.30,
+        bounds=(0.01, 10.0),
+        unit="m",
+        doc="Inertance length, integral of A2/A along the stream; about 2.3 dm^3 / A2.",
+    )
+    L = Quantity(2.0, bounds=(0.01, 100.0), unit="-", doc="Total friction coefficient of one full circulation (Eq. 9).")
+    characteristic = param.Selector(
+        default="paper",
+        objects=list(CHARACTERISTICS),
+        doc="Steady torque-slip curve: the 'paper' loop with L, or a capacity-factor "
+        "table (model/characteristics), with Phi's lag kept.",
+    )
+    J1 = Quantity(
+        0.06,
+        bounds=(1e-4, 100.0),
+        unit="kg m^2",
+        doc="Pump side with oil, without the motor rotor: wheel, shaft, clutch armature.",
+    )
+    J2 = Quantity(
+        0.35,
+        bounds=(1e-4, 100.0),
+        unit="kg m^2",
+        doc="Turbine side with oil, flywheel included: wheel, casing, flywheel.",
+    )
+    J_flywheel = Quantity(
+        0.25, bounds=(0.0, 100.0), unit="kg m^2", doc="Share of J2 beyond torque meter 7: flywheel and brake disc."
+    )
+    J_motor = Quantity(0.0131, bounds=(1e-4, 100.0), unit="kg m^2", doc="Motor rotor inertia of the 4 kW data set.")
+    fill = Quantity(
+        SERVICE_FILL,
+        bounds=(0.0, 1.0),
+        unit="-",
+        live=True,
+        doc="Oil fill as a fraction of the 2.3 dm^3 working space; service 0.8.",
+    )
+    motor_model = param.Selector(
+        default="induction",
+        objects=list(MOTOR_MODELS),
+        doc="Motor torque: 'induction' curve or 'constant' motor_torque.",
+    )
+    motor_torque = Quantity(
+        26.6,
+        bounds=(-1000.0, 1000.0),
+        unit="N m",
+        live=True,
+        doc="Motor torque when motor_model is 'constant' (the paper's M_p).",
+    )
+    motor_voltage = Quantity(
+        400.0, bounds=(0.0, 1000.0), unit="V", live=True, doc="Line-to-line supply voltage of the induction motor."
+    )
+    motor_frequency = Quantity(
+        50.0, bounds=(1.0, 400.0), unit="Hz", live=True, doc="Supply frequency of the induction motor."
+    )
+    motor_pole_pairs = Quantity(
+        2.0, bounds=(1.0, 12.0), unit="-", doc="Pole pairs of the induction motor (2 for 4 poles); a whole number."
+    )
     Rs = Quantity(1.405, bounds=(1e-3, 100.0), unit="Ohm", doc="Stator resistance per phase.")
-    Rr = Quantity(1.395, bounds=(1e-3, 100.0), unit="Ohm",
-                  doc="Rotor resistance per phase, referred to the stator.")
+    Rr = Quantity(1.395, bounds=(1e-3, 100.0), unit="Ohm", doc="Rotor resistance per phase, referred to the stator.")
     Ls = Quantity(0.178039, bounds=(1e-4, 10.0), unit="H", doc="Stator self-inductance per phase.")
     Lr = Quantity(0.178039, bounds=(1e-4, 10.0), unit="H", doc="Rotor self-inductance per phase.")
     Lm = Quantity(0.1722, bounds=(1e-4, 10.0), unit="H", doc="Magnetising inductance per phase.")
-    coupling = param.Selector(default="fluid", objects=list(COUPLINGS),
-                              doc="Between pump and turbine: the 'fluid' coupling, or a 'rigid' shaft for comparison.")
-    relay_class = param.Selector(default="10", objects=list(TRIP_CLASSES),
-                                 doc="Trip class of the motor's overload relay (IEC 60947-4-1), or 'off'.")
-    relay_current = Quantity(7.8, bounds=(0.1, 1000.0), unit="A", live=True,
-                             doc="Setting current of the overload relay; the motor's rated 7.8 A.")
-    clutch_capacity = Quantity(120.0, bounds=(0.0, 10000.0), unit="N m", live=True,
-                               doc="Friction torque of the engaged clutch, above the motor's 92 N m peak.")
-    brake_torque = Quantity(26.6, bounds=(0.0, 10000.0), unit="N m", live=True,
-                            doc="Friction torque of the released brake: the load, rated 26.6 N m.")
-    brake_lock_torque = Quantity(250.0, bounds=(0.0, 100000.0), unit="N m", live=True,
-                                 doc="Holding torque of the locked brake, above any stall torque.")
-    heat_capacity = Quantity(11000.0, bounds=(10.0, 1e7), unit="J/K",
-                             doc="Oil (1.5 kg) plus casing (9 kg) heat capacity.")
-    cooling_conductance = Quantity(3.5, bounds=(0.0, 1e5), unit="W/K", live=True,
-                                   doc="Casing-to-air heat transfer; 40 K rise at rated slip.")
-    ambient_temperature = Quantity(25.0, bounds=(-50.0, 100.0), unit="degC", live=True,
-                                   doc="Ambient air temperature.")
-    plug_temperature = Quantity(140.0, bounds=(50.0, 300.0), unit="degC", live=True,
-                                doc="Melting point of the fusible plug; 140 degC is the catalogue value.")
-    drain_time = Quantity(2.0, bounds=(0.01, 1000.0), unit="s", live=True,
-                          doc="Time constant of the oil draining through a melted plug.")
+    coupling = param.Selector(
+        default="fluid",
+        objects=list(COUPLINGS),
+        doc="Between pump and turbine: the 'fluid' coupling, or a 'rigid' shaft for comparison.",
+    )
+    relay_class = param.Selector(
+        default="10",
+        objects=list(TRIP_CLASSES),
+        doc="Trip class of the motor's overload relay (IEC 60947-4-1), or 'off'.",
+    )
+    relay_current = Quantity(
+        7.8,
+        bounds=(0.1, 1000.0),
+        unit="A",
+        live=True,
+        doc="Setting current of the overload relay; the motor's rated 7.8 A.",
+    )
+    clutch_capacity = Quantity(
+        120.0,
+        bounds=(0.0, 10000.0),
+        unit="N m",
+        live=True,
+        doc="Friction torque of the engaged clutch, above the motor's 92 N m peak.",
+    )
+    brake_torque = Quantity(
+        26.6,
+        bounds=(0.0, 10000.0),
+        unit="N m",
+        live=True,
+        doc="Friction torque of the released brake: the load, rated 26.6 N m.",
+    )
+    brake_lock_torque = Quantity(
+        250.0,
+        bounds=(0.0, 100000.0),
+        unit="N m",
+        live=True,
+        doc="Holding torque of the locked brake, above any stall torque.",
+    )
+    heat_capacity = Quantity(
+        11000.0, bounds=(10.0, 1e7), unit="J/K", doc="Oil (1.5 kg) plus casing (9 kg) heat capacity."
+    )
+    cooling_conductance = Quantity(
+        3.5, bounds=(0.0, 1e5), unit="W/K", live=True, doc="Casing-to-air heat transfer; 40 K rise at rated slip."
+    )
+    ambient_temperature = Quantity(25.0, bounds=(-50.0, 100.0), unit="degC", live=True, doc="Ambient air temperature.")
+    plug_temperature = Quantity(
+        140.0,
+        bounds=(50.0, 300.0),
+        unit="degC",
+        live=True,
+        doc="Melting point of the fusible plug; 140 degC is the catalogue value.",
+    )
+    drain_time = Quantity(
+        2.0, bounds=(0.01, 1000.0), unit="s", live=True, doc="Time constant of the oil draining through a melted plug."
+    )
 
     def as_dict(self):
         """The values as ``{name: value}``, in declaration order."""
@@ -130,11 +200,16 @@ def describe(name):
     """``{"value", "unit", "min", "max", "description"}`` of parameter ``name``."""
     spec = BenchParameters.param[name]
     if isinstance(spec, param.Selector):
-        return {"value": spec.default, "unit": "-", "min": None, "max": None,
-                "choices": list(spec.objects), "description": spec.doc}
+        return {
+            "value": spec.default,
+            "unit": "-",
+            "min": None,
+            "max": None,
+            "choices": list(spec.objects),
+            "description": spec.doc,
+        }
     low, high = spec.bounds
-    return {"value": spec.default, "unit": spec.unit, "min": low, "max": high,
-            "description": spec.doc}
+    return {"value": spec.default, "unit": spec.unit, "min": low, "max": high, "description": spec.doc}
 
 
 def is_live(name):
@@ -199,7 +274,8 @@ def check_parameters(base=None, **overrides):
     if merged["J_flywheel"] >= merged["J2"]:
         raise ParameterError(
             f"J_flywheel = {merged['J_flywheel']:g} kg m^2 must be smaller than J2 = {merged['J2']:g} kg m^2 "
-            "(J2 includes the flywheel and the turbine wheel)")
+            "(J2 includes the flywheel and the turbine wheel)"
+        )
     if merged["Lm"] >= min(merged["Ls"], merged["Lr"]):
         raise ParameterError(f"Lm = {merged['Lm']:g} H must be smaller than Ls and Lr (leakage must be positive)")
     return checked
@@ -213,6 +289,8 @@ def make_parameters(base=None, **overrides):
 def fill_warning(fill):
     """The over-fill warning for ``fill`` [-], or None below the recommended maximum."""
     if fill > MAX_RECOMMENDED_FILL + 1e-9:
-        return (f"fill {100 * fill:.0f} % is above the {100 * MAX_RECOMMENDED_FILL:.0f} % maximum: "
-                "thermal expansion of the hot oil can overpressure the casing")
+        return (
+            f"fill {100 * fill:.0f} % is above the {100 * MAX_RECOMMENDED_FILL:.0f} % maximum: "
+            "thermal expansion of the hot oil can overpressure the casing"
+        )
     return None

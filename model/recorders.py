@@ -10,16 +10,22 @@ import re
 
 CHANNELS = {
     "time_s": ("time", "t", "timestamp", "time stamp", "elapsed time"),
-    "motor_speed_rpm": ("motor speed", "motor rpm", "n motor", "speed motor", "tachometer a", "tacho a",
-                        "motor"),
+    "motor_speed_rpm": ("motor speed", "motor rpm", "n motor", "speed motor", "tachometer a", "tacho a", "motor"),
     "pump_speed_rpm": ("pump speed", "n pump", "np", "n p", "n1", "input speed", "primary speed", "speed pump"),
-    "turbine_speed_rpm": ("turbine speed", "n turbine", "nt", "n t", "n2", "output speed", "secondary speed",
-                          "speed turbine"),
+    "turbine_speed_rpm": (
+        "turbine speed",
+        "n turbine",
+        "nt",
+        "n t",
+        "n2",
+        "output speed",
+        "secondary speed",
+        "speed turbine",
+    ),
     "fluid_velocity_m_s": ("fluid velocity", "c2", "meridian velocity"),
     "motor_torque_Nm": ("motor torque", "torque motor", "m motor"),
     "pump_torque_Nm": ("pump torque", "mp", "m p", "m1", "input torque", "torque pump", "torque meter 4"),
-    "turbine_torque_Nm": ("turbine torque", "mt", "m t", "m2", "output torque", "torque turbine",
-                          "torque meter 7"),
+    "turbine_torque_Nm": ("turbine torque", "mt", "m t", "m2", "output torque", "torque turbine", "torque meter 7"),
     "brake_torque_Nm": ("brake torque", "torque brake", "m brake"),
     "oil_temperature_C": ("oil temperature", "oil temp", "temperature", "temp"),
 }

@@ -25,7 +25,7 @@ then trips at 1.5 times the setting within the standard's 2, 4 and 8 minutes
 import math
 
 TRIP_CLASSES = ("off", "10", "20", "30")
-TRIP_LEVEL = 1.125 ** 2
+TRIP_LEVEL = 1.125**2
 """Thermal state [-] at which the relay trips."""
 RESET_LEVEL = 0.8 * TRIP_LEVEL
 """Thermal state [-] below which a tripped relay can be reset."""
@@ -37,7 +37,7 @@ CLASS_SHARE = 0.8
 
 def time_constant(trip_class):
     """Thermal time constant [s] of a relay of ``trip_class`` (10, 20 or 30 [s])."""
-    m_sq = LOCKED_ROTOR_MULTIPLE ** 2
+    m_sq = LOCKED_ROTOR_MULTIPLE**2
     return CLASS_SHARE * trip_class / math.log(m_sq / (m_sq - TRIP_LEVEL))
 
 

@@ -13,12 +13,14 @@ from .schema import COLUMN_NAMES, CSV_FLOAT_FORMAT, RPM
 
 def _columns(rows, params):
     """Schema columns from raw rows ``[time, state..., observed...]``."""
-    state = rows[:, 1:1 + bench.N_STATE]
-    obs = rows[:, 1 + bench.N_STATE:]
-    c2, wm, w1, w2, fill = (state[:, i] for i in (S.fluid_velocity, S.motor_speed, S.pump_speed, S.turbine_speed,
-                                                  S.fill))
-    kinetic = (0.5 * (params.J_motor * wm ** 2 + params.J1 * w1 ** 2 + params.J2 * w2 ** 2)
-               + fluid_kinetic_energy(c2, params.rho, circulating_area(params.A2, fill), params.Phi))
+    state = rows[:, 1 : 1 + bench.N_STATE]
+    obs = rows[:, 1 + bench.N_STATE :]
+    c2, wm, w1, w2, fill = (
+        state[:, i] for i in (S.fluid_velocity, S.motor_speed, S.pump_speed, S.turbine_speed, S.fill)
+    )
+    kinetic = 0.5 * (params.J_motor * wm**2 + params.J1 * w1**2 + params.J2 * w2**2) + fluid_kinetic_energy(
+        c2, params.rho, circulating_area(params.A2, fill), params.Phi
+    )
     with np.errstate(divide="ignore", invalid="ignore"):
         slip = np.where(np.abs(w1) > 1e-9, 1.0 - w2 / w1, np.nan)
     return {
@@ -94,5 +96,10 @@ class Result:
         Meaningful for a Result that starts at t = 0 (``Simulator.result()``).
         """
         c = self.columns
-        return (c["energy_motor_J"] - c["energy_brake_J"] - c["energy_hydraulic_loss_J"]
-                - c["energy_clutch_loss_J"] - (c["energy_kinetic_J"] - c["energy_kinetic_J"][0]))
+        return (
+            c["energy_motor_J"]
+            - c["energy_brake_J"]
+            - c["energy_hydraulic_loss_J"]
+            - c["energy_clutch_loss_J"]
+            - (c["energy_kinetic_J"] - c["energy_kinetic_J"][0])
+        )

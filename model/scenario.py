@@ -45,8 +45,7 @@ NO_LOAD = "no_load"
 """``initial.motor_speed_rpm``: the speed the motor reaches with nothing to drive (its synchronous speed)."""
 
 _INITIAL_SWITCHES = {"motor": ("on", "off"), "clutch": ("engaged", "released"), "brake": ("locked", "released")}
-_INITIAL_NUMBERS = ("motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm", "fluid_velocity_m_s",
-                    "oil_temperature_C")
+_INITIAL_NUMBERS = ("motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm", "fluid_velocity_m_s", "oil_temperature_C")
 _TOP_LEVEL = ("name", "title", "description", "duration", "parameters", "initial", "events")
 
 
@@ -77,8 +76,10 @@ class Event:
     @property
     def label(self):
         if self.action == "set":
-            return "set " + ", ".join(f"{name} = {value:g}" if isinstance(value, float) else f"{name} = {value}"
-                                      for name, value in self.values.items())
+            return "set " + ", ".join(
+                f"{name} = {value:g}" if isinstance(value, float) else f"{name} = {value}"
+                for name, value in self.values.items()
+            )
         return self.action.replace("_", " ")
 
 
@@ -137,11 +138,13 @@ def _parse_initial(table):
         elif key in table:
             values[key] = _number(table[key], f"initial.{key}", -MAX_SPEED_RPM, MAX_SPEED_RPM, "rpm")
     if "fluid_velocity_m_s" in table:
-        values["fluid_velocity_m_s"] = _number(table["fluid_velocity_m_s"], "initial.fluid_velocity_m_s",
-                                               -100.0, 100.0, "m/s")
+        values["fluid_velocity_m_s"] = _number(
+            table["fluid_velocity_m_s"], "initial.fluid_velocity_m_s", -100.0, 100.0, "m/s"
+        )
     if "oil_temperature_C" in table:
-        values["oil_temperature_C"] = _number(table["oil_temperature_C"], "initial.oil_temperature_C",
-                                              -50.0, 300.0, "degC")
+        values["oil_temperature_C"] = _number(
+            table["oil_temperature_C"], "initial.oil_temperature_C", -50.0, 300.0, "degC"
+        )
     return InitialState(**values)
 
 
@@ -205,7 +208,8 @@ def parse_scenario(data, name="scenario"):
         if events[index].time < events[index - 1].time:
             raise ScenarioError(
                 f"events[{index}].time = {events[index].time:g} s is earlier than events[{index - 1}].time = "
-                f"{events[index - 1].time:g} s: events must be in time order")
+                f"{events[index - 1].time:g} s: events must be in time order"
+            )
     text = {key: data.get(key, "") for key in ("title", "description")}
     for key, value in text.items():
         if not isinstance(value, str):
@@ -240,5 +244,4 @@ def load_scenario(source):
         return read_scenario_file(BUILTIN_DIR / f"{source}.toml")
     if isinstance(source, (str, Path)) and Path(source).suffix == ".toml":
         return read_scenario_file(source)
-    raise ScenarioError(f"unknown scenario {source!r}: give a built-in ({', '.join(BUILTIN_NAMES)}) "
-                        "or a .toml file")
+    raise ScenarioError(f"unknown scenario {source!r}: give a built-in ({', '.join(BUILTIN_NAMES)}) or a .toml file")

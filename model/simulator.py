@@ -39,8 +39,11 @@ about a second instead of running for minutes."""
 MAX_EVENTS = 5_000
 """Discrete events in one run beyond which the bench is taken to chatter between stick and slip."""
 _STIFFNESS = {
-    S.motor_speed: ("the motor", "J_motor, Rr, motor_pole_pairs, motor_frequency",
-                    "raise J_motor or Rr, or use fewer pole pairs or a higher supply frequency"),
+    S.motor_speed: (
+        "the motor",
+        "J_motor, Rr, motor_pole_pairs, motor_frequency",
+        "raise J_motor or Rr, or use fewer pole pairs or a higher supply frequency",
+    ),
     S.fluid_velocity: ("the fluid", "Phi, L, fill", "raise Phi or lower L"),
     S.pump_speed: ("the pump shaft", "J1", "raise J1"),
     S.turbine_speed: ("the turbine shaft", "J2", "raise J2"),
@@ -79,11 +82,15 @@ def pack(params):
         values.update(characteristic=0.0, table_service_fill=1.0, table_fill_exponent=0.0, table_points=0)
     else:
         n = table.slip.size
-        values.update(characteristic=bench.CHARACTERISTIC_TABLE, table_service_fill=table.service_fill,
-                      table_fill_exponent=table.fill_exponent, table_points=n)
-        packed[bench.TABLE_SLIPS:bench.TABLE_SLIPS + n] = table.slip
-        packed[bench.TABLE_FACTORS:bench.TABLE_FACTORS + n] = table.capacity_factor
-    packed[:bench.TABLE_SLIPS] = [float(values[name]) for name in bench.PACKED_PARAMETERS]
+        values.update(
+            characteristic=bench.CHARACTERISTIC_TABLE,
+            table_service_fill=table.service_fill,
+            table_fill_exponent=table.fill_exponent,
+            table_points=n,
+        )
+        packed[bench.TABLE_SLIPS : bench.TABLE_SLIPS + n] = table.slip
+        packed[bench.TABLE_FACTORS : bench.TABLE_FACTORS + n] = table.capacity_factor
+    packed[: bench.TABLE_SLIPS] = [float(values[name]) for name in bench.PACKED_PARAMETERS]
     return packed
 
 
@@ -107,8 +114,9 @@ class Simulator:
     **parameters : overrides of the scenario's parameters.
     """
 
-    def __init__(self, scenario, *, method="adaptive", sample_interval=0.01, rtol=1e-6, atol=1e-8,
-                 step=1e-4, **parameters):
+    def __init__(
+        self, scenario, *, method="adaptive", sample_interval=0.01, rtol=1e-6, atol=1e-8, step=1e-4, **parameters
+    ):
         self.scenario = load_scenario(scenario)
         if method not in METHODS:
             raise ModelInputError(f"method must be one of {', '.join(METHODS)}, not {method!r}")
@@ -147,8 +155,11 @@ class Simulator:
             y[S.turbine_speed] = point["turbine_speed"]
             y[S.fluid_velocity] = point["fluid_velocity"]
         else:
-            y[S.motor_speed] = (synchronous_speed(self.params.motor_frequency, self.params.motor_pole_pairs)
-                                if initial.motor_speed_rpm == NO_LOAD else initial.motor_speed_rpm / RPM)
+            y[S.motor_speed] = (
+                synchronous_speed(self.params.motor_frequency, self.params.motor_pole_pairs)
+                if initial.motor_speed_rpm == NO_LOAD
+                else initial.motor_speed_rpm / RPM
+            )
             y[S.pump_speed] = initial.pump_speed_rpm / RPM
             y[S.turbine_speed] = initial.turbine_speed_rpm / RPM
             y[S.fluid_velocity] = initial.fluid_velocity_m_s
@@ -157,8 +168,10 @@ class Simulator:
         y[S.fill] = self.params.fill
         if self.params.coupling == "rigid":
             if initial.steady or y[S.pump_speed] != y[S.turbine_speed] or y[S.fluid_velocity] != 0.0:
-                raise ModelInputError("coupling = 'rigid' joins pump and turbine: start them at one speed with no "
-                                      "fluid velocity, and give the speeds rather than initial.steady")
+                raise ModelInputError(
+                    "coupling = 'rigid' joins pump and turbine: start them at one speed with no "
+                    "fluid velocity, and give the speeds rather than initial.steady"
+                )
             y[S.fill] = 0.0  # a solid shaft holds no oil
         if initial.steady and bench.relay_on(self._p):
             # A bench in steady operation has run long enough for its relay to be warm.
@@ -194,8 +207,7 @@ class Simulator:
         elif y[S.motor_speed] != y[S.pump_speed]:
             m[M.clutch_slip] = np.sign(y[S.motor_speed] - y[S.pump_speed])
         else:
-            m[M.clutch_slip] = 0 if abs(clutch_torque) <= self.params.clutch_capacity else np.sign(
-                clutch_torque)
+            m[M.clutch_slip] = 0 if abs(clutch_torque) <= self.params.clutch_capacity else np.sign(clutch_torque)
         if y[S.turbine_speed] != 0.0:
             m[M.brake_slip] = np.sign(y[S.turbine_speed])
         else:
@@ -204,20 +216,21 @@ class Simulator:
             m[M.brake_slip] = 0 if abs(brake_torque) <= capacity else np.sign(brake_torque)
         g = np.empty(bench.N_EVENTS)
         bench.event_values(y, self._p, m, g)
-        slipping = {EV.clutch: m[M.clutch_engaged] == 1 and m[M.clutch_slip] != 0,
-                    EV.brake: m[M.brake_slip] != 0}
+        slipping = {EV.clutch: m[M.clutch_engaged] == 1 and m[M.clutch_slip] != 0, EV.brake: m[M.brake_slip] != 0}
         for event in range(bench.N_EVENTS):
             # A slip that has just begun sits at zero relative speed; it may only end once it has grown.
             self._armed[event] = g[event] > 0.0 if slipping.get(event, False) else True
 
     def _log(self, action, label, source):
-        self.events.append({"time_s": self.time, "action": action, "label": label, "source": source,
-                            "modes": self.modes})
+        self.events.append(
+            {"time_s": self.time, "action": action, "label": label, "source": source, "modes": self.modes}
+        )
         self._h = FIRST_STEP
         if len(self.events) > MAX_EVENTS:
             raise ModelInputError(
                 f"the bench switched {MAX_EVENTS} times by t = {self.time:.6g} s (clutch or brake chattering "
-                "between stick and slip); change clutch_capacity, brake_torque or the inertias")
+                "between stick and slip); change clutch_capacity, brake_torque or the inertias"
+            )
 
     def _snap_clutch(self):
         y, jm, j1 = self._y, self.params.J_motor, self.params.J1
@@ -231,8 +244,9 @@ class Simulator:
         y[S.turbine_speed] = 0.0
 
     def _fluid_energy(self, fill):
-        return fluid_kinetic_energy(self._y[S.fluid_velocity], self.params.rho, circulating_area(self.params.A2, fill),
-                                    self.params.Phi)
+        return fluid_kinetic_energy(
+            self._y[S.fluid_velocity], self.params.rho, circulating_area(self.params.A2, fill), self.params.Phi
+        )
 
     def _on_bench_event(self, event):
         m = self._m
@@ -253,7 +267,8 @@ class Simulator:
             self._log("plug_melted", "fusible plug melted", "bench")
             self.warnings.append(
                 f"the fusible plug melted at t = {self.time:.2f} s (oil at {self._y[S.oil_temperature]:.0f} degC): "
-                "the oil drains and the coupling stops transmitting torque")
+                "the oil drains and the coupling stops transmitting torque"
+            )
         elif event == EV.drain:
             self._y[S.energy_hydraulic_loss] += self._fluid_energy(self._y[S.fill])
             self._y[S.fill] = 0.0
@@ -269,7 +284,8 @@ class Simulator:
             self.warnings.append(
                 f"the motor's overload relay (class {self.params.relay_class}, set at "
                 f"{self.params.relay_current:g} A) tripped at t = {self.time:.2f} s with the motor drawing "
-                f"{current:.1f} A: the motor is off")
+                f"{current:.1f} A: the motor is off"
+            )
 
     def _warn_fill(self):
         warning = fill_warning(self._y[S.fill])
@@ -339,8 +355,10 @@ class Simulator:
         if heat <= relay.RESET_LEVEL or not bench.relay_on(self._p):
             return None
         wait = self._p[P.relay_time_constant] * math.log(heat / relay.RESET_LEVEL)
-        return (f"the overload relay tripped and is still hot: it can be reset, and the motor started, in about "
-                f"{wait:.0f} s (relay_class = {self.params.relay_class})")
+        return (
+            f"the overload relay tripped and is still hot: it can be reset, and the motor started, in about "
+            f"{wait:.0f} s (relay_class = {self.params.relay_class})"
+        )
 
     # --- integration ----------------------------------------------------
 
@@ -357,13 +375,26 @@ class Simulator:
         samples = np.empty((times.size, bench.N_STATE + bench.N_OBS))
         if self.method == "adaptive":
             status, t, h, n, event, steps = integrators.integrate_adaptive(
-                self.time, self._y, t_end, self._h, self.rtol, self.atol, MAX_STEP, self._p, self._m,
-                self._armed, times, samples, self._steps_left)
+                self.time,
+                self._y,
+                t_end,
+                self._h,
+                self.rtol,
+                self.atol,
+                MAX_STEP,
+                self._p,
+                self._m,
+                self._armed,
+                times,
+                samples,
+                self._steps_left,
+            )
             self._h = h
             self._steps_left -= steps
         else:
             status, t, h, n, event, steps = integrators.integrate_paper(
-                self.time, self._y, t_end, self.step, self._p, self._m, self._armed, times, samples)
+                self.time, self._y, t_end, self.step, self._p, self._m, self._armed, times, samples
+            )
         self.steps += steps
         if status == integrators.STATUS_DONE:
             t = t_end
@@ -398,12 +429,16 @@ class Simulator:
             moved = S.motor_speed  # a stuck clutch makes motor and pump one shaft, and the motor's slope its stiffness
         part, names, advice = _STIFFNESS[moved]
         if part == "the motor" and self.params.motor_model == "constant":
-            names, advice = ("motor_torque, motor_frequency, motor_pole_pairs, J_motor",
-                             "lower motor_torque, raise J_motor, or use fewer pole pairs or a higher frequency")
+            names, advice = (
+                "motor_torque, motor_frequency, motor_pole_pairs, J_motor",
+                "lower motor_torque, raise J_motor, or use fewer pole pairs or a higher frequency",
+            )
         speed = abs(values[fastest])
         time_constant = f"{1.0 / speed:.2g} s" if speed > 0.0 else "no finite time constant"
-        return (f"the bench is too stiff to simulate at t = {self.time:.6g} s: {part} has a time constant of "
-                f"{time_constant} (set by {names}); {advice}")
+        return (
+            f"the bench is too stiff to simulate at t = {self.time:.6g} s: {part} has a time constant of "
+            f"{time_constant} (set by {names}); {advice}"
+        )
 
     def _stop_time(self, until):
         """``until`` [s], or the sample it is within a clock's rounding of: that rounding must not drop the row
@@ -438,24 +473,40 @@ class Simulator:
 
     def checkpoint(self):
         """The present state, from which ``restore`` resumes exactly as this run goes on."""
-        return Checkpoint(self.time, self._y.copy(), self._m.copy(), self._armed.copy(), self._h,
-                          self._next_sample, tuple(self._queue), self.params, tuple(self.warnings),
-                          len(self.events), len(self._rows), self.steps)
+        return Checkpoint(
+            self.time,
+            self._y.copy(),
+            self._m.copy(),
+            self._armed.copy(),
+            self._h,
+            self._next_sample,
+            tuple(self._queue),
+            self.params,
+            tuple(self.warnings),
+            len(self.events),
+            len(self._rows),
+            self.steps,
+        )
 
     def restore(self, checkpoint):
         """Go back to ``checkpoint``, taken earlier on this run; the rows, events and warnings after it go."""
         if checkpoint.time > self.time:
-            raise ModelInputError(f"cannot restore a checkpoint at t = {checkpoint.time:g} s, "
-                                  f"after the present t = {self.time:g} s")
-        self.time, self._h, self._next_sample, self.steps = (checkpoint.time, checkpoint.h,
-                                                             checkpoint.next_sample, checkpoint.steps)
+            raise ModelInputError(
+                f"cannot restore a checkpoint at t = {checkpoint.time:g} s, after the present t = {self.time:g} s"
+            )
+        self.time, self._h, self._next_sample, self.steps = (
+            checkpoint.time,
+            checkpoint.h,
+            checkpoint.next_sample,
+            checkpoint.steps,
+        )
         self._y, self._m, self._armed = checkpoint.y.copy(), checkpoint.m.copy(), checkpoint.armed.copy()
         self._queue = list(checkpoint.queue)
         self.params = checkpoint.params
         self._p = pack(self.params)
         self.warnings = list(checkpoint.warnings)
-        del self.events[checkpoint.events:]
-        del self._rows[checkpoint.chunks:]
+        del self.events[checkpoint.events :]
+        del self._rows[checkpoint.chunks :]
 
     def run(self, duration=None):
         """Run to the end of the scenario (or ``duration`` [s]) and return the whole Result."""
@@ -470,8 +521,9 @@ class Simulator:
     def _result(self, first_chunk, chunks=None):
         chunks = self._rows[first_chunk:] if chunks is None else chunks
         rows = np.concatenate(chunks) if chunks else np.empty((0, 1 + bench.N_STATE + bench.N_OBS))
-        return Result(rows, self.params, scenario=self.scenario.name, events=list(self.events),
-                      warnings=list(self.warnings))
+        return Result(
+            rows, self.params, scenario=self.scenario.name, events=list(self.events), warnings=list(self.warnings)
+        )
 
     @property
     def pending_events(self):
@@ -489,13 +541,15 @@ class Simulator:
         return {name: int(value) for name, value in zip(bench.MODES, self._m, strict=True)}
 
 
-def simulate(scenario, *, duration=None, method="adaptive", sample_interval=0.01, rtol=1e-6, atol=1e-8,
-             step=1e-4, **parameters):
+def simulate(
+    scenario, *, duration=None, method="adaptive", sample_interval=0.01, rtol=1e-6, atol=1e-8, step=1e-4, **parameters
+):
     """Run ``scenario`` (built-in name, TOML path or Scenario) to its end; returns a Result.
 
     ``duration`` [s] overrides the scenario's; other keywords are bench
     parameters (see ``python -m model params``).
     """
-    simulator = Simulator(scenario, method=method, sample_interval=sample_interval, rtol=rtol, atol=atol,
-                          step=step, **parameters)
+    simulator = Simulator(
+        scenario, method=method, sample_interval=sample_interval, rtol=rtol, atol=atol, step=step, **parameters
+    )
     return simulator.run(duration)

@@ -30,8 +30,7 @@ def steady_velocity(w1, w2, params, fill=None):
     coefficient of ``params.characteristic``; ``params`` and ``fill`` as in ``steady_torque``."""
     fill = params.fill if fill is None else fill
     r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, fill)
-    return coupling.steady_fluid_velocity(w1, w2, r1e_sq, params.r2,
-                                          loss_coefficient(w1, w2, fill, params))
+    return coupling.steady_fluid_velocity(w1, w2, r1e_sq, params.r2, loss_coefficient(w1, w2, fill, params))
 
 
 def steady_torque(w1, w2, params, fill=None):
@@ -43,15 +42,14 @@ def steady_torque(w1, w2, params, fill=None):
     fill = params.fill if fill is None else fill
     r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, fill)
     area = coupling.circulating_area(params.A2, fill)
-    return coupling.fluid_torque(steady_velocity(w1, w2, params, fill), w1, w2, params.rho, area, r1e_sq,
-                                 params.r2)
+    return coupling.fluid_torque(steady_velocity(w1, w2, params, fill), w1, w2, params.rho, area, r1e_sq, params.r2)
 
 
 def capacity_factor(torque, rho, speed, diameter):
     """Dimensionless capacity factor ``lambda = M / (rho w^2 D^5)`` of a coupling
     carrying ``torque`` [N m] at pump ``speed`` [rad/s], oil density ``rho``
     [kg/m^3] and profile ``diameter`` [m]."""
-    return torque / (rho * speed * speed * diameter ** 5)
+    return torque / (rho * speed * speed * diameter**5)
 
 
 def characteristic(params=None, pump_speed_rpm=1436.0, fill=None, slips=None):
@@ -65,18 +63,32 @@ def characteristic(params=None, pump_speed_rpm=1436.0, fill=None, slips=None):
     slips = np.linspace(0.0, 1.0, 201) if slips is None else np.asarray(slips, dtype=float)
     w1 = pump_speed_rpm / RPM
     torque = np.array([steady_torque(w1, w1 * (1.0 - s), params, fill) for s in slips])
-    return {"slip": slips, "turbine_speed_rpm": pump_speed_rpm * (1.0 - slips), "torque_Nm": torque,
-            "capacity_factor": capacity_factor(torque, params.rho, w1, 2.0 * params.r2) if w1 else
-            np.full_like(torque, np.nan)}
+    return {
+        "slip": slips,
+        "turbine_speed_rpm": pump_speed_rpm * (1.0 - slips),
+        "torque_Nm": torque,
+        "capacity_factor": capacity_factor(torque, params.rho, w1, 2.0 * params.r2)
+        if w1
+        else np.full_like(torque, np.nan),
+    }
 
 
 def _motor_curve(params):
     if params.motor_model == "constant":
-        return lambda speed: motor.constant_torque(speed, params.motor_torque, params.motor_frequency,
-                                                   params.motor_pole_pairs)
-    return lambda speed: motor.induction_torque(speed, params.motor_voltage, params.motor_frequency,
-                                                params.motor_pole_pairs, params.Rs, params.Rr,
-                                                params.Ls, params.Lr, params.Lm)
+        return lambda speed: motor.constant_torque(
+            speed, params.motor_torque, params.motor_frequency, params.motor_pole_pairs
+        )
+    return lambda speed: motor.induction_torque(
+        speed,
+        params.motor_voltage,
+        params.motor_frequency,
+        params.motor_pole_pairs,
+        params.Rs,
+        params.Rr,
+        params.Ls,
+        params.Lr,
+        params.Lm,
+    )
 
 
 def _highest_root(function, high, points=400):
@@ -111,15 +123,25 @@ def _operating_point(items, brake):
     w_top = motor.synchronous_speed(params.motor_frequency, params.motor_pole_pairs)
     w_stall = _highest_root(lambda w: drive(w) - steady_torque(w, 0.0, params), w_top)
     if w_stall is not None and steady_torque(w_stall, 0.0, params) <= capacity:
-        return {"motor_speed": w_stall, "turbine_speed": 0.0, "torque": steady_torque(w_stall, 0.0, params),
-                "fluid_velocity": steady_velocity(w_stall, 0.0, params)}
+        return {
+            "motor_speed": w_stall,
+            "turbine_speed": 0.0,
+            "torque": steady_torque(w_stall, 0.0, params),
+            "fluid_velocity": steady_velocity(w_stall, 0.0, params),
+        }
     w1 = _highest_root(lambda w: drive(w) - capacity, w_top)
     if w1 is None:
         name = "brake_lock_torque" if brake == "locked" else "brake_torque"
         most = max(drive(w) for w in np.linspace(0.0, w_top, 100))
-        raise ScenarioError(f"initial.steady: below its synchronous speed the motor gives at most {most:.3g} N m, "
-                            f"so it cannot carry {name} = {capacity:.3g} N m; lower {name}, strengthen the "
-                            "motor, or give the initial speeds instead")
+        raise ScenarioError(
+            f"initial.steady: below its synchronous speed the motor gives at most {most:.3g} N m, "
+            f"so it cannot carry {name} = {capacity:.3g} N m; lower {name}, strengthen the "
+            "motor, or give the initial speeds instead"
+        )
     w2 = brentq(lambda w: steady_torque(w1, w, params) - capacity, 0.0, w1, xtol=1e-13, rtol=1e-14)
-    return {"motor_speed": w1, "turbine_speed": w2, "torque": capacity,
-            "fluid_velocity": steady_velocity(w1, w2, params)}
+    return {
+        "motor_speed": w1,
+        "turbine_speed": w2,
+        "torque": capacity,
+        "fluid_velocity": steady_velocity(w1, w2, params),
+    }

@@ -87,13 +87,20 @@ class Summary(NamedTuple):
 
 
 SUMMARIES = (
-    Summary("peak_turbine_torque", {"en": "Peak turbine torque M_T", "fr": "Couple turbine M_T maximal"}, "N·m",
-            peak_turbine_torque),
+    Summary(
+        "peak_turbine_torque",
+        {"en": "Peak turbine torque M_T", "fr": "Couple turbine M_T maximal"},
+        "N·m",
+        peak_turbine_torque,
+    ),
     Summary("steady_slip", {"en": "Slip in steady running", "fr": "Glissement en régime établi"}, "-", steady_slip),
-    Summary("time_to_stop", {"en": "Time to stop the turbine", "fr": "Temps d'arrêt de la turbine"}, "s",
-            time_to_stop),
-    Summary("peak_oil_temperature", {"en": "Peak oil temperature", "fr": "Température d'huile maximale"}, "°C",
-            peak_oil_temperature),
+    Summary("time_to_stop", {"en": "Time to stop the turbine", "fr": "Temps d'arrêt de la turbine"}, "s", time_to_stop),
+    Summary(
+        "peak_oil_temperature",
+        {"en": "Peak oil temperature", "fr": "Température d'huile maximale"},
+        "°C",
+        peak_oil_temperature,
+    ),
 )
 BY_SUMMARY = {summary.key: summary for summary in SUMMARIES}
 

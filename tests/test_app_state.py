@@ -63,8 +63,9 @@ def test_acting_mid_run_equals_a_scenario_with_that_event():
     expected = simulate(with_events("runup", Event(3.0, "brake_lock")))
     assert_run_matches(session.run, expected)
     shown = before["time_s"] <= 3.0
-    np.testing.assert_allclose(session.run["turbine_speed_rpm"][shown], before["turbine_speed_rpm"][shown],
-                               rtol=RTOL, atol=1e-6)
+    np.testing.assert_allclose(
+        session.run["turbine_speed_rpm"][shown], before["turbine_speed_rpm"][shown], rtol=RTOL, atol=1e-6
+    )
     user = [e for e in session.run.events if e["source"] == "user"]
     held = [e for e in session.run.events if e["label"] == "turbine held"]
     assert [(e["action"], e["time_s"]) for e in user] == [("brake_lock", 3.0)]
@@ -124,21 +125,23 @@ def test_parameter_change_recomputes_and_keeps_a_ghost(session):
     before = session.run
     session.fill_percent = 60.0
     assert session.status == "finished" and session.keep_until is None
-    np.testing.assert_array_equal(session.run["turbine_torque_Nm"],
-                                  simulate("braking", fill=0.6)["turbine_torque_Nm"])
+    np.testing.assert_array_equal(session.run["turbine_torque_Nm"], simulate("braking", fill=0.6)["turbine_torque_Nm"])
     assert session.ghost
     assert session.run["turbine_torque_Nm"][-1] < before["turbine_torque_Nm"][-1]
 
 
-@pytest.mark.parametrize("field, value, message", [
-    ("fill_percent", 150.0, "Oil fill = 150.0 is outside its valid range [0, 100] %"),
-    ("fill_percent", -5.0, "Oil fill = -5.0 is outside its valid range [0, 100] %"),
-    ("fill_percent", float("nan"), "Oil fill = nan is outside its valid range [0, 100] %"),
-    ("J1", -1.0, "J1, pump side = -1.0 is outside its valid range [0.0001, 100] kg·m²"),
-    ("J2", 0.1, "J_flywheel = 0.25 kg m^2 must be smaller than J2 = 0.1 kg m^2"),
-    ("brake_torque", -3.0, "Brake torque = -3.0 is outside its valid range [0, 10000] N·m"),
-    ("playback", 20.0, "Playback speed = 20.0 is outside its valid range [0.1, 10] × real time"),
-])
+@pytest.mark.parametrize(
+    "field, value, message",
+    [
+        ("fill_percent", 150.0, "Oil fill = 150.0 is outside its valid range [0, 100] %"),
+        ("fill_percent", -5.0, "Oil fill = -5.0 is outside its valid range [0, 100] %"),
+        ("fill_percent", float("nan"), "Oil fill = nan is outside its valid range [0, 100] %"),
+        ("J1", -1.0, "J1, pump side = -1.0 is outside its valid range [0.0001, 100] kg·m²"),
+        ("J2", 0.1, "J_flywheel = 0.25 kg m^2 must be smaller than J2 = 0.1 kg m^2"),
+        ("brake_torque", -3.0, "Brake torque = -3.0 is outside its valid range [0, 10000] N·m"),
+        ("playback", 20.0, "Playback speed = 20.0 is outside its valid range [0.1, 10] × real time"),
+    ],
+)
 def test_bad_input_gets_a_message_and_keeps_the_last_good_run(session, field, value, message):
     good = getattr(session, field)
     revision = session.revision
@@ -189,9 +192,16 @@ def test_manual_bench_is_computed_a_horizon_ahead_and_extended():
     session.extend(55.0)
     assert session.keep_until == 1.0 + MANUAL_HORIZON and session.computed_until == 55.0 + MANUAL_HORIZON
     session.act("brake_lock", 2.5 * CHECKPOINT_INTERVAL + 0.3)
-    expected = simulate(with_events("manual", Event(0.0, "motor_on"), Event(1.0, "clutch_engage"),
-                                    Event(2.5 * CHECKPOINT_INTERVAL + 0.3, "brake_lock")),
-                        duration=session.computed_until, sample_interval=0.05)
+    expected = simulate(
+        with_events(
+            "manual",
+            Event(0.0, "motor_on"),
+            Event(1.0, "clutch_engage"),
+            Event(2.5 * CHECKPOINT_INTERVAL + 0.3, "brake_lock"),
+        ),
+        duration=session.computed_until,
+        sample_interval=0.05,
+    )
     assert_run_matches(session.run, expected, "pump_speed_rpm")
     assert session.run["turbine_speed_rpm"][-1] == 0.0
 
@@ -204,8 +214,10 @@ computed for ever on it."""
 @contextlib.contextmanager
 def within(seconds):
     """Fails, instead of hanging, if the block takes more than ``seconds``."""
+
     def interrupt(*_):
         raise TimeoutError(f"still computing after {seconds} s")
+
     previous = signal.signal(signal.SIGALRM, interrupt)
     signal.setitimer(signal.ITIMER_REAL, seconds)
     try:
@@ -223,8 +235,12 @@ def test_a_manual_run_goes_on_from_a_time_just_past_a_sample():
         assert session.computed_until == pytest.approx(BROWSER_TIME + MANUAL_HORIZON, abs=1e-9)
         session.act("motor_on", BROWSER_TIME)
         session.fill_percent = 60.0  # recomputes, replaying the action at its time
-    expected = simulate(with_events("manual", Event(BROWSER_TIME, "motor_on")), duration=session.computed_until,
-                        sample_interval=0.05, fill=0.6)
+    expected = simulate(
+        with_events("manual", Event(BROWSER_TIME, "motor_on")),
+        duration=session.computed_until,
+        sample_interval=0.05,
+        fill=0.6,
+    )
     assert_run_matches(session.run, expected, "motor_speed_rpm")
     assert session.run["motor_speed_rpm"][-1] > 1400.0
 
@@ -259,7 +275,7 @@ def test_reset_and_replay_forget_the_actions(session):
 
 def test_csv_download_is_the_run_as_far_as_played(session):
     frame = pd.read_csv(io.StringIO(session.csv()))
-    assert tuple(frame.columns[:len(REQUIRED_COLUMNS)]) == REQUIRED_COLUMNS
+    assert tuple(frame.columns[: len(REQUIRED_COLUMNS)]) == REQUIRED_COLUMNS
     assert len(frame) == len(session.run) == 601 and session.csv_filename() == "braking-run.csv"
     session.play(0.0)
     session.pause(2.0)
@@ -285,14 +301,17 @@ def test_characteristic_scales_with_the_pump_speed_squared(session):
 
 
 def test_a_link_is_checked_value_by_value():
-    session = BenchSession.from_link({"mode": "Run-up", "fill_percent": "60", "J1": "lots", "playback": "1e999",
-                                      "torque_unit": "kN"}, names={"fill_percent": "fill", "playback": "speed"})
+    session = BenchSession.from_link(
+        {"mode": "Run-up", "fill_percent": "60", "J1": "lots", "playback": "1e999", "torque_unit": "kN"},
+        names={"fill_percent": "fill", "playback": "speed"},
+    )
     assert session.mode == "runup" and session.fill_percent == 60.0 and session.J1 == 0.06
-    assert session.error == ("The link holds values that could not be used: J1 = 'lots' is not a number; "
-                             "speed = '1e999' is outside its valid range [0.1, 10] × real time; "
-                             "torque_unit = 'kN' is not one of N m, daN m")
-    np.testing.assert_array_equal(session.run["turbine_speed_rpm"],
-                                  simulate("runup", fill=0.6)["turbine_speed_rpm"])
+    assert session.error == (
+        "The link holds values that could not be used: J1 = 'lots' is not a number; "
+        "speed = '1e999' is outside its valid range [0.1, 10] × real time; "
+        "torque_unit = 'kN' is not one of N m, daN m"
+    )
+    np.testing.assert_array_equal(session.run["turbine_speed_rpm"], simulate("runup", fill=0.6)["turbine_speed_rpm"])
 
 
 def test_a_link_breaking_a_rule_between_values_keeps_the_defaults():

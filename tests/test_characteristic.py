@@ -18,7 +18,7 @@ SERVICE = make_parameters(characteristic="example")
 def table_torque(slip, speed, fill, params=SERVICE):
     """The table's steady torque [N m], M = lambda (fill / service_fill)^n rho w^2 D^5, read off the file."""
     capacity = np.interp(slip, TABLE.slip, TABLE.capacity_factor) * (fill / TABLE.service_fill) ** TABLE.fill_exponent
-    return capacity * params.rho * speed ** 2 * (2.0 * params.r2) ** 5
+    return capacity * params.rho * speed**2 * (2.0 * params.r2) ** 5
 
 
 @pytest.mark.parametrize("fill", [0.8, 0.6, 0.45])
@@ -56,20 +56,26 @@ def test_the_fluid_lags_as_eq_16_says(name):
     """Pump spinning on a huge inertia, turbine held, oil at rest: Eq. (16) with the loss coefficient L
     that gives the steady torque, dc2/dt = (h - L c2^2) / (2 Phi), has c2 = sqrt(h/L) tanh(t sqrt(hL) / (2 Phi))."""
     speed = 1436.0
-    scenario = {"duration": 0.4,
-                "parameters": {"characteristic": name, "J_motor": 100.0, "J1": 100.0, "relay_class": "off"},
-                "initial": {"motor": "off", "clutch": "engaged", "brake": "locked",
-                            "motor_speed_rpm": speed, "pump_speed_rpm": speed}}
+    scenario = {
+        "duration": 0.4,
+        "parameters": {"characteristic": name, "J_motor": 100.0, "J1": 100.0, "relay_class": "off"},
+        "initial": {
+            "motor": "off",
+            "clutch": "engaged",
+            "brake": "locked",
+            "motor_speed_rpm": speed,
+            "pump_speed_rpm": speed,
+        },
+    }
     result = simulate(scenario, sample_interval=0.01)
     p = result.parameters
     w1 = speed * math.pi / 30
     r1e_sq = p["r2"] ** 2 - p["fill"] * (p["r2"] ** 2 - p["r1"] ** 2)
-    head = (p["r2"] ** 2 - r1e_sq) * w1 ** 2
-    torque = (table_torque(1.0, w1, p["fill"]) if name == "example" else
-              steady_torque(w1, 0.0, make_parameters()))
+    head = (p["r2"] ** 2 - r1e_sq) * w1**2
+    torque = table_torque(1.0, w1, p["fill"]) if name == "example" else steady_torque(w1, 0.0, make_parameters())
     # The steady torque fixes the steady velocity, M = rho A c2 r2^2 w1 (turbine at rest), and L = h / c2^2.
     steady = torque / (p["rho"] * p["fill"] * p["A2"] * p["r2"] ** 2 * w1)
-    loss = head / steady ** 2
+    loss = head / steady**2
     expected = steady * np.tanh(result["time_s"] * math.sqrt(head * loss) / (2 * p["Phi"]))
     # The pump slows by under 0.1 % in 0.4 s; that bounds the difference.
     np.testing.assert_allclose(result["fluid_velocity_m_s"], expected, atol=2e-3 * steady)
@@ -92,12 +98,18 @@ def test_the_table_keeps_the_motor_off_its_stall_current():
     assert table.row(-1)["motor_current_A"] < 0.6 * paper.row(-1)["motor_current_A"]
 
 
-@pytest.mark.parametrize("text, problem", [
-    ("slip = [0.0, 0.5, 0.4, 1.0]\ncapacity_factor = [0.0, 1e-3, 2e-3, 3e-3]", "slip must rise strictly from 0 to 1"),
-    ("slip = [0.0, 0.5, 1.0]\ncapacity_factor = [1e-4, 1e-3, 2e-3]", "capacity_factor must be 0 at no slip"),
-    ("slip = [0.0, 1.0]\ncapacity_factor = [0.0, 1e-3]", "two lists of 3 to 32 numbers"),
-    ("slip = [0.0, 0.5, 1.0]", "capacity_factor"),
-])
+@pytest.mark.parametrize(
+    "text, problem",
+    [
+        (
+            "slip = [0.0, 0.5, 0.4, 1.0]\ncapacity_factor = [0.0, 1e-3, 2e-3, 3e-3]",
+            "slip must rise strictly from 0 to 1",
+        ),
+        ("slip = [0.0, 0.5, 1.0]\ncapacity_factor = [1e-4, 1e-3, 2e-3]", "capacity_factor must be 0 at no slip"),
+        ("slip = [0.0, 1.0]\ncapacity_factor = [0.0, 1e-3]", "two lists of 3 to 32 numbers"),
+        ("slip = [0.0, 0.5, 1.0]", "capacity_factor"),
+    ],
+)
 def test_a_bad_table_is_refused_by_name(tmp_path, text, problem):
     path = tmp_path / "bad.toml"
     path.write_text(f'source = "test"\nservice_fill = 0.8\nfill_exponent = 2.0\n{text}\n')

@@ -18,11 +18,12 @@ SAMPLE = 1e-3
 
 def held_turbine_start(duration, clutch_capacity, events=()):
     """The bench from rest, clutch engaged, turbine held, the constant motor on from t = 0."""
-    scenario = {"duration": duration,
-                "parameters": {"motor_model": "constant", "motor_torque": MOTOR_TORQUE,
-                               "clutch_capacity": clutch_capacity},
-                "initial": {"motor": "on", "clutch": "engaged", "brake": "locked"},
-                "events": list(events)}
+    scenario = {
+        "duration": duration,
+        "parameters": {"motor_model": "constant", "motor_torque": MOTOR_TORQUE, "clutch_capacity": clutch_capacity},
+        "initial": {"motor": "on", "clutch": "engaged", "brake": "locked"},
+        "events": list(events),
+    }
     return simulate(scenario, sample_interval=SAMPLE)
 
 
@@ -60,8 +61,9 @@ def test_a_stuck_clutch_breaks_away_when_it_must_carry_more_than_its_capacity():
     fluid_at_breakaway = ((p["J_motor"] + p["J1"]) * capacity - p["J1"] * MOTOR_TORQUE) / p["J_motor"]
     assert np.interp(breakaway, t, result["fluid_torque_Nm"]) == pytest.approx(fluid_at_breakaway, abs=0.05)
     stuck = t < breakaway
-    np.testing.assert_allclose(result["pump_torque_Nm"][stuck], stuck_torque(p, result["fluid_torque_Nm"][stuck]),
-                               rtol=1e-9)
+    np.testing.assert_allclose(
+        result["pump_torque_Nm"][stuck], stuck_torque(p, result["fluid_torque_Nm"][stuck]), rtol=1e-9
+    )
     np.testing.assert_array_equal(result["motor_speed_rpm"][stuck], result["pump_speed_rpm"][stuck])
     assert_slips_at_capacity(result, breakaway + SAMPLE, 0.4)
 

@@ -30,15 +30,17 @@ def synthetic(scenario="runup", shift=0.0, seed=7, **parameters):
 
 def test_metrics_match_a_hand_computation():
     result = simulate("mode2")
-    measured = {"time_s": np.array([1.5, 2.0, 2.5, 3.0]), "turbine_speed_rpm": np.array([900.0, 1200.0, 1300.0,
-                                                                                         1390.0])}
+    measured = {
+        "time_s": np.array([1.5, 2.0, 2.5, 3.0]),
+        "turbine_speed_rpm": np.array([900.0, 1200.0, 1300.0, 1390.0]),
+    }
     table = metrics(Recording(measured, {}, []), result)["turbine_speed_rpm"]
     simulated = np.interp(measured["time_s"], result["time_s"], result["turbine_speed_rpm"])
     error = simulated - measured["turbine_speed_rpm"]
-    assert table["rmse"] == pytest.approx(np.sqrt(np.mean(error ** 2)))
+    assert table["rmse"] == pytest.approx(np.sqrt(np.mean(error**2)))
     assert table["max_error"] == pytest.approx(np.max(np.abs(error)))
     spread = np.sum((measured["turbine_speed_rpm"] - measured["turbine_speed_rpm"].mean()) ** 2)
-    assert table["r2"] == pytest.approx(1 - np.sum(error ** 2) / spread)
+    assert table["r2"] == pytest.approx(1 - np.sum(error**2) / spread)
     assert table["samples"] == 4
 
 
@@ -65,8 +67,12 @@ def test_torques_from_speeds_follow_the_model(characteristic):
     """Eq. (18) backwards on simulated speeds gives back the simulated meter torques, with either
     characteristic."""
     result = simulate("mode2", sample_interval=0.002, characteristic=characteristic)
-    torques = torques_from_speeds(result["time_s"], result["pump_speed_rpm"], result["turbine_speed_rpm"],
-                                  make_parameters(characteristic=characteristic))
+    torques = torques_from_speeds(
+        result["time_s"],
+        result["pump_speed_rpm"],
+        result["turbine_speed_rpm"],
+        make_parameters(characteristic=characteristic),
+    )
     late = result["time_s"] > 1.3
     for channel in ("pump_torque_Nm", "turbine_torque_Nm"):
         assert np.max(np.abs(torques[channel][late] - result[channel][late])) < 0.05
@@ -76,8 +82,9 @@ def test_torques_from_speeds_follow_the_model(characteristic):
 def test_torques_from_speeds_stay_stable_at_any_sample_interval():
     """The explicit Eq. (18) diverged above 0.034 s intervals; the implicit fluid step does not."""
     result = simulate("mode2", sample_interval=0.1)
-    torques = torques_from_speeds(result["time_s"], result["pump_speed_rpm"], result["turbine_speed_rpm"],
-                                  make_parameters())
+    torques = torques_from_speeds(
+        result["time_s"], result["pump_speed_rpm"], result["turbine_speed_rpm"], make_parameters()
+    )
     late = result["time_s"] > 1.5
     assert all(np.isfinite(torques[c]).all() for c in ("fluid_velocity_m_s", "turbine_torque_Nm"))
     assert np.max(np.abs(torques["turbine_torque_Nm"][late] - result["turbine_torque_Nm"][late])) < 2.5
@@ -94,20 +101,22 @@ def test_noisy_speeds_give_torques_within_half_a_newton_metre():
     torques = torques_from_speeds(result["time_s"], *noisy, params)
     late = result["time_s"] > 1.3
     error = torques["turbine_torque_Nm"][late] - result["turbine_torque_Nm"][late]
-    assert np.sqrt(np.mean(error ** 2)) < 0.5 and torques["window"] > 5, "a window chosen from the noise"
+    assert np.sqrt(np.mean(error**2)) < 0.5 and torques["window"] > 5, "a window chosen from the noise"
     w0 = float(np.max(np.abs(noisy[0]))) * np.pi / 30
     groups = dimensionless.groups(params, w0, turbine_inertia=params.J2 - params.J_flywheel)
     x0 = result["fluid_velocity_m_s"][0] / groups.velocity_scale
-    _, _, t2 = dimensionless.torques_from_speeds(w0 * result["time_s"], *(n * np.pi / 30 / w0 for n in noisy),
-                                                 groups, x0=x0)
+    _, _, t2 = dimensionless.torques_from_speeds(
+        w0 * result["time_s"], *(n * np.pi / 30 / w0 for n in noisy), groups, x0=x0
+    )
     differenced = t2[late] * groups.torque_scale - result["turbine_torque_Nm"][late]
-    assert np.sqrt(np.mean(differenced ** 2)) > 3.0
+    assert np.sqrt(np.mean(differenced**2)) > 3.0
 
 
 def test_a_given_smoothing_window_is_used():
     result = simulate("mode2", sample_interval=0.005)
-    torques = torques_from_speeds(result["time_s"], result["pump_speed_rpm"], result["turbine_speed_rpm"],
-                                  make_parameters(), window=21)
+    torques = torques_from_speeds(
+        result["time_s"], result["pump_speed_rpm"], result["turbine_speed_rpm"], make_parameters(), window=21
+    )
     assert torques["window"] == 21
 
 
@@ -133,13 +142,20 @@ def test_fit_with_an_offset_and_the_paper_samples():
 def test_fit_can_be_cancelled_and_reports_progress():
     seen = []
     with pytest.raises(FitCancelledError, match="cancelled after 3 simulations"):
-        fit(synthetic(**TRUTH), "runup", ["L"], progress=lambda n, cost: seen.append(n),
-            cancelled=lambda: len(seen) >= 3)
+        fit(
+            synthetic(**TRUTH),
+            "runup",
+            ["L"],
+            progress=lambda n, cost: seen.append(n),
+            cancelled=lambda: len(seen) >= 3,
+        )
     assert seen == [1, 2, 3]
 
 
-@pytest.mark.parametrize("names, message", [([], "name at least one parameter"), (["motor_model"], "cannot be fitted"),
-                                            (["L", "L"], "fitted once")])
+@pytest.mark.parametrize(
+    "names, message",
+    [([], "name at least one parameter"), (["motor_model"], "cannot be fitted"), (["L", "L"], "fitted once")],
+)
 def test_fit_rejects_bad_names(names, message):
     with pytest.raises(ValueError, match=message):
         fit(synthetic(), "runup", names)
@@ -167,11 +183,14 @@ def test_cli_import_compare_fit(tmp_path):
     assert "before:" in done.stdout and "after:" in done.stdout
 
 
-@pytest.mark.parametrize("args, message", [
-    (["import-csv", "absent.csv", "--out", "x.csv"], "cannot read 'absent.csv'"),
-    (["compare", "ASSET", "--mode", "braking", "--map", "nothing"], "--map expects NAME=VALUE"),
-    (["fit", "ASSET", "--mode", "braking", "--fit", "colour"], "'colour' cannot be fitted"),
-])
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["import-csv", "absent.csv", "--out", "x.csv"], "cannot read 'absent.csv'"),
+        (["compare", "ASSET", "--mode", "braking", "--map", "nothing"], "--map expects NAME=VALUE"),
+        (["fit", "ASSET", "--mode", "braking", "--fit", "colour"], "'colour' cannot be fitted"),
+    ],
+)
 def test_cli_errors_are_one_line(tmp_path, args, message):
     args = [str(ROOT / "assets" / "synthetic-braking.csv") if a == "ASSET" else a for a in args]
     done = cli(*args)

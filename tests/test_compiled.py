@@ -26,8 +26,14 @@ print(json.dumps({"fluid_torque": obs[bench.OBS.fluid_torque], "cache_hits": hit
 
 
 def _probe(root):
-    done = subprocess.run([sys.executable, "-c", PROBE], cwd=root, capture_output=True, text=True, timeout=300,
-                          env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(root), "HOME": str(root)})
+    done = subprocess.run(
+        [sys.executable, "-c", PROBE],
+        cwd=root,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(root), "HOME": str(root)},
+    )
     assert done.returncode == 0, done.stderr
     return json.loads(done.stdout)
 
@@ -51,8 +57,9 @@ def test_an_edit_to_a_physics_module_recompiles_the_bench(tmp_path):
 
 def test_every_compiled_function_is_in_a_listed_module():
     """``compiled.jit`` refuses a function from an unlisted module, whose edits would leave stale callers."""
-    dispatchers = [value for module in (bench, integrators) for value in vars(module).values()
-                   if hasattr(value, "py_func")]
+    dispatchers = [
+        value for module in (bench, integrators) for value in vars(module).values() if hasattr(value, "py_func")
+    ]
     assert len(dispatchers) > 15
     assert {d.py_func.__module__.rpartition(".")[2] for d in dispatchers} <= set(compiled.COMPILED_MODULES)
 

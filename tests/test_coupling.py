@@ -45,24 +45,24 @@ def test_reverse_torque_is_the_swapped_momentum_balance():
     """With c2 < 0 the fluid enters the pump at r2 with the turbine's swirl and leaves at r1."""
     p = DEFAULTS
     c2, w1, w2 = -2.0, 50.0, 140.0
-    expected = p.rho * p.A2 * abs(c2) * (p.r1 ** 2 * w1 - p.r2 ** 2 * w2)
-    assert coupling.fluid_torque(c2, w1, w2, p.rho, p.A2, p.r1 ** 2, p.r2) == pytest.approx(expected)
+    expected = p.rho * p.A2 * abs(c2) * (p.r1**2 * w1 - p.r2**2 * w2)
+    assert coupling.fluid_torque(c2, w1, w2, p.rho, p.A2, p.r1**2, p.r2) == pytest.approx(expected)
     assert expected < 0.0
 
 
 def test_torque_is_continuous_through_zero_flow():
     p = DEFAULTS
     for c2 in (-1e-12, 0.0, 1e-12):
-        assert abs(coupling.fluid_torque(c2, 150.0, 30.0, p.rho, p.A2, p.r1 ** 2, p.r2)) < 1e-10
+        assert abs(coupling.fluid_torque(c2, 150.0, 30.0, p.rho, p.A2, p.r1**2, p.r2)) < 1e-10
 
 
 def test_full_fill_is_exactly_eq16():
     p = DEFAULTS
-    assert coupling.inner_radius_sq(p.r1, p.r2, 1.0) == pytest.approx(p.r1 ** 2, rel=1e-15)
+    assert coupling.inner_radius_sq(p.r1, p.r2, 1.0) == pytest.approx(p.r1**2, rel=1e-15)
     assert coupling.circulating_area(p.A2, 1.0) == p.A2
     c2, w1, w2 = 3.0, 150.0, 140.0
-    eq16_fluid = 0.5 * ((p.r2 ** 2 - p.r1 ** 2) * (w1 ** 2 - w2 ** 2) - p.L * c2 ** 2) / p.Phi
-    eq16_torque = p.rho * p.A2 * c2 * (p.r2 ** 2 * w1 - p.r1 ** 2 * w2)
+    eq16_fluid = 0.5 * ((p.r2**2 - p.r1**2) * (w1**2 - w2**2) - p.L * c2**2) / p.Phi
+    eq16_torque = p.rho * p.A2 * c2 * (p.r2**2 * w1 - p.r1**2 * w2)
     r1e_sq = coupling.inner_radius_sq(p.r1, p.r2, 1.0)
     assert coupling.fluid_acceleration(c2, w1, w2, r1e_sq, p.r2, p.Phi, p.L) == pytest.approx(eq16_fluid)
     assert coupling.fluid_torque(c2, w1, w2, p.rho, p.A2, r1e_sq, p.r2) == pytest.approx(eq16_torque)

@@ -12,8 +12,15 @@ PUMP_TORQUE, LOAD = 30.0, 20.0
 SETUP = {
     "duration": 2.0,
     "parameters": {"fill": 1.0, "motor_model": "constant", "motor_torque": PUMP_TORQUE, "brake_torque": LOAD},
-    "initial": {"motor": "on", "clutch": "engaged", "brake": "released", "motor_speed_rpm": 1000.0,
-                "pump_speed_rpm": 1000.0, "turbine_speed_rpm": 500.0, "fluid_velocity_m_s": 1.0},
+    "initial": {
+        "motor": "on",
+        "clutch": "engaged",
+        "brake": "released",
+        "motor_speed_rpm": 1000.0,
+        "pump_speed_rpm": 1000.0,
+        "turbine_speed_rpm": 500.0,
+        "fluid_velocity_m_s": 1.0,
+    },
 }
 PARAMS = make_parameters(**SETUP["parameters"])
 GROUPS = dimensionless.groups(PARAMS, W0, pump_inertia=PARAMS.J1 + PARAMS.J_motor, fill=1.0)
@@ -22,19 +29,27 @@ T1, T2 = PUMP_TORQUE / GROUPS.torque_scale, LOAD / GROUPS.torque_scale
 
 
 def solve_eq17(t11):
-    solution = solve_ivp(dimensionless.rhs, (0.0, t11[-1]), START, method="DOP853", rtol=1e-12, atol=1e-12,
-                         t_eval=t11, args=(GROUPS, T1, T2))
+    solution = solve_ivp(
+        dimensionless.rhs,
+        (0.0, t11[-1]),
+        START,
+        method="DOP853",
+        rtol=1e-12,
+        atol=1e-12,
+        t_eval=t11,
+        args=(GROUPS, T1, T2),
+    )
     return solution.y
 
 
 def test_groups_are_the_papers_definitions():
     p = PARAMS
-    scale = p.rho * p.A2 * p.r2 ** 3
+    scale = p.rho * p.A2 * p.r2**3
     assert GROUPS.a_sq == pytest.approx((p.r1 / p.r2) ** 2, rel=1e-12)
     assert GROUPS.p == pytest.approx(p.Phi / p.r2)
     assert GROUPS.Q1 == pytest.approx((p.J1 + p.J_motor) / scale)
     assert GROUPS.Q2 == pytest.approx(p.J2 / scale)
-    assert GROUPS.torque_scale == pytest.approx(scale * W0 ** 2)
+    assert GROUPS.torque_scale == pytest.approx(scale * W0**2)
 
 
 def test_eq17_agrees_with_the_dimensional_bench():

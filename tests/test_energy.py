@@ -53,7 +53,7 @@ def test_angular_momentum_is_conserved_without_drive_or_load():
     """Motor off and brake free: the fluid only moves momentum between pump and turbine."""
     result = simulate(str(DATA / "reverse_flow.toml"))
     p = result.parameters
-    momentum = ((p["J_motor"] + p["J1"]) * result["pump_speed_rpm"] + p["J2"] * result["turbine_speed_rpm"])
+    momentum = (p["J_motor"] + p["J1"]) * result["pump_speed_rpm"] + p["J2"] * result["turbine_speed_rpm"]
     assert np.ptp(momentum) < 1e-6 * momentum[0]
 
 

@@ -50,8 +50,9 @@ def finish(families, timeout=30.0):
 
 def direct(bench, **parameters):
     """The run ``model.simulate`` gives for the session's setup with ``parameters`` changed."""
-    return simulate("braking", sample_interval=SAMPLE_INTERVAL["scripted"],
-                    **{**bench.model_parameters(), **parameters})
+    return simulate(
+        "braking", sample_interval=SAMPLE_INTERVAL["scripted"], **{**bench.model_parameters(), **parameters}
+    )
 
 
 # --- summary figures ----------------------------------------------------------
@@ -86,8 +87,9 @@ def test_time_to_stop_is_the_interpolated_crossing_of_1_rpm_after_the_lock():
 
 def test_peak_oil_temperature_is_the_maximum():
     time_s = np.linspace(0.0, 10.0, 1001)
-    assert peak_oil_temperature({"oil_temperature_C": 25.0 + 10.0 * np.sin(np.pi * time_s / 10.0)}) == \
-        pytest.approx(35.0, rel=1e-12)
+    assert peak_oil_temperature({"oil_temperature_C": 25.0 + 10.0 * np.sin(np.pi * time_s / 10.0)}) == pytest.approx(
+        35.0, rel=1e-12
+    )
 
 
 def test_a_braking_runs_figures():
@@ -119,8 +121,18 @@ def test_pins_are_named_by_what_differs(families):
 
 
 def test_pin_labels_name_the_mode_where_modes_differ():
-    defaults = {"mode": "braking", "fill_percent": 80.0, "J1": 0.06, "J2": 0.35, "L": 2.0, "Phi": 0.3,
-                "characteristic": "paper", "motor_model": "induction", "motor_torque": 26.6, "brake_torque": 26.6}
+    defaults = {
+        "mode": "braking",
+        "fill_percent": 80.0,
+        "J1": 0.06,
+        "J2": 0.35,
+        "L": 2.0,
+        "Phi": 0.3,
+        "characteristic": "paper",
+        "motor_model": "induction",
+        "motor_torque": 26.6,
+        "brake_torque": 26.6,
+    }
     assert pin_labels([{**defaults, "mode": "mode2"}]) == ["mode2"]
     assert pin_labels([defaults, {**defaults, "mode": "runup"}]) == ["braking", "runup"]
     assert pin_labels([defaults, defaults]) == ["as default", "as default (2)"]
@@ -181,8 +193,9 @@ def test_sweep_runs_equal_direct_runs_and_come_in_as_they_finish(families):
         np.testing.assert_allclose(run.columns["turbine_speed_rpm"], expected["turbine_speed_rpm"], rtol=1e-12)
         assert run.summary == pytest.approx(summarize(expected), nan_ok=True)
     points = families.summary_points("peak_turbine_torque")
-    assert points["value"] == [50.0, 60.0, 70.0, 80.0, 90.0] and np.all(np.diff(points["figure"]) > 0), \
+    assert points["value"] == [50.0, 60.0, 70.0, 80.0, 90.0] and np.all(np.diff(points["figure"]) > 0), (
         "more oil, more torque"
+    )
     families.start_sweep("J2", 0.3, 0.9, 2)
     assert families.sweep == [] and len(families.pins) == 1, "a new sweep replaces the last one's runs, not the pins"
     finish(families)
@@ -228,17 +241,25 @@ def test_a_manual_bench_is_not_swept(families):
     assert families.error.startswith("the manual bench has no script to run again") and not families.busy
 
 
-@pytest.mark.parametrize(("field", "low", "high", "steps", "message"), [
-    ("fill_percent", 50.0, 90.0, 1, "a sweep takes from 2 to 10 steps, not 1"),
-    ("fill_percent", 50.0, 90.0, 11, "a sweep takes from 2 to 10 steps, not 11"),
-    ("fill_percent", 50.0, 90.0, 2.5, "a sweep takes from 2 to 10 steps, not 2.5"),
-    ("fill_percent", 50.0, 120.0, 3, "sweep: Oil fill = 120.0 is outside its valid range [0, 100] %"),
-    ("fill_percent", None, 90.0, 3, "sweep: give From and To as numbers in [0, 100] %, not None and 90.0"),
-    ("fill_percent", 60.0, 60.0, 3, "sweep: From and To are both fill 60 %: give two different values"),
-    ("J2", 0.1, 0.9, 3, "sweep: J2 0.1 kg·m²: J_flywheel = 0.25 kg m^2 must be smaller than J2 = 0.1 kg m^2"),
-    ("mode", 1.0, 2.0, 3, "'mode' cannot be swept; choose one of fill_percent, J1, J2, L, Phi, motor_torque, "
-                          "brake_torque"),
-])
+@pytest.mark.parametrize(
+    ("field", "low", "high", "steps", "message"),
+    [
+        ("fill_percent", 50.0, 90.0, 1, "a sweep takes from 2 to 10 steps, not 1"),
+        ("fill_percent", 50.0, 90.0, 11, "a sweep takes from 2 to 10 steps, not 11"),
+        ("fill_percent", 50.0, 90.0, 2.5, "a sweep takes from 2 to 10 steps, not 2.5"),
+        ("fill_percent", 50.0, 120.0, 3, "sweep: Oil fill = 120.0 is outside its valid range [0, 100] %"),
+        ("fill_percent", None, 90.0, 3, "sweep: give From and To as numbers in [0, 100] %, not None and 90.0"),
+        ("fill_percent", 60.0, 60.0, 3, "sweep: From and To are both fill 60 %: give two different values"),
+        ("J2", 0.1, 0.9, 3, "sweep: J2 0.1 kg·m²: J_flywheel = 0.25 kg m^2 must be smaller than J2 = 0.1 kg m^2"),
+        (
+            "mode",
+            1.0,
+            2.0,
+            3,
+            "'mode' cannot be swept; choose one of fill_percent, J1, J2, L, Phi, motor_torque, brake_torque",
+        ),
+    ],
+)
 def test_a_bad_sweep_is_refused_with_a_message(families, field, low, high, steps, message):
     families.start_sweep(field, low, high, steps)
     assert families.error.startswith(message) and not families.busy and families.sweep_status == "idle"

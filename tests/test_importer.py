@@ -19,8 +19,14 @@ ROOT = DATA.parents[1]
 TABLE = [(0.0, 0.0, 0.0, 0.0), (0.5, 1200.0, 600.0, 2.5), (1.0, 1400.0, 1300.0, 3.0)]
 
 
-def table_text(separator=",", decimal=".", header=("Time [s]", "Pump speed [rpm]", "Turbine speed [rpm]",
-                                                     "M_T [daNm]"), units_row=None, preamble=(), time_scale=1.0):
+def table_text(
+    separator=",",
+    decimal=".",
+    header=("Time [s]", "Pump speed [rpm]", "Turbine speed [rpm]", "M_T [daNm]"),
+    units_row=None,
+    preamble=(),
+    time_scale=1.0,
+):
     lines = list(preamble) + [separator.join(header)]
     if units_row:
         lines.append(separator.join(units_row))
@@ -42,41 +48,63 @@ def test_separators_and_decimal_commas(separator, decimal):
 
 @pytest.mark.parametrize("encoding", ["utf-8", "utf-8-sig", "utf-16", "latin-1"])
 def test_encodings(encoding):
-    text = table_text(header=("Time [s]", "Pump speed [rpm]", "Turbine speed [rpm]", "M_T [daN·m]"),
-                      preamble=["Prüfstand: Kupplung 5 — 20 °C" if encoding != "latin-1" else "Prüfstand: 20 °C"])
+    text = table_text(
+        header=("Time [s]", "Pump speed [rpm]", "Turbine speed [rpm]", "M_T [daN·m]"),
+        preamble=["Prüfstand: Kupplung 5 — 20 °C" if encoding != "latin-1" else "Prüfstand: 20 °C"],
+    )
     if encoding == "latin-1":
         text = text.replace("daN·m", "daNm")
     check(import_csv(text.encode(encoding)))
 
 
 def test_preamble_and_units_row():
-    text = table_text(";", ",", header=("Time", "Pump speed", "Turbine speed", "M_T"),
-                      units_row=("s", "1/min", "U/min", "daNm"),
-                      preamble=["Recorder;GDI", "Date;2014-01-28", "", "Channels;4"])
+    text = table_text(
+        ";",
+        ",",
+        header=("Time", "Pump speed", "Turbine speed", "M_T"),
+        units_row=("s", "1/min", "U/min", "daNm"),
+        preamble=["Recorder;GDI", "Date;2014-01-28", "", "Channels;4"],
+    )
     recording = check(import_csv(text)) or import_csv(text)
     assert recording.skipped_rows == 0
 
 
 @pytest.mark.parametrize("unit, scale", [("ms", 1000.0), ("min", 1 / 60.0)])
 def test_time_in_ms_and_minutes(unit, scale):
-    check(import_csv(table_text(header=(f"Time [{unit}]", "Pump speed [rpm]", "Turbine speed [rpm]",
-                                        "M_T [daNm]"), time_scale=scale)))
+    check(
+        import_csv(
+            table_text(
+                header=(f"Time [{unit}]", "Pump speed [rpm]", "Turbine speed [rpm]", "M_T [daNm]"), time_scale=scale
+            )
+        )
+    )
 
 
 def test_timestamps():
-    text = ("Timestamp,Turbine speed [rpm]\n2014-01-28 10:00:00.000,0\n2014-01-28 10:00:00.500,600\n"
-            "2014-01-28 10:00:01.000,1300\n")
+    text = (
+        "Timestamp,Turbine speed [rpm]\n2014-01-28 10:00:00.000,0\n2014-01-28 10:00:00.500,600\n"
+        "2014-01-28 10:00:01.000,1300\n"
+    )
     recording = import_csv(text)
     np.testing.assert_allclose(recording["time_s"], [0.0, 0.5, 1.0])
     assert any("timestamps" in line for line in recording.report())
 
 
-@pytest.mark.parametrize("header, unit, factor", [
-    ("Turbine speed [rad/s]", "speed", np.pi / 30), ("Turbine speed (Hz)", "speed", 1 / 60),
-    ("Turbine speed [1/min]", "speed", 1.0), ("M_T (N.m)", "torque", 1.0), ("M_T [N*m]", "torque", 1.0),
-    ("M_T [N·m]", "torque", 1.0), ("M_T [Nm]", "torque", 1.0), ("M_T [kNm]", "torque", 1e-3),
-    ("M_T [kgf·m]", "torque", 1 / 9.80665), ("M_T [daNm]", "torque", 0.1),
-])
+@pytest.mark.parametrize(
+    "header, unit, factor",
+    [
+        ("Turbine speed [rad/s]", "speed", np.pi / 30),
+        ("Turbine speed (Hz)", "speed", 1 / 60),
+        ("Turbine speed [1/min]", "speed", 1.0),
+        ("M_T (N.m)", "torque", 1.0),
+        ("M_T [N*m]", "torque", 1.0),
+        ("M_T [N·m]", "torque", 1.0),
+        ("M_T [Nm]", "torque", 1.0),
+        ("M_T [kNm]", "torque", 1e-3),
+        ("M_T [kgf·m]", "torque", 1 / 9.80665),
+        ("M_T [daNm]", "torque", 0.1),
+    ],
+)
 def test_unit_spellings(header, unit, factor):
     value = 1300.0
     recording = import_csv(f"Time [s],{header}\n0,0\n1,{value * factor!r}\n")
@@ -91,8 +119,14 @@ def test_temperature_in_kelvin():
 
 def test_mapping_other_names():
     text = "Zeit [s];Drehzahl T [U/min];Moment T [daNm]\n0;0;0\n1;1300;3\n"
-    recording = import_csv(text, mapping={"Zeit [s]": "time_s", "Drehzahl T [U/min]": "turbine_speed_rpm",
-                                          "Moment T [daNm]": "turbine_torque_Nm"})
+    recording = import_csv(
+        text,
+        mapping={
+            "Zeit [s]": "time_s",
+            "Drehzahl T [U/min]": "turbine_speed_rpm",
+            "Moment T [daNm]": "turbine_torque_Nm",
+        },
+    )
     assert recording["turbine_torque_Nm"][-1] == pytest.approx(30.0)
     assert recording.source_columns["turbine_speed_rpm"] == "Drehzahl T [U/min]"
 
@@ -122,28 +156,39 @@ def test_project_csv_round_trips_unchanged():
 
 def test_samples_import():
     braking = read_recording(ROOT / "assets" / "synthetic-braking.csv")
-    assert braking.channels == ["motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm", "pump_torque_Nm",
-                                "turbine_torque_Nm"]
+    assert braking.channels == [
+        "motor_speed_rpm",
+        "pump_speed_rpm",
+        "turbine_speed_rpm",
+        "pump_torque_Nm",
+        "turbine_torque_Nm",
+    ]
     assert 20.0 < braking["turbine_torque_Nm"][0] < 33.0, "daN m converted"
     mode2 = read_recording(ROOT / "assets" / "synthetic-mode2-ms.csv")
     assert mode2["time_s"][1] == pytest.approx(0.005) and mode2["time_s"][-1] == pytest.approx(6.0)
 
 
-@pytest.mark.parametrize("data, pattern", [
-    (b"", "the file is empty"),
-    (b"\n\n  \n", "the file is empty"),
-    (b"Time [s],Turbine speed [rpm]\n", "header but no data rows"),
-    (b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", "binary or undecodable"),
-    (bytes(range(1, 32)) * 20, "binary or undecodable"),
-    (codecs.BOM_UTF8 + b"Time,x\n\xff\xfe\n", "cannot be decoded"),
-    (b"Pump speed [rpm],Turbine speed [rpm]\n1,2\n3,4\n", r"no time column: none of 'Pump speed \[rpm\]'"),
-    (b"Time [s],Turbine speed [rpm]\n0,1\n2,3\n1,4\n", r"row 4, column 'Time \[s\]': time 1 s does not increase"),
-    (b"Time [s],Turbine speed [rpm]\n0,1\n1,fast\n", r"row 3, column 'Turbine speed \[rpm\]': 'fast' is not a number"),
-    (b"Time [s],Turbine speed [rpm],n_t [rpm]\n0,1,1\n1,2,2\n", "both turbine_speed_rpm: duplicated channel"),
-    (b"Time [s],Turbine speed [furlongs]\n0,1\n1,2\n", r"unit 'furlongs' is not a speed unit"),
-    (b"just some words\nwithout any table\n", "no table found"),
-    (b"1,2\n3,4\n", "no table found"),
-])
+@pytest.mark.parametrize(
+    "data, pattern",
+    [
+        (b"", "the file is empty"),
+        (b"\n\n  \n", "the file is empty"),
+        (b"Time [s],Turbine speed [rpm]\n", "header but no data rows"),
+        (b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", "binary or undecodable"),
+        (bytes(range(1, 32)) * 20, "binary or undecodable"),
+        (codecs.BOM_UTF8 + b"Time,x\n\xff\xfe\n", "cannot be decoded"),
+        (b"Pump speed [rpm],Turbine speed [rpm]\n1,2\n3,4\n", r"no time column: none of 'Pump speed \[rpm\]'"),
+        (b"Time [s],Turbine speed [rpm]\n0,1\n2,3\n1,4\n", r"row 4, column 'Time \[s\]': time 1 s does not increase"),
+        (
+            b"Time [s],Turbine speed [rpm]\n0,1\n1,fast\n",
+            r"row 3, column 'Turbine speed \[rpm\]': 'fast' is not a number",
+        ),
+        (b"Time [s],Turbine speed [rpm],n_t [rpm]\n0,1,1\n1,2,2\n", "both turbine_speed_rpm: duplicated channel"),
+        (b"Time [s],Turbine speed [furlongs]\n0,1\n1,2\n", r"unit 'furlongs' is not a speed unit"),
+        (b"just some words\nwithout any table\n", "no table found"),
+        (b"1,2\n3,4\n", "no table found"),
+    ],
+)
 def test_bad_files(data, pattern):
     with pytest.raises(RecordingError, match=pattern):
         import_csv(data)
@@ -166,16 +211,25 @@ def test_missing_file(tmp_path):
         read_recording(tmp_path / "absent.csv")
 
 
-CELLS = st.one_of(st.floats(allow_nan=False, allow_infinity=False, width=32).map(repr), st.text(max_size=6),
-                  st.sampled_from(["", "1,5", "-", "nan", "1e3", "Time", "rpm", "[s]", "\ufeff", "\x00"]))
+CELLS = st.one_of(
+    st.floats(allow_nan=False, allow_infinity=False, width=32).map(repr),
+    st.text(max_size=6),
+    st.sampled_from(["", "1,5", "-", "nan", "1e3", "Time", "rpm", "[s]", "\ufeff", "\x00"]),
+)
 
 
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(rows=st.lists(st.lists(CELLS, min_size=1, max_size=5), max_size=8),
-       separator=st.sampled_from([",", ";", "\t"]),
-       header=st.lists(st.sampled_from(["Time [s]", "Time [ms]", "Turbine speed [rpm]", "M_T (daNm)", "x", "",
-                                        "Timestamp", "Pump speed", "n_t"]), max_size=5),
-       encoding=st.sampled_from(["utf-8", "utf-16", "latin-1", "utf-8-sig"]))
+@given(
+    rows=st.lists(st.lists(CELLS, min_size=1, max_size=5), max_size=8),
+    separator=st.sampled_from([",", ";", "\t"]),
+    header=st.lists(
+        st.sampled_from(
+            ["Time [s]", "Time [ms]", "Turbine speed [rpm]", "M_T (daNm)", "x", "", "Timestamp", "Pump speed", "n_t"]
+        ),
+        max_size=5,
+    ),
+    encoding=st.sampled_from(["utf-8", "utf-16", "latin-1", "utf-8-sig"]),
+)
 def test_fuzzed_files_never_raise_anything_but_a_clear_error(rows, separator, header, encoding):
     text = "\n".join([separator.join(header)] + [separator.join(row) for row in rows])
     try:
@@ -193,8 +247,10 @@ def test_fuzzed_files_never_raise_anything_but_a_clear_error(rows, separator, he
 ROWS_WITH_AN_ERROR = [
     (("0;1", "0,5;2", "1;fast", "2;3"), r"'fast' is not a number"),
     (("0;1", "0,5;2", "0;5", "2;3"), r"time 0 s does not increase"),
-    (("2014-01-28 10:00:00;1", "2014-01-28 10:00:01;2", "noon;3", "2014-01-28 10:00:03;4"),
-     r"'noon' is neither a number nor a timestamp"),
+    (
+        ("2014-01-28 10:00:00;1", "2014-01-28 10:00:01;2", "noon;3", "2014-01-28 10:00:03;4"),
+        r"'noon' is neither a number nor a timestamp",
+    ),
 ]
 
 
@@ -203,8 +259,17 @@ ROWS_WITH_AN_ERROR = [
 @pytest.mark.parametrize("rows, message", ROWS_WITH_AN_ERROR)
 def test_an_error_names_the_row_as_the_file_numbers_its_lines(units_row, ending, rows, message):
     good, bad = rows[:2], rows[2]
-    lines = ["Recorder;GDI 2000 …", "", "Time;Turbine speed", *(["s;rpm"] if units_row else []), *good, "", "x",
-             bad, rows[3]]
+    lines = [
+        "Recorder;GDI 2000 …",
+        "",
+        "Time;Turbine speed",
+        *(["s;rpm"] if units_row else []),
+        *good,
+        "",
+        "x",
+        bad,
+        rows[3],
+    ]
     data = ending.join(lines).encode("cp1252")  # "…" is byte 0x85, a line break to str.splitlines in Latin-1
     row = data.split(ending.encode()).index(bad.encode()) + 1  # as an editor numbers the file's lines
     with pytest.raises(RecordingError, match=message) as raised:
@@ -216,13 +281,23 @@ NO_TIME = b"Zeit;Drehzahl T [U/min]\n0;1386\n1;1386\n"
 TWO_TURBINE_SPEEDS = b"Time [s],Turbine speed [rpm],n_t [rpm]\n0,1,1\n1,2,2\n"
 
 
-@pytest.mark.parametrize("data, api, cli, dashboard", [
-    (NO_TIME, "or pass mapping={'COLUMN': 'time_s'}", "or add --map COLUMN=time_s",
-     "or write the line COLUMN=time_s under Column mapping and press Apply mapping"),
-    (TWO_TURBINE_SPEEDS, "another channel, pass mapping={'n_t [rpm]': 'CHANNEL'}",
-     "another channel, add --map 'n_t [rpm]=CHANNEL'",
-     "another channel, write the line n_t [rpm]=CHANNEL under Column mapping and press Apply mapping"),
-])
+@pytest.mark.parametrize(
+    "data, api, cli, dashboard",
+    [
+        (
+            NO_TIME,
+            "or pass mapping={'COLUMN': 'time_s'}",
+            "or add --map COLUMN=time_s",
+            "or write the line COLUMN=time_s under Column mapping and press Apply mapping",
+        ),
+        (
+            TWO_TURBINE_SPEEDS,
+            "another channel, pass mapping={'n_t [rpm]': 'CHANNEL'}",
+            "another channel, add --map 'n_t [rpm]=CHANNEL'",
+            "another channel, write the line n_t [rpm]=CHANNEL under Column mapping and press Apply mapping",
+        ),
+    ],
+)
 def test_a_remedy_is_worded_for_where_the_message_is_shown(tmp_path, capsys, data, api, cli, dashboard):
     with pytest.raises(RecordingError) as raised:
         import_csv(data)
@@ -235,8 +310,13 @@ def test_a_remedy_is_worded_for_where_the_message_is_shown(tmp_path, capsys, dat
     assert str(raised.value).endswith(dashboard) and "--map" not in str(raised.value)
 
 
-LOGGER = recorders.Dialect("bench logger", signature=r"^Messschrieb", separators=("|",), decimals=",",
-                           aliases={"time_s": ("zeit",), "turbine_speed_rpm": ("drehzahl abtrieb",)})
+LOGGER = recorders.Dialect(
+    "bench logger",
+    signature=r"^Messschrieb",
+    separators=("|",),
+    decimals=",",
+    aliases={"time_s": ("zeit",), "turbine_speed_rpm": ("drehzahl abtrieb",)},
+)
 
 
 def test_a_new_recorder_dialect_is_one_entry(monkeypatch):

@@ -30,16 +30,21 @@ def _run(values, step=0.01):
     return {"time_s": np.arange(len(values)) * step, "turbine_torque_Nm": np.asarray(values, dtype=float)}
 
 
-@pytest.mark.parametrize(("values", "trend"), [
-    (np.linspace(0.0, 10.0, 101), "rises"),
-    (np.linspace(10.0, 0.0, 101), "falls"),
-    (np.full(101, 3.0), "holds"),
-    (np.concatenate([np.linspace(0.0, 10.0, 51), np.linspace(9.8, 5.0, 50)]), "peaks"),
-])
+@pytest.mark.parametrize(
+    ("values", "trend"),
+    [
+        (np.linspace(0.0, 10.0, 101), "rises"),
+        (np.linspace(10.0, 0.0, 101), "falls"),
+        (np.full(101, 3.0), "holds"),
+        (np.concatenate([np.linspace(0.0, 10.0, 51), np.linspace(9.8, 5.0, 50)]), "peaks"),
+    ],
+)
 def test_a_trend_is_shown_by_its_shape_and_by_no_other(values, trend):
     run = _run(np.concatenate([[0.0, 10.0], values]))  # the run's range is [0, 10] whatever the shape
-    checks = {name: shows(run, 0.02, 1.02, {"column": "turbine_torque_Nm", "trend": name})
-              for name in ("rises", "falls", "holds", "peaks")}
+    checks = {
+        name: shows(run, 0.02, 1.02, {"column": "turbine_torque_Nm", "trend": name})
+        for name in ("rises", "falls", "holds", "peaks")
+    }
     assert checks == {name: name == trend for name in checks}
 
 
@@ -52,19 +57,30 @@ def test_a_level_bounds_the_phase_mean():
 
 def _lesson(**step):
     texts = {"en": "x", "fr": "x"}
-    base = {"phase": texts, "start": 1.0, "end": 2.0, "question": texts, "choices": [texts, texts], "answer": 0,
-            "text": texts, "check": {"column": "turbine_torque_Nm", "trend": "rises"}}
+    base = {
+        "phase": texts,
+        "start": 1.0,
+        "end": 2.0,
+        "question": texts,
+        "choices": [texts, texts],
+        "answer": 0,
+        "text": texts,
+        "check": {"column": "turbine_torque_Nm", "trend": "rises"},
+    }
     return {"mode": "mode1", "title": texts, "intro": texts, "steps": [{**base, **step}]}
 
 
-@pytest.mark.parametrize(("change", "message"), [
-    ({"start": 2.0}, "start 2 s is not before end 2 s"),
-    ({"answer": 2}, "answer must index"),
-    ({"question": {"en": "only English"}}, "question needs a text in each of en, fr"),
-    ({"check": {"column": "turbine_torque_Nm", "trend": "wobbles"}}, "a trend, one of"),
-    ({"check": {"column": "no_such_column", "trend": "rises"}}, "a schema column"),
-    ({"end": "soon"}, "needs numbers start and end"),
-])
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"start": 2.0}, "start 2 s is not before end 2 s"),
+        ({"answer": 2}, "answer must index"),
+        ({"question": {"en": "only English"}}, "question needs a text in each of en, fr"),
+        ({"check": {"column": "turbine_torque_Nm", "trend": "wobbles"}}, "a trend, one of"),
+        ({"check": {"column": "no_such_column", "trend": "rises"}}, "a schema column"),
+        ({"end": "soon"}, "needs numbers start and end"),
+    ],
+)
 def test_a_bad_lesson_is_refused_naming_the_file_step_and_fault(change, message):
     with pytest.raises(LessonError, match="lesson broken, step 1") as error:
         parse_lesson("broken", _lesson(**change))

@@ -92,8 +92,9 @@ def test_reference_is_sensitive_to_the_physics(parameter, column, reference_para
 
 def test_stored_cases_are_the_generators(reference_parameters):
     assert SCENARIOS == make_reference.CASES
-    assert reference_parameters == {name: {**make_reference.PARAMETERS, **case["parameters"]}
-                                    for name, case in make_reference.CASES.items()}
+    assert reference_parameters == {
+        name: {**make_reference.PARAMETERS, **case["parameters"]} for name, case in make_reference.CASES.items()
+    }
 
 
 @pytest.mark.parametrize("name", make_reference.CASES)

@@ -29,8 +29,9 @@ def phasor_current(rpm, p=DEFAULTS):
 @pytest.mark.parametrize("rpm", [0.0, 300.0, 960.0, 1089.0, RATED_RPM, 1499.0])
 def test_the_current_is_the_equivalent_circuits(rpm):
     p = DEFAULTS
-    current = stator_current(rpm * math.pi / 30, p.motor_voltage, p.motor_frequency, p.motor_pole_pairs,
-                             p.Rs, p.Rr, p.Ls, p.Lr, p.Lm)
+    current = stator_current(
+        rpm * math.pi / 30, p.motor_voltage, p.motor_frequency, p.motor_pole_pairs, p.Rs, p.Rr, p.Ls, p.Lr, p.Lm
+    )
     assert current == pytest.approx(phasor_current(rpm), rel=1e-12)
 
 
@@ -38,8 +39,9 @@ def test_the_default_motor_draws_its_rated_current_at_rated_speed():
     assert phasor_current(RATED_RPM) == pytest.approx(7.8, abs=0.05)
     result = simulate("braking", duration=0.5)
     assert result["motor_current_A"][0] == pytest.approx(7.8, abs=0.05)
-    assert result["relay_thermal_state"][0] == pytest.approx((result["motor_current_A"][0] / 7.8) ** 2
-                                                             / relay.TRIP_LEVEL, rel=1e-9)
+    assert result["relay_thermal_state"][0] == pytest.approx(
+        (result["motor_current_A"][0] / 7.8) ** 2 / relay.TRIP_LEVEL, rel=1e-9
+    )
 
 
 @pytest.mark.parametrize("trip_class", [10, 20, 30])

@@ -42,8 +42,7 @@ def _number(name):
 
 @st.composite
 def parameter_sets(draw):
-    values = {name: draw(_number(name)) for name in parameter_names()
-              if name not in DERIVED and name not in SELECTORS}
+    values = {name: draw(_number(name)) for name in parameter_names() if name not in DERIVED and name not in SELECTORS}
     values.update({name: draw(st.sampled_from(describe(name)["choices"])) for name in SELECTORS})
     if values["coupling"] == "rigid" and draw(st.integers(0, 3)):
         values["coupling"] = "fluid"  # most modes start the shafts apart, which a rigid shaft refuses
@@ -78,21 +77,28 @@ def outcome(mode, values):
     return "ran"
 
 
-@settings(max_examples=1000, derandomize=True, deadline=None, database=None,
-          suppress_health_check=[HealthCheck.too_slow])
+@settings(
+    max_examples=1000, derandomize=True, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow]
+)
 @given(mode=st.sampled_from(MODES), values=parameter_sets())
 def test_every_valid_input_runs_or_is_refused_by_name(mode, values):
     outcome(mode, values)
 
 
-@pytest.mark.parametrize("values", [
-    {"motor_frequency": 1.0, "motor_pole_pairs": 12.0},  # motor stiffness near 1e7 1/s
-    {"J_motor": 1e-4, "Rr": 1e-3, "motor_frequency": 2.0, "motor_pole_pairs": 12.0},
-])
+@pytest.mark.parametrize(
+    "values",
+    [
+        {"motor_frequency": 1.0, "motor_pole_pairs": 12.0},  # motor stiffness near 1e7 1/s
+        {"J_motor": 1e-4, "Rr": 1e-3, "motor_frequency": 2.0, "motor_pole_pairs": 12.0},
+    ],
+)
 def test_a_stiff_motor_is_refused_at_once_naming_what_to_change(values):
     start = time.perf_counter()
-    with pytest.raises(ModelInputError, match=r"too stiff to simulate at t = .* s: the motor has a time constant "
-                                              r"of .* raise J_motor"):
+    with pytest.raises(
+        ModelInputError,
+        match=r"too stiff to simulate at t = .* s: the motor has a time constant "
+        r"of .* raise J_motor",
+    ):
         simulate("runup", **values)
     assert time.perf_counter() - start < WALL_LIMIT_S
 
@@ -108,8 +114,7 @@ def test_a_breakaway_and_restick_inside_one_step_is_seen():
         result = simulate("runup", brake_torque=peak - margin, duration=1.0)
         labels = [event["label"] for event in result.events if event["action"] == "brake"]
         assert labels == ["turbine turning", "turbine held"], (margin, labels)
-    assert [e for e in simulate("runup", brake_torque=peak + 1e-3, duration=1.0).events
-            if e["action"] == "brake"] == []
+    assert [e for e in simulate("runup", brake_torque=peak + 1e-3, duration=1.0).events if e["action"] == "brake"] == []
 
 
 @pytest.mark.parametrize("mode", ["mode1", "mode2"])

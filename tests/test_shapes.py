@@ -40,7 +40,7 @@ def test_free_start_peaks_falls_settles(mode):
     peak_index = np.argmax(np.where(after, torque, -np.inf))
     load = result.parameters["brake_torque"]
     assert torque[peak_index] > 1.8 * load, "M_T grows to a peak"
-    falling = torque[peak_index:peak_index + 100]
+    falling = torque[peak_index : peak_index + 100]
     assert np.all(np.diff(falling) < 1e-6), "then decreases"
     assert torque[-1] == pytest.approx(load, rel=1e-3), "then settles at the load"
     assert np.ptp(torque[-50:]) < 1e-3 * load

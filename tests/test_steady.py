@@ -8,14 +8,14 @@ from model import capacity_factor, characteristic, make_parameters, operating_po
 from tests.test_motor import phasor_torque
 
 P = make_parameters()
-R1E_SQ = P.r2 ** 2 - P.fill * (P.r2 ** 2 - P.r1 ** 2)
+R1E_SQ = P.r2**2 - P.fill * (P.r2**2 - P.r1**2)
 
 
 def closed_form(w1, w2, fill=P.fill):
     """Steady c2 and torque of the partially filled coupling, written out from Eq. (16)."""
-    r1e_sq = P.r2 ** 2 - fill * (P.r2 ** 2 - P.r1 ** 2)
-    c2 = np.sqrt((P.r2 ** 2 - r1e_sq) * (w1 ** 2 - w2 ** 2) / P.L)
-    return c2, P.rho * fill * P.A2 * c2 * (P.r2 ** 2 * w1 - r1e_sq * w2)
+    r1e_sq = P.r2**2 - fill * (P.r2**2 - P.r1**2)
+    c2 = np.sqrt((P.r2**2 - r1e_sq) * (w1**2 - w2**2) / P.L)
+    return c2, P.rho * fill * P.A2 * c2 * (P.r2**2 * w1 - r1e_sq * w2)
 
 
 @pytest.fixture(scope="module")
@@ -66,8 +66,8 @@ def test_characteristic_is_the_catalogue_curve():
     np.testing.assert_allclose(curve["torque_Nm"], expected, rtol=1e-12, atol=1e-12)
     assert curve["torque_Nm"][0] == 0.0
     assert np.all(np.diff(curve["torque_Nm"]) > 0)
-    np.testing.assert_allclose(curve["capacity_factor"], expected / (P.rho * w1 ** 2 * (2 * P.r2) ** 5))
-    assert capacity_factor(26.6, 800.0, 150.0, 0.27) == pytest.approx(26.6 / (800 * 150 ** 2 * 0.27 ** 5))
+    np.testing.assert_allclose(curve["capacity_factor"], expected / (P.rho * w1**2 * (2 * P.r2) ** 5))
+    assert capacity_factor(26.6, 800.0, 150.0, 0.27) == pytest.approx(26.6 / (800 * 150**2 * 0.27**5))
 
 
 def test_torque_capacity_falls_with_fill():

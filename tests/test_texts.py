@@ -27,8 +27,12 @@ def _said_in_script():
     for match in re.finditer(rf"say\(\s*({STRING}(?:\s*\+\s*{STRING})*)", SCRIPT):
         said.add("".join(re.findall(STRING, match.group(1))))
     # A table's labels follow its identifiers: every string, every second or every third.
-    for table, labels in (("STATUS_TEXT", slice(None)), ("BENCH_ACTIONS", slice(1, None, 2)),
-                          ("UNIT_LABELS", slice(1, None, 2)), ("AXIS_LABELS", slice(1, None, 3))):
+    for table, labels in (
+        ("STATUS_TEXT", slice(None)),
+        ("BENCH_ACTIONS", slice(1, None, 2)),
+        ("UNIT_LABELS", slice(1, None, 2)),
+        ("AXIS_LABELS", slice(1, None, 3)),
+    ):
         body = re.search(rf"const {table} = (.*?);\n", SCRIPT, re.S).group(1)
         said.update(re.findall(STRING, body)[labels])
     said.update(re.findall(rf'\[{STRING}, "\w*", \(\) =>', SCRIPT))  # the buttons of the bar
@@ -60,9 +64,16 @@ def _figure_words():
 
 def test_the_page_script_says_nothing_without_its_french():
     said = _said_in_script()
-    assert {"Play", "Energy plot", "Power now: motor {motor} → clutch loss {clutch} → pump to oil {pump} → "
-            "hydraulic loss {loss} → turbine {turbine} → brake {brake}, flywheel {flywheel} · coupling efficiency "
-            "{efficiency}", "Ready", "Brake lock", "rpm"} <= said
+    assert {
+        "Play",
+        "Energy plot",
+        "Power now: motor {motor} → clutch loss {clutch} → pump to oil {pump} → "
+        "hydraulic loss {loss} → turbine {turbine} → brake {brake}, flywheel {flywheel} · coupling efficiency "
+        "{efficiency}",
+        "Ready",
+        "Brake lock",
+        "rpm",
+    } <= said
     assert said - FRENCH.keys() == set()
 
 
@@ -96,25 +107,36 @@ def test_every_input_and_dashboard_word_is_in_every_language():
         assert fields["fr"] == fields["en"], key
 
 
-@pytest.mark.parametrize(("english", "french"), [
-    ("Oil fill = 150.0 is outside its valid range [0, 100] %; the run has finished: press Play to run it again, "
-     "or Reset",
-     "Remplissage d'huile = 150.0 est hors de sa plage valide [0, 100] %; l'essai est terminé : appuyez sur "
-     "Lecture pour le rejouer, ou sur Remise à zéro"),
-    ("The link holds values that could not be used: fill = 'abc' is not a number; mode = 'x' is not one of mode1",
-     "Le lien contient des valeurs inutilisables : fill = 'abc' n'est pas un nombre; mode = 'x' n'est pas l'un de "
-     "mode1"),
-    ("fill cannot be set after the fusible plug has melted; start a new run",
-     "le remplissage ne peut plus changer une fois le bouchon fusible fondu ; lancez un nouvel essai"),
-    ("a message nobody translated", "a message nobody translated"),
-])
+@pytest.mark.parametrize(
+    ("english", "french"),
+    [
+        (
+            "Oil fill = 150.0 is outside its valid range [0, 100] %; the run has finished: press Play to run it again, "
+            "or Reset",
+            "Remplissage d'huile = 150.0 est hors de sa plage valide [0, 100] %; l'essai est terminé : appuyez sur "
+            "Lecture pour le rejouer, ou sur Remise à zéro",
+        ),
+        (
+            "The link holds values that could not be used: fill = 'abc' is not a number; mode = 'x' is not one of mode1",
+            "Le lien contient des valeurs inutilisables : fill = 'abc' n'est pas un nombre; mode = 'x' n'est pas l'un de "
+            "mode1",
+        ),
+        (
+            "fill cannot be set after the fusible plug has melted; start a new run",
+            "le remplissage ne peut plus changer une fois le bouchon fusible fondu ; lancez un nouvel essai",
+        ),
+        ("a message nobody translated", "a message nobody translated"),
+    ],
+)
 def test_a_message_is_translated_piece_by_piece_and_an_unknown_one_stays_whole(english, french):
     assert translate_message(english, "fr", LABELS["fr"]) == french
     assert translate_message(english, "en", LABELS["en"]) == english
 
 
-@pytest.mark.parametrize(("relay_class", "french"), [("10", "le relais de surcharge du moteur (classe 10"),
-                                                   ("off", "le bouchon fusible a fondu à t = ")])
+@pytest.mark.parametrize(
+    ("relay_class", "french"),
+    [("10", "le relais de surcharge du moteur (classe 10"), ("off", "le bouchon fusible a fondu à t = ")],
+)
 def test_a_long_braking_warns_in_french_of_the_relay_or_the_plug(relay_class, french):
     braking = simulate("braking", duration=180.0, relay_class=relay_class)
     warnings = [translate_message(text, "fr") for text in braking.warnings]

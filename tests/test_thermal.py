@@ -12,9 +12,15 @@ AMBIENT = 25.0
 def test_hot_oil_with_no_loss_cools_exponentially():
     """At rest nothing is lost: T - T_ambient decays as exp(-t G / C)."""
     heat_capacity, conductance, hot = 1000.0, 10.0, 80.0
-    scenario = {"duration": 300.0, "initial": {"oil_temperature_C": hot},
-                "parameters": {"heat_capacity": heat_capacity, "cooling_conductance": conductance,
-                               "ambient_temperature": AMBIENT}}
+    scenario = {
+        "duration": 300.0,
+        "initial": {"oil_temperature_C": hot},
+        "parameters": {
+            "heat_capacity": heat_capacity,
+            "cooling_conductance": conductance,
+            "ambient_temperature": AMBIENT,
+        },
+    }
     result = simulate(scenario, sample_interval=1.0)
     assert np.all(result["hydraulic_loss_W"] == 0.0)
     expected = AMBIENT + (hot - AMBIENT) * np.exp(-result["time_s"] * conductance / heat_capacity)
@@ -25,8 +31,14 @@ def test_heat_stored_is_the_loss_less_what_the_air_takes():
     """A held turbine heats the oil: C (T - T0) = E_loss - G integral (T - T_ambient) dt, and the oil settles
     where the air takes the whole loss, T = T_ambient + P / G."""
     heat_capacity, conductance = 2000.0, 200.0  # a 10-s time constant, so that the oil settles within the run
-    result = simulate("braking", duration=80.0, heat_capacity=heat_capacity, cooling_conductance=conductance,
-                      ambient_temperature=AMBIENT, relay_class="off")
+    result = simulate(
+        "braking",
+        duration=80.0,
+        heat_capacity=heat_capacity,
+        cooling_conductance=conductance,
+        ambient_temperature=AMBIENT,
+        relay_class="off",
+    )
     t, temperature = result["time_s"], result["oil_temperature_C"]
     excess = temperature - AMBIENT
     cooled = conductance * cumulative_trapezoid(excess, t, initial=0.0)

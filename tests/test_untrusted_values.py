@@ -49,16 +49,20 @@ def read(data, mapping=""):
 @pytest.mark.parametrize("text", HOSTILE)
 def test_an_upload_and_its_mapping_open_and_evaluate_nothing(text):
     read(hostile_upload("1"), "Time [s]=time_s")  # the importer's own first-use imports are not the upload's
-    events = watching(lambda: (read(hostile_upload(text)), read(hostile_upload(text), f"{text}=turbine_speed_rpm"),
-                               read(hostile_upload(text), f"Time [s]={text}")))
+    events = watching(
+        lambda: (
+            read(hostile_upload(text)),
+            read(hostile_upload(text), f"{text}=turbine_speed_rpm"),
+            read(hostile_upload(text), f"Time [s]={text}"),
+        )
+    )
     assert events == []
 
 
 @pytest.mark.parametrize("text", HOSTILE)
 def test_a_link_opens_and_evaluates_nothing(text):
     BenchSession.from_link({"mode": "Braking"})
-    link = {"mode": text, "fill_percent": text, "J1": text, "motor_model": text, "playback": text,
-            "torque_unit": text}
+    link = {"mode": text, "fill_percent": text, "J1": text, "motor_model": text, "playback": text, "torque_unit": text}
     sessions = []
     events = watching(lambda: sessions.append(BenchSession.from_link(link)))
     assert [event for event in events if text in event[1] or event[0] != "open"] == []

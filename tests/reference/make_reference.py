@@ -24,46 +24,85 @@ from scipy.integrate import solve_ivp
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 PARAMETERS = {
-    "rho": 800.0, "r1": 0.06, "r2": 0.135, "A2": 7.7e-3, "Phi": 0.30, "L": 2.0,
-    "J1": 0.06, "J2": 0.35, "J_flywheel": 0.25, "J_motor": 0.0131, "fill": 0.8,
-    "motor_voltage": 400.0, "motor_frequency": 50.0, "motor_pole_pairs": 2.0,
-    "Rs": 1.405, "Rr": 1.395, "Ls": 0.178039, "Lr": 0.178039, "Lm": 0.1722,
-    "heat_capacity": 11000.0, "cooling_conductance": 3.5, "ambient_temperature": 25.0,
-    "clutch_capacity": 120.0, "brake_torque": 26.6, "brake_lock_torque": 250.0,
-    "plug_temperature": 140.0, "drain_time": 2.0, "relay_class": "off",
+    "rho": 800.0,
+    "r1": 0.06,
+    "r2": 0.135,
+    "A2": 7.7e-3,
+    "Phi": 0.30,
+    "L": 2.0,
+    "J1": 0.06,
+    "J2": 0.35,
+    "J_flywheel": 0.25,
+    "J_motor": 0.0131,
+    "fill": 0.8,
+    "motor_voltage": 400.0,
+    "motor_frequency": 50.0,
+    "motor_pole_pairs": 2.0,
+    "Rs": 1.405,
+    "Rr": 1.395,
+    "Ls": 0.178039,
+    "Lr": 0.178039,
+    "Lm": 0.1722,
+    "heat_capacity": 11000.0,
+    "cooling_conductance": 3.5,
+    "ambient_temperature": 25.0,
+    "clutch_capacity": 120.0,
+    "brake_torque": 26.6,
+    "brake_lock_torque": 250.0,
+    "plug_temperature": 140.0,
+    "drain_time": 2.0,
+    "relay_class": "off",
 }
 STEP_ON = [{"time": 0.0, "action": "motor_on"}]
 CASES = {
     "runup": {
-        "duration": 5.0, "parameters": {},
-        "initial": {"motor": "off", "clutch": "engaged", "brake": "released"}, "events": STEP_ON},
+        "duration": 5.0,
+        "parameters": {},
+        "initial": {"motor": "off", "clutch": "engaged", "brake": "released"},
+        "events": STEP_ON,
+    },
     "reverse_flow": {
-        "duration": 3.0, "parameters": {"brake_torque": 0.0},
+        "duration": 3.0,
+        "parameters": {"brake_torque": 0.0},
         "initial": {"motor": "off", "clutch": "engaged", "brake": "released", "turbine_speed_rpm": 1400.0},
-        "events": []},
+        "events": [],
+    },
     # Engaged onto a running motor the clutch slips, then locks; the brake locks and the stalled coupling's
     # torque breaks the clutch away; released, the turbine runs up and the clutch locks again.
     "clutch": {
-        "duration": 6.0, "parameters": {"clutch_capacity": 60.0},
+        "duration": 6.0,
+        "parameters": {"clutch_capacity": 60.0},
         "initial": {"motor": "on", "clutch": "released", "brake": "released", "motor_speed_rpm": 1500.0},
-        "events": [{"time": 0.5, "action": "clutch_engage"}, {"time": 2.5, "action": "brake_lock"},
-                   {"time": 4.0, "action": "brake_release"}]},
+        "events": [
+            {"time": 0.5, "action": "clutch_engage"},
+            {"time": 2.5, "action": "brake_lock"},
+            {"time": 4.0, "action": "brake_release"},
+        ],
+    },
     # A weak lock lets the run-up's torque break the turbine away; a firm one brakes it to rest and holds it.
     "brake": {
-        "duration": 6.0, "parameters": {"brake_lock_torque": 50.0},
+        "duration": 6.0,
+        "parameters": {"brake_lock_torque": 50.0},
         "initial": {"motor": "off", "clutch": "engaged", "brake": "locked"},
-        "events": [*STEP_ON, {"time": 3.0, "action": "set", "brake_lock_torque": 250.0},
-                   {"time": 4.5, "action": "brake_release"}]},
+        "events": [
+            *STEP_ON,
+            {"time": 3.0, "action": "set", "brake_lock_torque": 250.0},
+            {"time": 4.5, "action": "brake_release"},
+        ],
+    },
     "fill": {
-        "duration": 5.0, "parameters": {},
+        "duration": 5.0,
+        "parameters": {},
         "initial": {"motor": "off", "clutch": "engaged", "brake": "released"},
-        "events": [*STEP_ON, {"time": 1.0, "action": "set", "fill": 0.6},
-                   {"time": 2.0, "action": "set", "fill": 0.8}]},
+        "events": [*STEP_ON, {"time": 1.0, "action": "set", "fill": 0.6}, {"time": 2.0, "action": "set", "fill": 0.8}],
+    },
     # Hot oil in a stalled coupling reaches the plug, which melts; the oil drains and the motor runs free.
     "drain": {
-        "duration": 9.0, "parameters": {"drain_time": 0.5},
+        "duration": 9.0,
+        "parameters": {"drain_time": 0.5},
         "initial": {"motor": "off", "clutch": "engaged", "brake": "locked", "oil_temperature_C": 137.0},
-        "events": STEP_ON},
+        "events": STEP_ON,
+    },
 }
 SAMPLE = 0.05
 MAX_STEP = 0.05
@@ -74,9 +113,21 @@ EMPTY_FILL = 1e-4
 """Fill below which the draining coupling counts as empty (the model's threshold)."""
 C2, WM, W1, W2, TEMP, FILL, E_MOTOR, E_BRAKE, E_HYD, E_CLUTCH = range(10)
 INTACT, DRAINING, DRAINED = range(3)
-COLUMNS = ("time_s", "motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm", "fluid_velocity_m_s",
-           "pump_torque_Nm", "turbine_torque_Nm", "oil_temperature_C", "fill", "energy_motor_J",
-           "energy_brake_J", "energy_hydraulic_loss_J", "energy_clutch_loss_J")
+COLUMNS = (
+    "time_s",
+    "motor_speed_rpm",
+    "pump_speed_rpm",
+    "turbine_speed_rpm",
+    "fluid_velocity_m_s",
+    "pump_torque_Nm",
+    "turbine_torque_Nm",
+    "oil_temperature_C",
+    "fill",
+    "energy_motor_J",
+    "energy_brake_J",
+    "energy_hydraulic_loss_J",
+    "energy_clutch_loss_J",
+)
 
 
 def motor(p, w):
@@ -105,8 +156,8 @@ def fluid(p, c2, w1, w2, fill):
     r_in_sq = r_out_sq - fill * (r_out_sq - p["r1"] ** 2)
     flow = p["rho"] * area * abs(c2)
     torque = flow * (r_out_sq * w1 - r_in_sq * w2) if c2 >= 0 else flow * (r_in_sq * w1 - r_out_sq * w2)
-    loss = 0.5 * flow * ((r_in_sq + r_out_sq) * (w1 - w2) ** 2 + p["L"] * c2 ** 2)
-    dc2 = 0.5 * ((r_out_sq - r_in_sq) * (w1 ** 2 - w2 ** 2) - p["L"] * c2 * abs(c2)) / p["Phi"]
+    loss = 0.5 * flow * ((r_in_sq + r_out_sq) * (w1 - w2) ** 2 + p["L"] * c2**2)
+    dc2 = 0.5 * ((r_out_sq - r_in_sq) * (w1**2 - w2**2) - p["L"] * c2 * abs(c2)) / p["Phi"]
     return torque, loss, dc2
 
 
@@ -124,7 +175,7 @@ def rates(p, mode, y):
     ``mode["clutch"]`` is None when released, 0 when stuck and the slip's sign when slipping; ``mode["turbine"]``
     is 0 when the brake holds the turbine and the sign of its speed when it turns.
     """
-    c2, wm, w1, w2, temperature, fill = y[:FILL + 1]
+    c2, wm, w1, w2, temperature, fill = y[: FILL + 1]
     torque, loss, dc2 = fluid(p, c2, w1, w2, fill)
     drive = motor(p, wm) if mode["motor"] else 0.0
     jm, j1 = p["J_motor"], p["J1"]
@@ -208,7 +259,7 @@ def switch(p, y, mode, label):
         # Sticking conserves the angular momentum; the kinetic energy it costs is clutch friction.
         jm, j1 = p["J_motor"], p["J1"]
         w = (jm * y[WM] + j1 * y[W1]) / (jm + j1)
-        y[E_CLUTCH] += 0.5 * (jm * y[WM] ** 2 + j1 * y[W1] ** 2 - (jm + j1) * w ** 2)
+        y[E_CLUTCH] += 0.5 * (jm * y[WM] ** 2 + j1 * y[W1] ** 2 - (jm + j1) * w**2)
         y[WM] = y[W1] = w
         mode = settle(p, y, mode)
         return y, mode, label if mode["clutch"] == 0 else "clutch slipping"
@@ -256,27 +307,55 @@ def act(p, y, mode, event):
 def start(p, initial):
     """The state and mode at t = 0."""
     y = np.zeros(10)
-    y[WM], y[W1], y[W2] = (initial.get(name, 0.0) / RPM for name in
-                           ("motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm"))
+    y[WM], y[W1], y[W2] = (
+        initial.get(name, 0.0) / RPM for name in ("motor_speed_rpm", "pump_speed_rpm", "turbine_speed_rpm")
+    )
     y[C2] = initial.get("fluid_velocity_m_s", 0.0)
     y[TEMP] = initial.get("oil_temperature_C", p["ambient_temperature"])
     y[FILL] = p["fill"]
-    mode = {"motor": initial["motor"] == "on", "clutch": 0 if initial["clutch"] == "engaged" else None,
-            "locked": initial["brake"] == "locked", "turbine": 0, "plug": INTACT}
+    mode = {
+        "motor": initial["motor"] == "on",
+        "clutch": 0 if initial["clutch"] == "engaged" else None,
+        "locked": initial["brake"] == "locked",
+        "turbine": 0,
+        "plug": INTACT,
+    }
     return y, settle(p, y, mode)
 
 
 def row(p, mode, t, y):
     _, clutch, meter = rates(p, mode, y)
-    return [t, y[WM] * RPM, y[W1] * RPM, y[W2] * RPM, y[C2], clutch, meter, y[TEMP], y[FILL], y[E_MOTOR],
-            y[E_BRAKE], y[E_HYD], y[E_CLUTCH]]
+    return [
+        t,
+        y[WM] * RPM,
+        y[W1] * RPM,
+        y[W2] * RPM,
+        y[C2],
+        clutch,
+        meter,
+        y[TEMP],
+        y[FILL],
+        y[E_MOTOR],
+        y[E_BRAKE],
+        y[E_HYD],
+        y[E_CLUTCH],
+    ]
 
 
 def integrate(p, mode, t0, t1, y):
     """One smooth phase from ``t0`` towards ``t1``, ended early by the first switch."""
     events = switches(p, mode)
-    solution = solve_ivp(lambda t, z: rates(p, mode, z)[0], (t0, t1), y, method="DOP853", rtol=1e-12,
-                         atol=1e-12, max_step=MAX_STEP, dense_output=True, events=events)
+    solution = solve_ivp(
+        lambda t, z: rates(p, mode, z)[0],
+        (t0, t1),
+        y,
+        method="DOP853",
+        rtol=1e-12,
+        atol=1e-12,
+        max_step=MAX_STEP,
+        dense_output=True,
+        events=events,
+    )
     fired = [event.label for event, times in zip(events, solution.t_events, strict=True) if times.size]
     return solution, fired[0] if fired else None
 
@@ -307,10 +386,14 @@ def main():
     events = {}
     for name, case in CASES.items():
         rows, events[name] = run(case)
-        np.savetxt(DATA / f"reference_{name}.csv", rows, delimiter=",", header=",".join(COLUMNS), comments="",
-                   fmt="%.12g")
-    tables = {"parameters": {name: {**PARAMETERS, **case["parameters"]} for name, case in CASES.items()},
-              "scenarios": CASES, "events": events}
+        np.savetxt(
+            DATA / f"reference_{name}.csv", rows, delimiter=",", header=",".join(COLUMNS), comments="", fmt="%.12g"
+        )
+    tables = {
+        "parameters": {name: {**PARAMETERS, **case["parameters"]} for name, case in CASES.items()},
+        "scenarios": CASES,
+        "events": events,
+    }
     for kind, table in tables.items():
         (DATA / f"reference_{kind}.json").write_text(json.dumps(table, indent=2) + "\n")
 

@@ -16,8 +16,15 @@ from pathlib import Path
 
 import pytest
 
-CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
-                 "--disable-sync", "--no-first-run", "--disable-dev-shm-usage"]
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+    "--disable-dev-shm-usage",
+]
 ROOT = Path(__file__).resolve().parents[2]
 
 
@@ -71,8 +78,12 @@ class AppServer:
         start = ["-m", "app"] if code is None else ["-c", f"{code}\nfrom app.server import main\nmain()"]
         with open(self.log, "w") as out:
             self.process = subprocess.Popen(
-                [sys.executable, *start, "--port", str(self.port)], cwd=ROOT, stdout=out, stderr=subprocess.STDOUT,
-                env={**os.environ, "HOME": str(home), "TMPDIR": str(self.tmp)})
+                [sys.executable, *start, "--port", str(self.port)],
+                cwd=ROOT,
+                stdout=out,
+                stderr=subprocess.STDOUT,
+                env={**os.environ, "HOME": str(home), "TMPDIR": str(self.tmp)},
+            )
         deadline = time.monotonic() + 90
         while True:
             try:
@@ -159,9 +170,11 @@ ALL_MODELS = "window.Bokeh.documents.flatMap((d) => [...d.all_models])"
 
 def wait_for_data(page):
     """Until the run's data are in the browser and the turbine's line has been painted with them."""
-    page.wait_for_function(f"() => window.Bokeh && window.Bokeh.documents.length > 0 && "
-                           f"{named('turbine_speed_rpm')} && {LIVE}.data.time_s.length > 0 && "
-                           f"window.Bokeh.index.find_one({named('turbine_speed_rpm')})?.has_finished() === true")
+    page.wait_for_function(
+        f"() => window.Bokeh && window.Bokeh.documents.length > 0 && "
+        f"{named('turbine_speed_rpm')} && {LIVE}.data.time_s.length > 0 && "
+        f"window.Bokeh.index.find_one({named('turbine_speed_rpm')})?.has_finished() === true"
+    )
 
 
 def column(page, name, source=None):
@@ -172,6 +185,10 @@ def column(page, name, source=None):
 
 def ghost_column(page, name):
     """A column of the ghost (the previous run as it was shown), from the source of its dashed line."""
-    return column(page, name, source=f"{ALL_MODELS}.find((m) => m.type === 'GlyphRenderer' && "
-                                     f"m.data_source.name?.startsWith('ghost-') && m.glyph.y.field === '{name}')"
-                                     ".data_source")
+    return column(
+        page,
+        name,
+        source=f"{ALL_MODELS}.find((m) => m.type === 'GlyphRenderer' && "
+        f"m.data_source.name?.startsWith('ghost-') && m.glyph.y.field === '{name}')"
+        ".data_source",
+    )

@@ -19,6 +19,7 @@ def _waiting(function, seconds):
     def wait_then_run(*args, **kwargs):
         time.sleep(seconds)
         return function(*args, **kwargs)
+
     return wait_then_run
 
 

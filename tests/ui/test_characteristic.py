@@ -21,16 +21,19 @@ def check_curves(page, chosen, compared):
 
 
 def test_the_table_is_drawn_beside_the_papers_loop_and_runs(dashboard):
-    dashboard.wait_for_function(f"() => {TITLE}.includes(\"Paper's loop (L) (dashed: Table: example)\")")
+    dashboard.wait_for_function(f'() => {TITLE}.includes("Paper\'s loop (L) (dashed: Table: example)")')
     check_curves(dashboard, "paper", "example")
 
     dashboard.get_by_label("Characteristic").select_option("Table: example")
     expected = simulate("braking", characteristic="example")
     dashboard.wait_for_function(
-        f"() => Math.abs({LIVE}.data.motor_speed_rpm.at(-1) - {expected['motor_speed_rpm'][-1]}) < 1e-6")
+        f"() => Math.abs({LIVE}.data.motor_speed_rpm.at(-1) - {expected['motor_speed_rpm'][-1]}) < 1e-6"
+    )
     pump = expected["pump_speed_rpm"][-1]
-    dashboard.wait_for_function(f"() => {TITLE}.startsWith(\"Steady characteristic at {pump:.0f} rpm pump speed: "
-                                f"Table: example (dashed: Paper's loop (L))\")")
+    dashboard.wait_for_function(
+        f'() => {TITLE}.startsWith("Steady characteristic at {pump:.0f} rpm pump speed: '
+        f"Table: example (dashed: Paper's loop (L))\")"
+    )
     assert column(dashboard, "turbine_torque_Nm")[-1] == pytest.approx(expected["turbine_torque_Nm"][-1], rel=1e-9)
     check_curves(dashboard, "example", "paper")
     dashboard.wait_for_function("() => new URLSearchParams(location.search).get('characteristic') === 'example'")

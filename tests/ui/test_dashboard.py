@@ -22,8 +22,15 @@ def test_page_loads_on_a_ready_default(dashboard):
     expect(dashboard.get_by_label("Mode")).to_have_value("Braking")
     options = dashboard.get_by_label("Mode").locator("option").all_inner_texts()
     assert options == ["Mode 1", "Mode 2", "Mode 3", "Mode 4", "Braking", "Run-up", "Locked start", "Manual bench"]
-    for label in ("Oil fill [%]", "J1, pump side [kg·m²]", "J2, turbine side with flywheel [kg·m²]", "Motor",
-                  "Motor torque, constant [N·m]", "Brake torque [N·m]", "Playback speed [× real time]"):
+    for label in (
+        "Oil fill [%]",
+        "J1, pump side [kg·m²]",
+        "J2, turbine side with flywheel [kg·m²]",
+        "Motor",
+        "Motor torque, constant [N·m]",
+        "Brake torque [N·m]",
+        "Playback speed [× real time]",
+    ):
         expect(dashboard.get_by_label(label, exact=True)).to_be_visible()
     for name in ("Play", "Pause", "Reset"):
         expect(dashboard.get_by_role("button", name=name, exact=True)).to_be_visible()
@@ -40,7 +47,8 @@ def test_braking_play_streams_until_the_turbine_is_locked(dashboard):
     dashboard.wait_for_function(f"() => {LIVE}.data.time_s.length > {first + 20}")  # the data grow while playing
     dashboard.wait_for_function(
         f"() => {{ const s = {LIVE}.data.turbine_speed_rpm; return s.length > 150 && s[s.length - 1] === 0; }}",
-        timeout=15_000)
+        timeout=15_000,
+    )
     speeds = column(dashboard, "turbine_speed_rpm")
     assert speeds[0] > 1300.0 and speeds[-1] == 0.0
     expect(dashboard.get_by_text("Playing", exact=False).first).to_be_visible()
@@ -52,7 +60,8 @@ def test_changing_the_fill_recomputes_the_curves(dashboard):
     fill.fill("60")
     fill.press("Enter")
     dashboard.wait_for_function(
-        f"() => {TORQUES}.data.turbine_torque_Nm[{TORQUES}.data.turbine_torque_Nm.length - 1] !== {before[-1]}")
+        f"() => {TORQUES}.data.turbine_torque_Nm[{TORQUES}.data.turbine_torque_Nm.length - 1] !== {before[-1]}"
+    )
     after = column(dashboard, "turbine_torque_Nm")
     expected = simulate("braking", fill=0.6)["turbine_torque_Nm"]
     assert len(after) == len(expected) and abs(after[-1] - expected[-1]) < 1e-6
@@ -67,7 +76,8 @@ def test_bench_buttons_act_mid_run(dashboard):
     dashboard.wait_for_function(f"() => {LIVE}.data.time_s.length > 150 && {LIVE}.data.time_s.length < 400")
     dashboard.get_by_role("button", name="Brake lock").click()
     dashboard.wait_for_function(
-        f"() => {{ const s = {LIVE}.data.turbine_speed_rpm; return s.length > 200 && s[s.length - 1] === 0; }}")
+        f"() => {{ const s = {LIVE}.data.turbine_speed_rpm; return s.length > 200 && s[s.length - 1] === 0; }}"
+    )
     speeds = column(dashboard, "turbine_speed_rpm")
     assert max(speeds) > 500.0, "the turbine ran before the brake locked it"
     labels = dashboard.evaluate(f"() => Array.from({named('events')}.data.label)")
@@ -81,7 +91,7 @@ def test_csv_download_holds_the_schema(dashboard, tmp_path):
     path = tmp_path / "run.csv"
     download.value.save_as(path)
     frame = pd.read_csv(path)
-    assert tuple(frame.columns[:len(REQUIRED_COLUMNS)]) == REQUIRED_COLUMNS
+    assert tuple(frame.columns[: len(REQUIRED_COLUMNS)]) == REQUIRED_COLUMNS
     assert len(frame) == 601 and download.value.suggested_filename == "braking-run.csv"
 
 
@@ -139,9 +149,14 @@ def test_unit_toggles_scale_the_drawn_lines_and_axes_not_the_data(dashboard):
       Math.abs(y - line.data[i] * {json.dumps(factors)}[line.kind]) <= 1e-9 * Math.max(1, Math.abs(y))))"""
     dashboard.wait_for_function(scaled)
     lines = dashboard.evaluate(DRAWN)
-    assert {line["field"] for line in lines} >= {"turbine_torque_Nm", "pump_torque_Nm", "motor_speed_rpm",
-                                                 "turbine_speed_rpm", "torque_Nm", "compared_torque_Nm"}, \
-        "the live lines and the characteristics"
+    assert {line["field"] for line in lines} >= {
+        "turbine_torque_Nm",
+        "pump_torque_Nm",
+        "motor_speed_rpm",
+        "turbine_speed_rpm",
+        "torque_Nm",
+        "compared_torque_Nm",
+    }, "the live lines and the characteristics"
     plots = {}
     for line in lines:
         drawn = np.array(line["drawn"])
@@ -240,7 +255,8 @@ def test_dragging_a_slider_redraws_while_it_moves(dashboard):
     assert fill < 80.0
     dashboard.wait_for_function(
         f"() => Math.abs({TORQUES}.data.turbine_torque_Nm.at(-1) - "
-        f"{simulate('braking', fill=fill / 100)['turbine_torque_Nm'][-1]}) < 1e-9")
+        f"{simulate('braking', fill=fill / 100)['turbine_torque_Nm'][-1]}) < 1e-9"
+    )
     dashboard.wait_for_function(f"() => Number(new URLSearchParams(location.search).get('fill')) === {fill}")
     dashboard.wait_for_timeout(1000)
     assert dashboard.evaluate("() => history.length") == history + 1, "the link is written once the drag stops"

@@ -19,7 +19,7 @@ def test_the_energy_stack_closes_with_the_motors_work(dashboard):
     dashboard.wait_for_function(f"() => {named('energy')}.visible")
     expect(dashboard.get_by_role("button", name="motor work + kinetic energy at the start")).to_be_visible()
     fields = dashboard.evaluate(f"""() => {{
-        const figure = {named('energy')};
+        const figure = {named("energy")};
         return figure.renderers.filter((r) => r.glyph.type === 'VArea')
           .map((r) => (r.glyph.y2.expr ?? r.glyph.y2).fields);
     }}""")

@@ -40,8 +40,7 @@ def test_pin_sweep_cancel_and_download(page, own_server, tmp_path):
     sweep(page, 3)
     expect(page.get_by_text("3 of 3 runs")).to_be_visible()
     page.wait_for_function(f"() => ({RUNS})().length === 5 && ({SUMMARY_POINTS})() === 3")
-    assert page.evaluate(RUNS) == ["fill 80 %", "fill 60 %", "sweep: fill 50 %", "sweep: fill 70 %",
-                                   "sweep: fill 90 %"]
+    assert page.evaluate(RUNS) == ["fill 80 %", "fill 60 %", "sweep: fill 50 %", "sweep: fill 70 %", "sweep: fill 90 %"]
     assert page.evaluate(f"() => Array.from({named('family_summary')}.data.value)") == [50, 70, 90]
 
     sweep(page, 8)

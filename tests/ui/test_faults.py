@@ -31,6 +31,8 @@ def redraw_bound(page):
     the median of three redraws of ``page`` with nothing else going on, if that is more."""
     quiet = sorted(change_fill_and_time_the_redraw(page, percent) for percent in (70, 75, 80))[1]
     return max(REDRAW_BOUND_S, LOADED_FACTOR * quiet)
+
+
 FAILING_MOTOR_OFF = """
 from app.state import BenchSession
 _act = BenchSession.act
@@ -75,8 +77,10 @@ def test_a_page_closed_mid_play_leaves_nothing_behind(browser, own_server):
     page.get_by_role("button", name="Play", exact=True).click()
     page.wait_for_function(f"() => {LIVE}.data.time_s.length > 50")
     playing = server.status()
-    assert (playing["sessions"], playing["dashboards_alive"]) == (before["sessions"] + 1,
-                                                                  before["dashboards_alive"] + 1)
+    assert (playing["sessions"], playing["dashboards_alive"]) == (
+        before["sessions"] + 1,
+        before["dashboards_alive"] + 1,
+    )
     page.context.close()
     # Bokeh destroys an unused session within twice its 10-s check; its cycles go at the compaction 5 s later.
     wait_for_status(server, 40, sessions=0, session_callbacks=0, dashboards_alive=0)
@@ -106,8 +110,10 @@ def large_recording(tmp_path_factory):
         out.write("\n".join(header) + "\n")
         repeat = 0
         while out.tell() < 19 * 2**20:
-            out.writelines(f"{float(time.replace(',', '.')) + repeat * period:.4f};{rest}\n".replace(".", ",", 1)
-                           for time, rest in rows)
+            out.writelines(
+                f"{float(time.replace(',', '.')) + repeat * period:.4f};{rest}\n".replace(".", ",", 1)
+                for time, rest in rows
+            )
             repeat += 1
     return path
 

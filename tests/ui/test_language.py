@@ -39,9 +39,15 @@ def test_a_french_link_shows_the_bench_in_french_and_the_switch_brings_english_b
 
 
 def test_every_control_has_a_name_a_screen_reader_can_say(dashboard):
-    for label in ("Oil fill [%]", "J1, pump side [kg·m²]", "J2, turbine side with flywheel [kg·m²]",
-                  "Loss coefficient L [-]", "Inertance length Φ [m]", "Motor torque, constant [N·m]",
-                  "Brake torque [N·m]"):
+    for label in (
+        "Oil fill [%]",
+        "J1, pump side [kg·m²]",
+        "J2, turbine side with flywheel [kg·m²]",
+        "Loss coefficient L [-]",
+        "Inertance length Φ [m]",
+        "Motor torque, constant [N·m]",
+        "Brake torque [N·m]",
+    ):
         expect(dashboard.get_by_role("slider", name=f"{label}:", exact=True)).to_have_count(1)
     unnamed = dashboard.evaluate("""() => {
         const found = [];

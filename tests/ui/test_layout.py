@@ -5,8 +5,10 @@ import pytest
 from tests.ui.conftest import wait_for_data
 
 WIDTH = "() => [document.documentElement.scrollWidth, window.innerWidth]"
-SPEEDS_WIDTH = ("() => window.Bokeh.documents.flatMap((d) => [...d.all_models])"
-                ".find((m) => m.type === 'Figure' && m.name === 'speeds')?.inner_width")
+SPEEDS_WIDTH = (
+    "() => window.Bokeh.documents.flatMap((d) => [...d.all_models])"
+    ".find((m) => m.type === 'Figure' && m.name === 'speeds')?.inner_width"
+)
 
 
 @pytest.mark.parametrize("size", [(1366, 768), (768, 1024)], ids=["laptop", "tablet"])

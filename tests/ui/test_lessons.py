@@ -12,8 +12,12 @@ LESSON = "mode2"
 
 def test_a_lesson_runs_to_its_end_pausing_at_each_phase_with_its_questions_answered(page, server):
     outside = []
-    page.on("request", lambda request: outside.append(request.url)
-            if not re.match(r"(blob:)?http://localhost:\d+/", request.url) else None)
+    page.on(
+        "request",
+        lambda request: (
+            outside.append(request.url) if not re.match(r"(blob:)?http://localhost:\d+/", request.url) else None
+        ),
+    )
     page.set_default_timeout(20_000)
     page.goto(f"{server}?lesson={LESSON}&speed=4")
     wait_for_data(page)
@@ -36,10 +40,15 @@ def test_a_lesson_runs_to_its_end_pausing_at_each_phase_with_its_questions_answe
         verdict = "Right" if choice == step.answer else "Not this time"
         panel.get_by_text(re.compile(f"^{verdict}")).wait_for()
         assert f"t = {step.end:.2f} s" in page.locator(".bench-clock").inner_text()
-        phases = page.evaluate(f"() => {{ const d = {named('phases')}.data; "
-                               "return [Array.from(d.start_s), Array.from(d.end_s), Array.from(d.label)]; }")
-        assert phases == [[s.start for s in lesson.steps[:number + 1]], [s.end for s in lesson.steps[:number + 1]],
-                          [s.phase["en"] for s in lesson.steps[:number + 1]]]
+        phases = page.evaluate(
+            f"() => {{ const d = {named('phases')}.data; "
+            "return [Array.from(d.start_s), Array.from(d.end_s), Array.from(d.label)]; }"
+        )
+        assert phases == [
+            [s.start for s in lesson.steps[: number + 1]],
+            [s.end for s in lesson.steps[: number + 1]],
+            [s.phase["en"] for s in lesson.steps[: number + 1]],
+        ]
         panel.get_by_role("button", name="Continue").click()
     panel.get_by_text(f"Lesson finished: {right} of {len(lesson.steps)} predictions right.").wait_for()
     assert "Finished" in page.locator(".bench-clock").inner_text()

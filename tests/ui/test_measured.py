@@ -11,7 +11,7 @@ from tests.ui.conftest import ALL_MODELS, named
 OVERLAY_ROWS = f"() => {{ const source = {named('measured')}; return source ? source.data.time_s.length : 0; }}"
 DOTS_DRAWN = f"""() => {ALL_MODELS}.filter((m) => m.type === 'Figure' && !['energy', 'characteristic'].includes(m.name))
   .every((figure) => {{
-    const dots = figure.renderers.filter((r) => r.data_source === {named('measured')});
+    const dots = figure.renderers.filter((r) => r.data_source === {named("measured")});
     const lines = figure.renderers.filter((r) => r.data_source.name === `live-${{figure.name}}`);
     return dots.length === lines.length && dots.every((r) => r.visible &&
       window.Bokeh.index.find_one(r)?.has_finished() === true); }})"""
@@ -45,8 +45,9 @@ def test_bad_file_shows_a_message_and_keeps_the_overlay(dashboard, tmp_path):
     bad = tmp_path / "broken.csv"
     bad.write_text("Time [s];Turbine speed [rpm]\n0;1\n1;fast\n", encoding="utf-8")
     dashboard.locator("input[type=file]").first.set_input_files(str(bad))
-    expect(dashboard.get_by_text("broken.csv: row 3, column 'Turbine speed [rpm]': 'fast' is not a number")
-           ).to_be_visible()
+    expect(
+        dashboard.get_by_text("broken.csv: row 3, column 'Turbine speed [rpm]': 'fast' is not a number")
+    ).to_be_visible()
     assert dashboard.evaluate(OVERLAY_ROWS) == 551, "the previous overlay stays"
 
 
@@ -64,7 +65,8 @@ def test_fit_sets_the_controls(dashboard):
     assert set(fitted) == {"L", "Phi", "J2"}
     assert float(j2.input_value()) == pytest.approx(float(fitted["J2"]), rel=1e-5)
     assert float(dashboard.get_by_label("Loss coefficient L [-]", exact=True).input_value()) == pytest.approx(
-        float(fitted["L"]), rel=1e-5)
+        float(fitted["L"]), rel=1e-5
+    )
     assert float(fitted["J2"]) == pytest.approx(0.38, rel=0.05), "the hidden inertia of the sample"
 
 

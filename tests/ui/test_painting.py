@@ -33,9 +33,11 @@ FONT_SIZES = """() => [...window.Bokeh.index.query((v) => v.model.type === "Figu
 
 
 def _frames(page, count=3):
-    page.evaluate("(count) => new Promise((done) => { let n = count; "
-                  "const next = () => --n ? requestAnimationFrame(next) : done(); requestAnimationFrame(next); })",
-                  count)
+    page.evaluate(
+        "(count) => new Promise((done) => { let n = count; "
+        "const next = () => --n ? requestAnimationFrame(next) : done(); requestAnimationFrame(next); })",
+        count,
+    )
 
 
 def _settled(page, element):
@@ -78,8 +80,10 @@ def test_a_plot_out_of_view_waits_and_paints_the_present_run_once_scrolled_in(br
     page.goto(server)
     wait_for_data(page)
     names = ["speeds", "torques"]
-    where = (f"(names) => names.map((name) => [name, ({VIEW})(name)?.el.getBoundingClientRect().top, "
-             f"({PAUSED})(name), window.Bokeh.documents.length])")
+    where = (
+        f"(names) => names.map((name) => [name, ({VIEW})(name)?.el.getBoundingClientRect().top, "
+        f"({PAUSED})(name), window.Bokeh.documents.length])"
+    )
     try:
         page.wait_for_function(f"() => ({PAUSED})('torques')")  # the viewport's first report
     except PlaywrightTimeoutError:
@@ -92,8 +96,10 @@ def test_a_plot_out_of_view_waits_and_paints_the_present_run_once_scrolled_in(br
     fill = page.get_by_label("Oil fill [%]", exact=True)
     fill.fill("55")
     fill.press("Enter")
-    page.wait_for_function(f"() => Math.abs({live('pump_speed_rpm')}.data.pump_speed_rpm.at(-1) - "
-                           f"{float(expected['pump_speed_rpm'][-1])!r}) < 1e-9")
+    page.wait_for_function(
+        f"() => Math.abs({live('pump_speed_rpm')}.data.pump_speed_rpm.at(-1) - "
+        f"{float(expected['pump_speed_rpm'][-1])!r}) < 1e-9"
+    )
     assert page.evaluate(PAUSED, "torques"), "the torques plot, out of view, is not painted"
     assert column(page, "turbine_torque_Nm") == before, "nor filled"
     torques = page.evaluate_handle(f"() => ({VIEW})('torques').el")
@@ -101,8 +107,12 @@ def test_a_plot_out_of_view_waits_and_paints_the_present_run_once_scrolled_in(br
     torques.scroll_into_view_if_needed()
     page.wait_for_function(f"() => !({PAUSED})('torques')")
     assert torques.evaluate(BOX) == box, "the plot kept its size while the browser did not render it"
-    np.testing.assert_allclose(column(page, "turbine_torque_Nm"), expected["turbine_torque_Nm"], rtol=1e-12,
-                               err_msg="in view, the plot holds the present run")
+    np.testing.assert_allclose(
+        column(page, "turbine_torque_Nm"),
+        expected["turbine_torque_Nm"],
+        rtol=1e-12,
+        err_msg="in view, the plot holds the present run",
+    )
     shown = _settled(page, torques)
     # Bokeh paints the plot afresh from what its sources hold now: the same picture, if the plot
     # painted the present run when it came into view.

@@ -29,7 +29,7 @@ def live_rows(page):
 
 
 def event_time(page, label):
-    return page.evaluate(f"""() => {{ const events = {named('run_events')}.data;
+    return page.evaluate(f"""() => {{ const events = {named("run_events")}.data;
       return events.time_s[Array.from(events.label).indexOf('{label}')]; }}""")
 
 
@@ -41,7 +41,7 @@ def play_to_the_end(page, rows):
 def watch_what_is_shown(page):
     """From now on, keep a copy of the curves as shown at the moment a run arrives from the server."""
     copies = ", ".join(f"'{name}': Array.from({live(name)}.data.{name})" for name in PLOTTED)
-    page.evaluate(f"""() => {{ {named('run_rows')}.change.connect(() => {{
+    page.evaluate(f"""() => {{ {named("run_rows")}.change.connect(() => {{
       window.__shown = {{ {copies}, time_s: Array.from({LIVE}.data.time_s) }}; }}); }}""")
 
 
@@ -52,7 +52,7 @@ def assert_shown_equals(page, expected, shown_before):
         scale = max(1.0, float(np.max(np.abs(expected[name]))))
         assert len(values) == len(expected)
         np.testing.assert_allclose(values, expected[name], rtol=0, atol=1e-5 * scale)
-        np.testing.assert_array_equal(values[:len(shown_before[name])], shown_before[name])
+        np.testing.assert_array_equal(values[: len(shown_before[name])], shown_before[name])
 
 
 def test_playing_sends_the_server_nothing(page, server):

@@ -8,10 +8,10 @@ from tests.ui.conftest import ALL_MODELS, column, live, named, wait_for_data
 
 VIEW = f"""() => ({{
   visible: Object.fromEntries(['speeds', 'fluid', 'torques', 'temperature', 'characteristic']
-    .map((name) => [name, {named('speeds')}.document.get_model_by_name(name).visible])),
+    .map((name) => [name, {named("speeds")}.document.get_model_by_name(name).visible])),
   widths: {ALL_MODELS}.filter((m) => m.type === 'GlyphRenderer' && m.glyph.type === 'Line'
     && m.data_source.name?.startsWith('live-') && m.visible).map((m) => m.glyph.line_width.value ?? m.glyph.line_width),
-  title: {named('speeds')}.title.text_font_size,
+  title: {named("speeds")}.title.text_font_size,
 }})"""
 
 
@@ -20,8 +20,13 @@ def test_a_link_opens_the_projector_view_and_the_toggle_leaves_it(page, server):
     wait_for_data(page)
     page.wait_for_function(f"() => {named('fluid')}.visible === false")
     view = page.evaluate(VIEW)
-    assert view["visible"] == {"speeds": True, "fluid": False, "torques": True, "temperature": True,
-                               "characteristic": False}, "braking shows speeds, torques and the oil's heating"
+    assert view["visible"] == {
+        "speeds": True,
+        "fluid": False,
+        "torques": True,
+        "temperature": True,
+        "characteristic": False,
+    }, "braking shows speeds, torques and the oil's heating"
     assert set(view["widths"]) == {4} and view["title"] == "20px"
     assert page.locator(".bench-status").first.evaluate("(node) => getComputedStyle(node).fontSize") == "20px"
 
