@@ -13,8 +13,8 @@ from model.characteristic import CHOICES as CHARACTERISTICS
 from model.characteristic import PAPER
 from model.parameters import describe
 
-from .lessons import NO_LESSON, check_settings, lesson_choices
-from .texts import MODE_LABELS, same
+from .lessons.state import NO_LESSON, check_settings, lesson_choices
+from .texts import LANGUAGES, MODE_LABELS, same
 
 
 @dataclasses.dataclass(frozen=True)
@@ -247,3 +247,5 @@ PARAMETER_INPUTS = tuple(spec.key for spec in INPUTS if spec.parameter is not No
 FIT_CHOICES = tuple(spec.parameter for spec in INPUTS if spec.fit)
 """Model parameters the dashboard's fit offers."""
 BY_PARAMETER = {spec.parameter: spec for spec in INPUTS if spec.parameter is not None}
+LABELS = {language: {spec.label["en"]: spec.label[language] for spec in INPUTS} for language in LANGUAGES}
+"""An input's English label -> its label in each language, for the messages that name it."""

@@ -93,7 +93,7 @@ def word(key, language="en", **values):
 
 BROWSER_WORDS = {
     "fr": {
-        # the bench bar, the clock and the status lines (app/bench_view.js)
+        # the bench bar, the clock and the status lines (app/bench/bench_view.js)
         "Play": "Lecture",
         "Pause": "Pause",
         "Reset": "Remise à zéro",
@@ -130,7 +130,7 @@ BROWSER_WORDS = {
         "rpm": "tr/min",
         "speed": "vitesse",
         "torque": "couple",
-        # the figures (app/plots.py)
+        # the figures (app/bench/plots.py)
         "Speeds": "Vitesses",
         "Fluid velocity c2 and coupling slip": "Vitesse du fluide c2 et glissement du coupleur",
         "Torques": "Couples",

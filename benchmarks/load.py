@@ -9,7 +9,7 @@ balancer) and drives ``--sessions`` concurrent sessions for ``--seconds``:
 - the bulk as ``bokeh.client`` sessions, each a student who plays, presses a bench
   button mid-run, changes the fill while playing and once the run has finished, and
   starts again, over the websocket exactly as the page does (the requests of
-  ``app/bench_view.js``, with their playback times);
+  ``app/bench/bench_view.js``, with their playback times);
 - ``--browsers`` of them as headless Chromium pages that upload the sample recording,
   play, and measure in the browser how long a change takes to be redrawn and how
   evenly the frames come while playing.
@@ -48,7 +48,7 @@ from playwright.async_api import async_playwright
 from playwright.sync_api import sync_playwright
 from tornado.ioloop import IOLoop
 
-import app.views  # noqa: F401  (registers the dashboard's Bokeh models, so that bokeh.client can read its pages)
+import app.dashboard  # noqa: F401  (registers the dashboard's Bokeh models, so that bokeh.client can read its pages)
 
 # bokeh.client formats every message it receives, and every value it applies, for a debug log whether or not
 # the log is on (f-strings in bokeh.client.connection and HasProps.set_from_json): printing every array of a

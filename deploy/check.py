@@ -22,7 +22,7 @@ Prints one ``PASS``/``FAIL`` line per check and exits 1 if any failed:
 * ``origin``: a websocket upgrade with ``Origin: http://evil.example`` is refused with 403 while the public
   origin is accepted.
 
-Standard library plus bokeh and tornado; the pull-session check imports ``app.views`` from this repository
+Standard library plus bokeh and tornado; the pull-session check imports ``app.dashboard`` from this repository
 for the dashboard's Bokeh models.
 """
 
@@ -247,14 +247,14 @@ def register_models():
     """Define the dashboard's Bokeh models here too (Panel's, and those its components generate, such as
     BenchCanvas1), or pull_session cannot decode the document."""
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-    import app.views  # noqa: F401
+    import app.dashboard  # noqa: F401
 
 
 def check_pull_sessions(target, count):
     try:
         register_models()
     except Exception as error:  # noqa: BLE001
-        report("pull-session", False, f"cannot import the dashboard's models (app.views): {error!r}")
+        report("pull-session", False, f"cannot import the dashboard's models (app.dashboard): {error!r}")
         return
     io_loop = IOLoop(make_current=False)
     counts, errors = [], []

@@ -5,8 +5,8 @@ import time
 import numpy as np
 import pytest
 
-from app.measured import MeasuredSession, parse_mapping
-from app.state import BenchSession
+from app.bench.state import BenchSession
+from app.measured.state import MeasuredSession, parse_mapping
 from model.compare import metrics
 from model.importer import MAX_BYTES, read_recording
 from tests.test_importer import ROOT

@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 from scipy.integrate import cumulative_trapezoid
 
-from app.state import CHECKPOINT_INTERVAL, MANUAL_HORIZON, BenchSession, scenario_for
+from app.bench.state import CHECKPOINT_INTERVAL, MANUAL_HORIZON, BenchSession, scenario_for
 from model import characteristic, simulate
 from model.scenario import Event
 from model.schema import REQUIRED_COLUMNS, RPM

@@ -8,7 +8,7 @@ from bokeh.core.validation.warnings import MISSING_RENDERERS
 from bokeh.document import Document
 from bokeh.plotting import figure
 
-from app.views import Dashboard
+from app.dashboard import Dashboard
 
 ASSETS = Path(__file__).resolve().parents[1] / "assets"
 

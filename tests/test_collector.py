@@ -5,7 +5,7 @@ import weakref
 
 from tornado.ioloop import IOLoop
 
-from app.collector import Collector
+from app.serving.collector import Collector
 
 
 class Node:

@@ -12,11 +12,11 @@ import pytest
 from bokeh.core.validation import check_integrity
 from bokeh.document import Document
 
-from app import workers
-from app.families import MAX_PINS, PALETTE, Families, pin_labels
-from app.family_view import FamilyPanel
-from app.state import SAMPLE_INTERVAL, BenchSession
-from app.views import Dashboard
+from app.bench.state import SAMPLE_INTERVAL, BenchSession
+from app.dashboard import Dashboard
+from app.families.state import MAX_PINS, PALETTE, Families, pin_labels
+from app.families.view import FamilyPanel
+from app.serving import workers
 from model import simulate
 from model.schema import COLUMN_NAMES
 from model.summary import (

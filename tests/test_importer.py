@@ -8,7 +8,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from app.measured import read_upload
+from app.measured.state import read_upload
 from model import ModelInputError, recorders, simulate
 from model.cli import main
 from model.importer import RecordingError, import_csv, read_recording

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
+from app.bench.state import BenchSession, model_values, scenario_for
+from app.dashboard import Dashboard
 from app.inputs import BY_KEY
-from app.lessons import LessonError, LessonSession, lessons, parse_lesson, shows, to_html
-from app.state import BenchSession, model_values, scenario_for
-from app.views import Dashboard
+from app.lessons.state import LessonError, LessonSession, lessons, parse_lesson, shows, to_html
 from model import simulate
 
 EXPECTED = {"mode1", "mode2", "mode3", "mode4", "braking", "runup", "fill"}

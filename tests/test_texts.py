@@ -8,15 +8,14 @@ from pathlib import Path
 import pytest
 
 from app import asset
-from app.inputs import INPUTS
-from app.plots import figures_spec
+from app.bench.plots import figures_spec
+from app.inputs import INPUTS, LABELS
 from app.texts import BROWSER_WORDS, LANGUAGES, WORDS, translate_message
-from app.views import LABELS
 from model import simulate
 from model.scenario import ACTIONS, BUILTIN_NAMES, load_scenario
 from model.simulator import _EVENT_LABELS
 
-SCRIPT = (Path(__file__).resolve().parents[1] / "app" / "bench_view.js").read_text(encoding="utf-8")
+SCRIPT = (Path(__file__).resolve().parents[1] / "app" / "bench" / "bench_view.js").read_text(encoding="utf-8")
 FRENCH = BROWSER_WORDS["fr"]
 STRING = r'"((?:[^"\\]|\\.)*)"'
 

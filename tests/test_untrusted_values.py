@@ -7,8 +7,8 @@ import sys
 
 import pytest
 
-from app.measured import parse_mapping
-from app.state import BenchSession
+from app.bench.state import BenchSession
+from app.measured.state import parse_mapping
 from model import ModelInputError
 from model.importer import import_csv
 

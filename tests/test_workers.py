@@ -5,8 +5,8 @@ import time
 
 import pytest
 
-from app import workers
-from app.workers import BusyError, Job
+from app.serving import workers
+from app.serving.workers import BusyError, Job
 from model.importer import import_csv
 
 

@@ -75,7 +75,7 @@ class AppServer:
         self.log = folder / "server.log"
         self.tmp = folder / "tmp"
         self.tmp.mkdir(parents=True)
-        start = ["-m", "app"] if code is None else ["-c", f"{code}\nfrom app.server import main\nmain()"]
+        start = ["-m", "app"] if code is None else ["-c", f"{code}\nfrom app.serving.server import main\nmain()"]
         with open(self.log, "w") as out:
             self.process = subprocess.Popen(
                 [sys.executable, *start, "--port", str(self.port)],
@@ -123,7 +123,7 @@ def own_server(tmp_path, home):
         server.stop()
 
 
-SLOW_WORKERS = "import app.workers\napp.workers.PRELOAD.append('tests.ui.slow_workers')"
+SLOW_WORKERS = "import app.serving.workers\napp.serving.workers.PRELOAD.append('tests.ui.slow_workers')"
 """``own_server`` code for a server whose workers wait before each simulation (``tests/ui/slow_workers.py``)."""
 
 

@@ -8,7 +8,7 @@ loop, the wait would hold it up just as the work would.
 
 import time
 
-from app import families
+from app.families import state as families
 from model import fit
 
 FIT_WAIT_S = 0.05

@@ -34,7 +34,7 @@ def redraw_bound(page):
 
 
 FAILING_MOTOR_OFF = """
-from app.state import BenchSession
+from app.bench.state import BenchSession
 _act = BenchSession.act
 def act(self, action, time):
     if action == "motor_off":

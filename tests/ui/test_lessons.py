@@ -4,7 +4,7 @@ import re
 
 from playwright.sync_api import expect
 
-from app.lessons import by_name
+from app.lessons.state import by_name
 from tests.ui.conftest import column, named, wait_for_data
 
 LESSON = "mode2"

@@ -4,7 +4,7 @@ import dataclasses
 
 import numpy as np
 
-from app.state import scenario_for
+from app.bench.state import scenario_for
 from model import simulate
 from model.scenario import Event
 from tests.ui.conftest import LIVE, column, live, named, wait_for_data

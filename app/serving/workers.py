@@ -18,7 +18,15 @@ from model import ModelInputError
 
 MAX_RUNNING = 2
 MAX_WAITING = 20
-PRELOAD = ["model", "model.importer", "model.fit", "model.compare", "app.measured", "app.families", "app.warm"]
+PRELOAD = [
+    "model",
+    "model.importer",
+    "model.fit",
+    "model.compare",
+    "app.measured.state",
+    "app.families.state",
+    "app.serving.warm",
+]
 
 _context = multiprocessing.get_context("forkserver")
 _context.set_forkserver_preload(PRELOAD)

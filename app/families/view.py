@@ -17,8 +17,8 @@ from panel.io import unlocked
 
 from model.summary import BY_SUMMARY, SUMMARIES
 
-from .families import SWEEP_RANGES, Families
-from .inputs import BY_KEY
+from ..inputs import BY_KEY
+from .state import SWEEP_RANGES, Families
 
 TEXT = {
     "en": {

@@ -38,8 +38,8 @@ from markdown_it import MarkdownIt
 
 from model.schema import COLUMN_NAMES
 
-from . import assets
-from .texts import LANGUAGES, MODE_LABELS
+from .. import assets
+from ..texts import LANGUAGES, MODE_LABELS
 
 TRENDS = ("rises", "falls", "holds", "peaks")
 CHANGE = 0.10

@@ -17,17 +17,17 @@ from panel.custom import JSComponent
 
 from model import ModelInputError
 
-from . import asset
-from .inputs import BY_KEY
+from .. import asset
+from ..inputs import BY_KEY
+from ..texts import BROWSER_WORDS
 from .plots import BENCH_STATE, PLOTTED, PRESENTED, PRESENTED_ELSE, SENT, event_data, figures_spec, run_data
 from .state import CHARACTERISTIC_SPEED_RPM, BenchSession
-from .texts import BROWSER_WORDS
 
 
 class BenchCanvas(JSComponent):
     """What the server and the browser say to each other about the bench on this page."""
 
-    spec = param.String(doc="The figures as Bokeh JSON (app/plots.py), the same for every page.")
+    spec = param.String(doc="The figures as Bokeh JSON (app/bench/plots.py), the same for every page.")
     schematic = param.String(doc="The bench of Fig. 4 as SVG text.")
     run = param.ClassSelector(class_=ColumnDataSource, doc="The run's rows after directive['keep'], packed.")
     columns = param.List(default=list(SENT), doc="The columns ``run`` packs, in its order.")

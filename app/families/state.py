@@ -23,9 +23,9 @@ from model.parameters import check_parameters
 from model.schema import COLUMN_NAMES, CSV_FLOAT_FORMAT
 from model.summary import summarize
 
-from . import workers
-from .inputs import BY_KEY, PARAMETER_INPUTS, is_number
-from .state import SAMPLE_INTERVAL, BenchSession, check_input, model_values
+from ..bench.state import SAMPLE_INTERVAL, BenchSession, check_input, model_values
+from ..inputs import BY_KEY, PARAMETER_INPUTS, is_number
+from ..serving import workers
 
 PALETTE = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b")
 """The pinned runs' colours, one each."""

@@ -1,6 +1,6 @@
-// The browser side of the bench (app/bench_view.py): the server computes, the browser plays.
+// The browser side of the bench (app/bench/view.py): the server computes, the browser plays.
 //
-// The page builds its own figures from the server's JSON (app/plots.py) in a document of its own, which
+// The page builds its own figures from the server's JSON (app/bench/plots.py) in a document of its own, which
 // is never synced: revealing the run frame by frame sends the server nothing.  The server sends a run
 // once, as the rows after `directive.keep` (all of them when `keep` is null); this script keeps them,
 // reveals them at the playback speed, and tells the server what it does, with the playback time, through
@@ -385,7 +385,7 @@ class BenchPlayer {
   }
 
   labelControls() {
-    // Bokeh gives a slider's handle no accessible name: each takes its slider's title (app/views.py hides it
+    // Bokeh gives a slider's handle no accessible name: each takes its slider's title (app/widgets.py hides it
     // from sight, the number box above says the same).  A number box's arrow buttons repeat its arrow keys:
     // out of the tab order and the reader's.  The sidebar may render after this view: once more then.
     const label = (root) => {
@@ -660,7 +660,7 @@ class BenchPlayer {
   }
 
   putMeasuredOnFigures() {
-    // With the first recording (app/plots.py keeps them off): under the live lines.
+    // With the first recording (app/bench/plots.py keeps them off): under the live lines.
     for (const item of this.measuredLegend) {
       const figure = this.doc.get_model_by_name(item.name.replace(/-measured$/, ""));
       if (figure.renderers.includes(item.renderers[0])) continue;

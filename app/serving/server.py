@@ -14,9 +14,9 @@ from tornado.ioloop import IOLoop, PeriodicCallback
 
 from model import simulate
 
+from ..bench.plots import figures_spec
+from ..dashboard import ALIVE, create_app
 from . import workers
-from .plots import figures_spec
-from .views import ALIVE, create_app
 
 SESSION_CHECK_MS = 10_000
 SESSION_LIFETIME_MS = 10_000

@@ -32,8 +32,8 @@ from model.parameters import check_parameters, is_live, make_parameters
 from model.scenario import Event, InitialState, Scenario, load_scenario
 from model.steady import characteristic
 
-from .inputs import BY_KEY, INPUTS, PARAMETER_INPUTS, is_number
-from .texts import MANUAL
+from ..inputs import BY_KEY, INPUTS, PARAMETER_INPUTS, is_number
+from ..texts import MANUAL
 
 MANUAL_DURATION = 600.0
 """Longest manual session [s]."""

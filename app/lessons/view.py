@@ -3,8 +3,8 @@
 import panel as pn
 import param
 
-from .lessons import NO_LESSON, LessonSession, to_html
-from .texts import word
+from ..texts import word
+from .state import NO_LESSON, LessonSession, to_html
 
 # KaTeX's script must be on the page before a lesson's text asks for it (Panel bundles it: it works offline).
 pn.extension("katex")

@@ -16,9 +16,9 @@ from model.fit import fit
 from model.importer import MAX_BYTES, RecordingError, import_csv
 from model.schema import COLUMN_NAMES
 
-from .inputs import BY_PARAMETER, FIT_CHOICES
-from .state import BenchSession
-from .workers import Job
+from ..bench.state import BenchSession
+from ..inputs import BY_PARAMETER, FIT_CHOICES
+from ..serving.workers import Job
 
 
 def parse_mapping(text):

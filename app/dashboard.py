@@ -1,0 +1,266 @@
+"""The whole page, one ``Dashboard`` per browser session: the sidebar, the bench, a lesson, measured data and
+families of runs, the messages, and the link that mirrors the inputs."""
+
+import html
+import logging
+import time
+import weakref
+
+import panel as pn
+import param
+from panel.io import unlocked
+
+from .bench.state import BenchSession
+from .bench.view import BenchView
+from .families.state import Families
+from .families.view import FamilyPanel
+from .inputs import INPUTS, LABELS
+from .lessons.state import LessonSession
+from .lessons.view import LessonPanel
+from .measured.state import MeasuredSession
+from .measured.view import MeasuredPanel
+from .serving.collector import COLLECTOR
+from .texts import LANGUAGES, translate_message, word
+from .widgets import Controls
+
+POLL_MS = 150
+"""How often the workers of an upload, a fit or a sweep are asked how they do [ms]."""
+LINK_SETTLE_S = 0.4
+"""How long the inputs hold still before the page's URL is rewritten [s]."""
+LOG = logging.getLogger("app")
+_DASHBOARDS = weakref.WeakKeyDictionary()
+"""Document -> its Dashboard, so that a failure can be told to the session it happened in."""
+ALIVE = weakref.WeakSet()
+"""Every Dashboard not yet freed, closed or not: /status counts them, so that a leak shows."""
+URL_FIELDS = {spec.key: spec.link_key for spec in INPUTS}
+
+
+class Dashboard(pn.viewable.Viewer):
+    """The whole page: the server computes each run once, the browser plays it."""
+
+    state = param.ClassSelector(class_=BenchSession)
+
+    def __init__(self, **params):
+        params.setdefault("state", BenchSession())
+        super().__init__(**params)
+        s = self.state
+        # Before the bench's view: a lesson in the link sets its mode, and the view then publishes one run.
+        self.lesson = LessonSession(s)
+        self.controls = Controls(state=s)
+        self.bench = BenchView(state=s)
+        self.lesson_panel = LessonPanel(lesson=self.lesson, language=s.language)
+        self.lesson.param.watch(self._on_phases, "phases")
+        self.measured = MeasuredSession(bench=s)
+        # Built on demand: most sessions never upload, and the card's widgets cost page time and memory.
+        self.open_measured = pn.widgets.Button(name=word("open_measured", s.language), button_type="light")
+        self.open_measured.on_click(self._show_measured_panel)
+        self.measured_slot = pn.Column(self.open_measured, sizing_mode="stretch_width")
+        self.measured.param.watch(self._on_measured, "revision")
+        self.measured.param.watch(self._on_busy, "busy")
+        self.families = Families(bench=s)
+        # Built on demand too, and for the same reason.
+        self.open_families = pn.widgets.Button(name=word("open_families", s.language), button_type="light")
+        self.open_families.on_click(self._show_family_panel)
+        self.family_slot = pn.Column(self.open_families, sizing_mode="stretch_width")
+        self.families.param.watch(self._on_busy, "busy")
+        self._poll_callback = None
+        self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
+        self.warning = pn.pane.Alert("", alert_type="warning", visible=False, sizing_mode="stretch_width")
+        self.header = pn.pane.Markdown(f"## {word('title', s.language)}", margin=(0, 10), styles={"color": "white"})
+        # Folds the inputs away, in the browser alone: on a tablet the plots take the width.
+        self.sidebar = pn.Column(self.controls, margin=(0, 0, 0, 5))
+        self.fold = pn.widgets.Toggle(
+            name=word("inputs", s.language), value=True, width=110, margin=(8, 10), button_type="light"
+        )
+        self.fold.jslink(self.sidebar, value="visible")
+        s.param.watch(
+            self._on_state,
+            [
+                "revision",
+                "hold",
+                "cue",
+                "playback",
+                "error",
+                "warnings",
+                "torque_unit",
+                "speed_unit",
+                "present",
+                "mode",
+                "language",
+            ],
+        )
+        self._on_messages()
+
+    def _on_state(self, *events):
+        # One watcher and one unlocked block, so that a change reaches the browser as one message.
+        changed = {event.name for event in events}
+        with unlocked():
+            if "revision" in changed:
+                self.bench.publish()
+            if "hold" in changed:
+                self.bench.ask_hold()
+            if "cue" in changed:
+                self.bench.set_cue()
+            if "playback" in changed:
+                self.bench.set_speed()
+            if changed & {"torque_unit", "speed_unit"}:
+                self.bench.set_units()
+            if changed & {"present", "mode"}:
+                self.bench.set_presentation()
+            if "language" in changed:
+                self._set_language()
+            if changed & {"error", "warnings", "language"}:
+                self._on_messages()
+
+    def _set_language(self):
+        language = self.state.language
+        self.controls.relabel(language)
+        self.bench.set_language()
+        self.bench.show_phases(self.lesson.phases)
+        self.lesson_panel.language = language
+        self.header.object = f"## {word('title', language)}"
+        self.open_measured.name = word("open_measured", language)
+        self.open_families.name = word("open_families", language)
+        self.fold.name = word("inputs", language)
+        for panel in (*self.measured_slot.objects, *self.family_slot.objects):
+            if hasattr(panel, "language"):
+                panel.language = language
+
+    def _on_phases(self, *_):
+        with unlocked():
+            self.bench.show_phases(self.lesson.phases)
+
+    def _show_measured_panel(self, *_):
+        self.measured_slot.objects = [MeasuredPanel(measured=self.measured, language=self.state.language)]
+
+    def _show_family_panel(self, *_):
+        self.family_slot.objects = [FamilyPanel(families=self.families, language=self.state.language)]
+
+    def _on_measured(self, *_):
+        with unlocked():
+            self.bench.show_measured(self.measured.overlay())
+
+    def _on_busy(self, *_):
+        busy = self.measured.busy or self.families.busy
+        if busy and self._poll_callback is None:
+            self._poll_callback = pn.state.add_periodic_callback(self._poll_workers, period=POLL_MS)
+        elif not busy:
+            self._stop_polling()
+
+    def _poll_workers(self):
+        with unlocked():
+            for session in (self.measured, self.families):
+                if session.busy:
+                    session.poll()
+
+    def _stop_polling(self):
+        if self._poll_callback is not None:
+            self._poll_callback.stop()
+            self._poll_callback = None
+
+    def _on_messages(self):
+        s = self.state
+        say = lambda text: html.escape(translate_message(text, s.language, LABELS[s.language]))  # noqa: E731
+        self.error.object = say(s.error)
+        self.error.visible = bool(s.error)
+        self.warning.object = "<br>".join(say(w) for w in s.warnings)
+        self.warning.visible = bool(s.warnings)
+
+    def close(self):
+        """The session is closing: stop its workers and stop following them."""
+        self.measured.stop()
+        self.families.stop()
+        self._stop_polling()
+
+    def link_to(self, location):
+        """Keep the page's URL the link to this setup: every input's present value in its query.
+
+        The query is written once the inputs have held still for ``LINK_SETTLE_S``: a slider's drag then adds one
+        entry to the browser's history, not one per step, and its steps cost no round trip for the link.
+        """
+        document = pn.state.curdoc
+        pending = {}
+        last_change = 0.0
+
+        def write():
+            quiet = time.monotonic() - last_change
+            if quiet < LINK_SETTLE_S:
+                document.add_timeout_callback(write, 1000 * (LINK_SETTLE_S - quiet))
+                return
+            location.update_query(**pending)
+            pending.clear()
+
+        def update(*events):
+            nonlocal last_change
+            if not pending:
+                document.add_timeout_callback(write, 1000 * LINK_SETTLE_S)
+            pending.update({URL_FIELDS[event.name]: event.new for event in events})
+            last_change = time.monotonic()
+
+        self.state.param.watch(update, list(URL_FIELDS))
+        # Once loaded, or the page's own query (an old link's labels, say) would overwrite it.
+        pn.state.onload(
+            lambda: location.update_query(**{key: getattr(self.state, field) for field, key in URL_FIELDS.items()})
+        )
+
+    def __panel__(self):
+        bar = pn.Row(
+            self.fold,
+            self.header,
+            sizing_mode="stretch_width",
+            margin=0,
+            styles={"background": "#2f4f6f", "color": "white", "align-items": "center"},
+        )
+        main = pn.Column(
+            self.error,
+            self.warning,
+            self.lesson_panel,
+            self.bench,
+            self.measured_slot,
+            self.family_slot,
+            sizing_mode="stretch_width",
+        )
+        return pn.Column(
+            bar, pn.Row(self.sidebar, main, sizing_mode="stretch_width"), sizing_mode="stretch_width", margin=0
+        )
+
+
+def report_failure(exception):
+    """Panel's exception handler: log the traceback, tell the session's user, let every session go on."""
+    LOG.error("a callback of a session failed", exc_info=exception)
+    dashboard = _DASHBOARDS.get(pn.state.curdoc)
+    if dashboard is not None:
+        dashboard.state.error = (
+            f"Something went wrong on the server ({type(exception).__name__}); it has been "
+            "logged. The last good run stays: change a control or reload the page."
+        )
+
+
+def create_app(max_sessions):
+    """A new dashboard for one browser session, synced to its URL and cleaned up on close.
+
+    Past ``max_sessions`` open sessions a page is told that the bench is full.
+    """
+    pn.config.exception_handler = report_failure
+    if len(_DASHBOARDS) >= max_sessions:
+        language = (pn.state.session_args or {}).get("lang", [b"en"])[-1].decode("utf-8", "replace")
+        return pn.pane.Markdown(word("bench_full", language if language in LANGUAGES else "en", sessions=max_sessions))
+    # The link's values are checked like the inputs' before the first run, so that a link costs one run.
+    fields = {key: field for field, key in URL_FIELDS.items()}
+    link = {
+        fields[key]: values[-1].decode("utf-8", "replace")
+        for key, values in (pn.state.session_args or {}).items()
+        if key in fields and values
+    }
+    dashboard = Dashboard(state=BenchSession.from_link(link, names=URL_FIELDS))
+    document = pn.state.curdoc
+    _DASHBOARDS[document] = dashboard
+    ALIVE.add(dashboard)
+    if pn.state.location is not None:
+        dashboard.link_to(pn.state.location)
+    COLLECTOR.session_opened()
+    pn.state.onload(COLLECTOR.session_ready)
+    pn.state.on_session_destroyed(
+        lambda _context: (dashboard.close(), _DASHBOARDS.pop(document, None), COLLECTOR.session_closed())
+    )
+    return dashboard

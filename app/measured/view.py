@@ -1,0 +1,140 @@
+"""The measured-data card: upload a recording, map its columns, align it, read the metrics, fit the model."""
+
+import html
+
+import panel as pn
+import param
+
+from model.importer import MAX_BYTES
+
+from ..inputs import LABELS
+from ..texts import translate_message, word
+from ..widgets import number_input
+from .state import MeasuredSession
+
+# The upload widget is built only when a user opens the measured-data card, so its script must be on every page.
+pn.extension("filedropper")
+
+
+class MeasuredPanel(pn.viewable.Viewer):
+    """Upload a recording, map its columns, align it, read the metrics, fit the model to it."""
+
+    measured = param.ClassSelector(class_=MeasuredSession)
+    language = param.String(default="en")
+
+    def __init__(self, **params):
+        super().__init__(**params)
+        m = self.measured
+        self.dropper = pn.widgets.FileDropper(
+            accepted_filetypes=[".csv", ".txt"],
+            max_file_size=f"{MAX_BYTES // 2**20}MB",
+            multiple=False,
+            sizing_mode="stretch_width",
+        )
+        self.dropper.param.watch(self._on_upload, "value")
+        self.file = pn.pane.Str("", sizing_mode="stretch_width")
+        self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
+        self.mapping = pn.widgets.TextAreaInput.from_param(
+            m.param.mapping, height=70, description="Drehzahl T [U/min]=turbine_speed_rpm", sizing_mode="stretch_width"
+        )
+        self.remap = pn.widgets.Button(button_type="default")
+        self.remap.on_click(lambda _: m.remap())
+        self.offset = number_input(m.param.offset, "", 0.05, width=150)
+        self.align = pn.widgets.Button(button_type="default")
+        self.align.on_click(lambda _: m.auto_align())
+        self.table = pn.pane.DataFrame(None, sizing_mode="stretch_width", index=True)
+        self.fit_names = pn.widgets.MultiChoice.from_param(m.param.fit_names)
+        self.fit = pn.widgets.Button(button_type="primary")
+        self.fit.on_click(lambda _: m.start_fit())
+        self.cancel = pn.widgets.Button(button_type="warning")
+        self.cancel.on_click(lambda _: m.cancel_fit())
+        self.apply = pn.widgets.Button(button_type="success", disabled=True)
+        self.apply.on_click(lambda _: m.apply_fit())
+        self.progress = pn.indicators.Progress(active=False, value=-1, width=200, visible=False)
+        self.fit_text = pn.pane.Str("", sizing_mode="stretch_width")
+        self.card = pn.Card(
+            self.dropper,
+            self.file,
+            self.error,
+            pn.Row(self.mapping, self.remap),
+            pn.Row(self.offset, self.align),
+            self.table,
+            pn.Row(self.fit_names, self.fit, self.cancel, self.apply),
+            self.progress,
+            self.fit_text,
+            collapsed=False,
+            sizing_mode="stretch_width",
+        )
+        m.param.watch(self._on_recording, ["report", "filename", "reading"])
+        m.param.watch(self._on_error, "error")
+        m.param.watch(self._on_table, "table")
+        m.param.watch(self._on_fit, ["fit_status", "fit_evaluations", "fit_message"])
+        self.relabel()
+
+    @param.depends("language", watch=True)
+    def relabel(self):
+        say = lambda key, **values: word(key, self.language, **values)  # noqa: E731
+        self.card.title = say("measured_title")
+        self.dropper.name = say("measured_recording")
+        self.mapping.name = say("measured_mapping")
+        self.remap.name = say("measured_apply_mapping")
+        self.offset.name = say("measured_offset")
+        self.align.name = say("measured_align")
+        self.fit_names.name = say("measured_fit_names")
+        self.fit.name = say("measured_fit")
+        self.cancel.name = say("measured_cancel")
+        self.apply.name = say("measured_apply")
+        self._on_recording()
+        self._on_error()
+        self._on_fit()
+
+    def _on_upload(self, event):
+        for filename, data in (event.new or {}).items():
+            self.measured.load(filename, data if isinstance(data, bytes) else str(data).encode("utf-8"))
+
+    def _on_recording(self, *_):
+        m = self.measured
+        if m.reading:
+            text = word("measured_reading", self.language, name=m.reading)
+        elif m.filename:
+            text = f"{m.filename}\n" + "\n".join(m.report)
+        else:
+            text = word("measured_none", self.language, megabytes=MAX_BYTES // 2**20)
+        # Panel's Str pane (1.9.6 and later) escapes its text: names from the upload are shown as typed.
+        self.file.object = text
+
+    def _on_error(self, *_):
+        self.error.object = html.escape(translate_message(self.measured.error, self.language, LABELS[self.language]))
+        self.error.visible = bool(self.measured.error)
+
+    def _on_table(self, *_):
+        import pandas as pd
+
+        rows = {
+            channel: {"RMSE": row["rmse"], "max error": row["max_error"], "R²": row["r2"], "samples": row["samples"]}
+            for channel, row in self.measured.table.items()
+        }
+        self.table.object = pd.DataFrame.from_dict(rows, orient="index") if rows else None
+
+    def _on_fit(self, *_):
+        m = self.measured
+        running = m.fit_status == "running"
+        self.progress.visible = self.progress.active = running
+        self.apply.disabled = m.fit_status != "done"
+        if running:
+            self.fit_text.object = word("measured_fitting", self.language, count=m.fit_evaluations)
+        elif m.fit_status == "done":
+            result = m.fit_result
+            was = word("measured_was", self.language)
+            lines = [
+                f"{line}   ({was} {result.initial[name]:.6g})"
+                for name, line in zip(result.values, result.lines(), strict=True)
+            ]
+            lines += [word("measured_rmse", self.language)]
+            lines += [f"  {c}: {result.before[c]['rmse']:.4g} -> {row['rmse']:.4g}" for c, row in result.after.items()]
+            self.fit_text.object = "\n".join(lines)
+        else:
+            self.fit_text.object = m.fit_message
+
+    def __panel__(self):
+        return self.card
