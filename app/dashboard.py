@@ -8,10 +8,10 @@ import weakref
 
 import panel as pn
 import param
-from panel.io import unlocked
 
 from .bench.state import BenchSession
 from .bench.view import BenchView
+from .compat import sent_together
 from .families.state import Families
 from .families.view import FamilyPanel
 from .inputs import INPUTS, LABELS
@@ -92,9 +92,9 @@ class Dashboard(pn.viewable.Viewer):
         self._on_messages()
 
     def _on_state(self, *events):
-        # One watcher and one unlocked block, so that a change reaches the browser as one message.
+        # One watcher and one sent_together block, so that a change reaches the browser as one message.
         changed = {event.name for event in events}
-        with unlocked():
+        with sent_together():
             if "revision" in changed:
                 self.bench.publish()
             if "hold" in changed:
@@ -127,7 +127,7 @@ class Dashboard(pn.viewable.Viewer):
                 panel.language = language
 
     def _on_phases(self, *_):
-        with unlocked():
+        with sent_together():
             self.bench.show_phases(self.lesson.phases)
 
     def _show_measured_panel(self, *_):
@@ -137,7 +137,7 @@ class Dashboard(pn.viewable.Viewer):
         self.family_slot.objects = [FamilyPanel(families=self.families, language=self.state.language)]
 
     def _on_measured(self, *_):
-        with unlocked():
+        with sent_together():
             self.bench.show_measured(self.measured.overlay())
 
     def _on_busy(self, *_):
@@ -148,7 +148,7 @@ class Dashboard(pn.viewable.Viewer):
             self._stop_polling()
 
     def _poll_workers(self):
-        with unlocked():
+        with sent_together():
             for session in (self.measured, self.families):
                 if session.busy:
                     session.poll()

@@ -6,6 +6,7 @@ import panel as pn
 import param
 
 from .bench.state import BenchSession
+from .compat import answer_after
 from .inputs import INPUTS
 from .texts import word
 
@@ -18,7 +19,8 @@ not shown."""
 
 
 ANSWER_AFTER_ACK_MS = 3
-"""How long the server waits before handling a typed change [ms] (Panel's default: 50 ms, to merge bursts).
+"""How long the server waits before handling a typed change [ms] (Panel's default, to merge bursts: 50 ms in
+Panel 1.9, 20 ms in 1.11).
 
 Not 0: Bokeh acknowledges each change the page sends, and with no wait Panel handles the change between the
 frames of that acknowledgement, which holds the websocket's write lock; the answer then finds the lock taken
@@ -26,26 +28,23 @@ and Panel sends it 10 ms later.  The acknowledgement was written 0.3-2.5 ms afte
 (timestamped on this machine)."""
 
 
+@answer_after(ANSWER_AFTER_ACK_MS)
 class NumberInput(pn.widgets.FloatInput):
     """A typed number, sent (nearly) at once: see ANSWER_AFTER_ACK_MS."""
 
-    _debounce = ANSWER_AFTER_ACK_MS
 
-
+@answer_after(ANSWER_AFTER_ACK_MS)
 class Choice(pn.widgets.Select):
     """A select whose choice is sent (nearly) at once: see ANSWER_AFTER_ACK_MS."""
 
-    _debounce = ANSWER_AFTER_ACK_MS
 
-
+@answer_after(10)
 class Slider(pn.widgets.FloatSlider):
     """A slider whose value is sent as it is dragged, not only on release.
 
-    Panel merges the changes that reach the server within ``_debounce`` ms into the latest, so values
+    Panel merges the changes that reach the server within its wait (10 ms here) into the latest, so values
     that queued while a run was being computed cost one run.
     """
-
-    _debounce = 10
 
 
 def number_input(parameter, label, step, **options):

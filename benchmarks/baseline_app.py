@@ -14,11 +14,14 @@ import panel as pn
 from bokeh.models import ColumnDataSource
 from bokeh.plotting import figure
 
+from app.compat import answer_after
+
 TIMES = np.linspace(0.0, 6.0, 601)
 
 
+@answer_after(0)
 class NumberInput(pn.widgets.FloatInput):
-    _debounce = 0
+    """Sent at once, as the dashboard's inputs are."""
 
 
 def create_app():

@@ -49,6 +49,7 @@ from playwright.sync_api import sync_playwright
 from tornado.ioloop import IOLoop
 
 import app.dashboard  # noqa: F401  (registers the dashboard's Bokeh models, so that bokeh.client can read its pages)
+from app.compat import client_stream, run_until_closed
 
 # bokeh.client formats every message it receives, and every value it applies, for a debug log whether or not
 # the log is on (f-strings in bokeh.client.connection and HasProps.set_from_json): printing every array of a
@@ -297,11 +298,11 @@ class Student:
             return
         self.record.opens.append(time.perf_counter() - start)
         # A browser sends at once; bokeh.client's socket would hold small messages back for Nagle's algorithm.
-        self.session._connection._socket._socket.stream.set_nodelay(True)
+        client_stream(self.session).set_nodelay(True)
         self.record.opened()
         self.record.arrive()
         loop.add_callback(self.script)
-        self.session._connection.loop_until_closed()  # bokeh.client's loop: runs until the socket closes
+        run_until_closed(self.session)
         self.record.closed()
 
     async def script(self):
@@ -602,7 +603,7 @@ def change_cpu(url, pids, set_value, count):
     The clock ticks in 10 ms, so the mean of many is the figure, not their median.
     """
     session = pull_session(url=url, io_loop=IOLoop())
-    session._connection._socket._socket.stream.set_nodelay(True)
+    client_stream(session).set_nodelay(True)
     document = session.document
     document.callbacks.send_event(DocumentReady())
     costs = []

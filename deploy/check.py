@@ -38,6 +38,7 @@ import ssl
 import sys
 import urllib.parse
 from collections import Counter
+from contextlib import nullcontext
 from pathlib import Path
 
 from bokeh.client import pull_session
@@ -81,7 +82,10 @@ class Target:
         self.path = parts.path.rstrip("/") + "/"
         self.url = f"{self.origin}{self.path}"
         self.ws_url = f"{'wss' if self.tls else 'ws'}://{parts.netloc}{self.path}ws"
-        self.ssl_context = ssl._create_unverified_context() if insecure else ssl.create_default_context()
+        self.ssl_context = ssl.create_default_context()
+        if insecure:
+            self.ssl_context.check_hostname = False
+            self.ssl_context.verify_mode = ssl.CERT_NONE
         self.connect_host = self.host
         self.sources = [None]
         if distinct_clients and sys.platform.startswith("linux"):
@@ -256,16 +260,21 @@ def check_pull_sessions(target, count):
     except Exception as error:  # noqa: BLE001
         report("pull-session", False, f"cannot import the dashboard's models (app.dashboard): {error!r}")
         return
+    from app.compat import certificates_unchecked  # on the path register_models set
+
     io_loop = IOLoop(make_current=False)
     counts, errors = [], []
+    # pull_session takes no TLS options of its own.
+    trusting = certificates_unchecked() if target.ssl_context.verify_mode == ssl.CERT_NONE else nullcontext()
     try:
-        for _ in range(count):
-            try:
-                with pull_session(url=target.url, io_loop=io_loop) as session:
-                    document = session.document
-                    counts.append((len(document.roots), len(document.models)))
-            except Exception as error:  # noqa: BLE001
-                errors.append(repr(error))
+        with trusting:
+            for _ in range(count):
+                try:
+                    with pull_session(url=target.url, io_loop=io_loop) as session:
+                        document = session.document
+                        counts.append((len(document.roots), len(document.models)))
+                except Exception as error:  # noqa: BLE001
+                    errors.append(repr(error))
     finally:
         io_loop.close(all_fds=True)
     ok = not errors and len(counts) == count and all(roots > 0 and models > 10 for roots, models in counts)
@@ -377,9 +386,6 @@ def main(argv=None):
     parser.add_argument("--insecure", action="store_true", help="do not verify an https URL's certificate")
     args = parser.parse_args(argv)
     target = Target(args.url, not args.one_client_address, args.insecure)
-    if args.insecure:
-        # pull_session takes no TLS options; its websocket_connect falls back on these defaults.
-        HTTPRequest._DEFAULTS = {**HTTPRequest._DEFAULTS, "validate_cert": False}
     check_liveness(target)
     check_static(target)
     check_pull_sessions(target, args.sessions)

@@ -37,7 +37,6 @@ import math
 from typing import NamedTuple
 
 from bokeh.document import Document
-from bokeh.embed.util import standalone_docs_json
 from bokeh.models import (
     ColumnDataSource,
     CustomJSTransform,
@@ -431,5 +430,4 @@ def figures_spec(height=210):
     document = Document()
     for row in _Builder(height).rows():
         document.add_root(row)
-    [document_json] = standalone_docs_json([document]).values()
-    return json.dumps(document_json)
+    return json.dumps(document.to_json(deferred=False))

@@ -13,10 +13,10 @@ import param
 from bokeh.layouts import column
 from bokeh.models import ColumnDataSource, HoverTool, Legend
 from bokeh.plotting import figure
-from panel.io import unlocked
 
 from model.summary import BY_SUMMARY, SUMMARIES
 
+from ..compat import sent_together
 from ..inputs import BY_KEY
 from .state import SWEEP_RANGES, Families
 
@@ -190,7 +190,7 @@ class FamilyPanel(pn.viewable.Viewer):
 
     def _draw(self, *_):
         # One block, so that the page gets the change as one message.
-        with unlocked():
+        with sent_together():
             self.runs_source.data = self._runs_data()
             self._draw_summary()
             self._draw_pins()
@@ -199,7 +199,7 @@ class FamilyPanel(pn.viewable.Viewer):
     def _draw_summary(self, *_):
         f, summary = self.families, BY_SUMMARY[self.figure_choice.value]
         # Panel hands a widget's event over without the document's lock, which a change of a Bokeh model needs.
-        with unlocked():
+        with sent_together():
             self.summary_source.data = f.summary_points(summary.key)
             self.summary_plot.yaxis.axis_label = f"{summary.label[self.language]} [{summary.unit}]"
             self.summary_plot.xaxis.axis_label = (

@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 import pandas as pd
+import pytest
 from playwright.sync_api import expect
 
 from model import simulate
@@ -18,6 +19,7 @@ def rows(page):
     return page.evaluate(f"() => {LIVE}.data.time_s.length")
 
 
+@pytest.mark.smoke
 def test_page_loads_on_a_ready_default(dashboard):
     expect(dashboard.get_by_label("Mode")).to_have_value("Braking")
     options = dashboard.get_by_label("Mode").locator("option").all_inner_texts()
@@ -39,6 +41,7 @@ def test_page_loads_on_a_ready_default(dashboard):
     expect(dashboard.get_by_text("Motor on · clutch engaged · brake locked · plug intact")).to_be_visible()
 
 
+@pytest.mark.smoke
 def test_braking_play_streams_until_the_turbine_is_locked(dashboard):
     dashboard.get_by_label("Mode").select_option("Braking")
     dashboard.get_by_role("button", name="Play", exact=True).click()
@@ -54,6 +57,7 @@ def test_braking_play_streams_until_the_turbine_is_locked(dashboard):
     expect(dashboard.get_by_text("Playing", exact=False).first).to_be_visible()
 
 
+@pytest.mark.smoke
 def test_changing_the_fill_recomputes_the_curves(dashboard):
     before = column(dashboard, "turbine_torque_Nm")
     fill = dashboard.get_by_label("Oil fill [%]", exact=True)
@@ -69,6 +73,7 @@ def test_changing_the_fill_recomputes_the_curves(dashboard):
     assert ghost_column(dashboard, "turbine_torque_Nm")[-1] == before[-1], "the previous run stays as a ghost"
 
 
+@pytest.mark.smoke
 def test_bench_buttons_act_mid_run(dashboard):
     dashboard.get_by_label("Mode").select_option("Run-up")
     dashboard.wait_for_function(f"() => {LIVE}.data.time_s.length === 1001")
@@ -183,6 +188,7 @@ window.WebSocket = class extends NativeWebSocket {
 """
 
 
+@pytest.mark.smoke
 def test_a_change_reaches_the_browser_as_one_message(page, server):
     # One message, one repaint: a message per model may cost a repaint of every plot each.
     page.add_init_script(RECORD_PATCHES)
@@ -233,6 +239,7 @@ def test_the_relay_trips_the_motor_on_the_plots_and_the_schematic(page, server):
     expect(page.get_by_text("overload relay (class 10, set at 7.8 A) tripped", exact=False)).to_be_visible()
 
 
+@pytest.mark.smoke
 def test_dragging_a_slider_redraws_while_it_moves(dashboard):
     """The fill slider, held down and moved in steps: each step is redrawn before the mouse is released,
     the run at the end is the model's at the fill the box shows, and the drag is one entry of the history."""

@@ -2,6 +2,7 @@
 
 import re
 
+import pytest
 from playwright.sync_api import expect
 
 from tests.ui.conftest import named, wait_for_data
@@ -11,6 +12,7 @@ def _query(page):
     return page.evaluate("() => Object.fromEntries(new URLSearchParams(location.search))")
 
 
+@pytest.mark.smoke
 def test_a_french_link_shows_the_bench_in_french_and_the_switch_brings_english_back(page, server):
     page.set_default_timeout(20_000)
     page.goto(server + "?lang=fr&mode=braking")

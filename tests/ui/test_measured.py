@@ -29,6 +29,7 @@ def upload(page, name):
     page.locator("input[type=file]").first.set_input_files(str(ROOT / "assets" / name))
 
 
+@pytest.mark.smoke
 def test_upload_shows_overlay_and_metrics(dashboard):
     upload(dashboard, "synthetic-braking.csv")
     dashboard.wait_for_function(f"() => ({OVERLAY_ROWS})() === 551")

@@ -53,6 +53,7 @@ def _settled(page, element):
     pytest.fail("the plot's picture never settled")
 
 
+@pytest.mark.smoke
 def test_a_plot_below_the_view_is_built_once_scrolled_near_and_holds_its_place_till_then(browser, server):
     page = browser.new_page(viewport={"width": 1366, "height": 768})
     page.set_default_timeout(20_000)
@@ -124,6 +125,7 @@ def test_a_plot_out_of_view_waits_and_paints_the_present_run_once_scrolled_in(br
     page.close()
 
 
+@pytest.mark.smoke
 @pytest.mark.parametrize("query", ["", "?present=1"])
 def test_no_stylesheet_sets_what_bokeh_would_draw_with_and_a_plots_font_size_holds(browser, server, query):
     """The page has Bokeh skip its CSS variables and read a plot's font size once: both must be what

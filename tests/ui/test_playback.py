@@ -3,6 +3,7 @@
 import dataclasses
 
 import numpy as np
+import pytest
 
 from app.bench.state import scenario_for
 from model import simulate
@@ -87,6 +88,7 @@ def test_a_bench_button_mid_run_acts_exactly_at_its_time(dashboard):
     assert np.all(np.diff(turbine[times >= acted]) <= 0.0) and np.all(turbine[times >= acted + 0.3] == 0.0)
 
 
+@pytest.mark.smoke
 def test_a_live_change_mid_run_acts_exactly_at_the_browsers_time(dashboard):
     dashboard.get_by_label("Mode").select_option("Run-up")
     dashboard.wait_for_function(f"() => {LIVE}.data.time_s.length === 1001")

@@ -10,6 +10,7 @@ import base64
 import http.client
 import os
 
+import pytest
 from playwright.sync_api import expect
 
 from tests.test_importer import ROOT
@@ -38,6 +39,7 @@ def websocket_handshake(port, origin):
     return status
 
 
+@pytest.mark.smoke
 def test_a_websocket_from_another_site_is_refused(app_server):
     assert websocket_handshake(app_server.port, "http://evil.example") == 403
     assert websocket_handshake(app_server.port, f"http://localhost:{app_server.port}") != 403, "the page's own"

@@ -1,0 +1,73 @@
+"""The private parts of Panel, Bokeh and Tornado the project relies on, each behind one helper.
+
+Each has no public equivalent in the versions pyproject.toml allows.  tests/test_compat.py fails when one of
+the names below disappears or stops doing what the helper needs, so a new Panel or Bokeh breaks a test
+rather than, silently, the page's latency or the load test.  Panel and Bokeh are imported where they are
+used, so that importing this module imports neither.
+"""
+
+import contextlib
+
+
+def answer_after(milliseconds):
+    """Class decorator: a Panel component handles a change from the browser ``milliseconds`` after it arrives.
+
+    Panel waits before handling the first change of a burst, so that the changes that follow within the wait
+    are handled with it, by the private class attribute ``Syncable._debounce`` [ms] (50 in Panel 1.9, 20 in
+    1.11), which its comment invites subclasses to override; there is no public setting.
+    """
+
+    def decorate(component_class):
+        component_class._debounce = milliseconds
+        return component_class
+
+    return decorate
+
+
+@contextlib.contextmanager
+def sent_together():
+    """The changes made inside the block reach the browser as one message, sent at its end.
+
+    ``panel.io.unlocked``: exported by panel.io, described only in its API reference.  It also lets a change
+    be sent from a callback that Panel runs without the document's lock, such as a widget's watcher.
+    """
+    from panel.io import unlocked
+
+    with unlocked():
+        yield
+
+
+def client_stream(session):
+    """The Tornado ``IOStream`` under a ``bokeh.client`` session's websocket, e.g. to ``set_nodelay(True)``.
+
+    bokeh.client keeps its connection, its websocket wrapper and Tornado's websocket private, and Tornado's
+    websocket client its stream.
+    """
+    return session._connection._socket._socket.stream
+
+
+def run_until_closed(session):
+    """Run a ``bokeh.client`` session's IOLoop, handling the server's messages, until its websocket closes.
+
+    ``ClientSession._loop_until_closed`` is documented "for testing only", and calls this method of the
+    session's private connection.
+    """
+    session._connection.loop_until_closed()
+
+
+@contextlib.contextmanager
+def certificates_unchecked():
+    """Inside the block, a websocket opened without TLS options of its own accepts any certificate.
+
+    For ``bokeh.client.pull_session`` against a deployment with a self-signed certificate: pull_session takes
+    no TLS options, and Tornado's ``websocket_connect`` fills the request's missing options from the private
+    ``HTTPRequest._DEFAULTS``, not from the public ``AsyncHTTPClient.configure(defaults=...)``.
+    """
+    from tornado.httpclient import HTTPRequest
+
+    before = HTTPRequest._DEFAULTS
+    HTTPRequest._DEFAULTS = {**before, "validate_cert": False}
+    try:
+        yield
+    finally:
+        HTTPRequest._DEFAULTS = before
