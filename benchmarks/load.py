@@ -44,6 +44,7 @@ import numpy as np
 from bokeh.client import pull_session
 from bokeh.events import DocumentReady
 from bokeh.protocol.message import Message
+from panel.models.esm import DataEvent
 from playwright.async_api import async_playwright
 from playwright.sync_api import sync_playwright
 from tornado.ioloop import IOLoop
@@ -320,10 +321,10 @@ class Student:
         document.callbacks.send_event(DocumentReady())
         self.canvas = next(m for m in document.models if type(m).__name__.startswith("BenchCanvas"))
         self.fill = fill_box(document)
-        self.events = {name: asyncio.Event() for name in ("ack", "directive")}
-        for name, event in self.events.items():
-            self.canvas.on_change(name, lambda _attr, _old, _new, event=event: event.set())
-        self.canvas.on_change("hold", lambda _attr, _old, _new: asyncio.ensure_future(self.on_hold()))
+        self.events = {name: asyncio.Event() for name in ("answered", "directive")}
+        self.answered = 0
+        self.canvas.on_change("directive", lambda _attr, _old, _new: self.events["directive"].set())
+        self.canvas.on_event("esm_event", self.on_command)
         self.playing_since = None
         await self.phase.wait_for_all()
         await asyncio.sleep(self.random.uniform(0.0, PAUSE[1]))
@@ -340,7 +341,7 @@ class Student:
             await self.timed(self.set_fill())
             await self.pause(1.0)
             self.playing_since = None
-            await self.request("finished")
+            await self.request("finished", time=RUN_END)
             await self.pause()
             await self.timed(self.set_fill())
             await self.pause()
@@ -359,17 +360,26 @@ class Student:
             self.events[name].clear()
             await asyncio.wait_for(self.events[name].wait(), max(0.0, deadline - time.monotonic()))
 
+    def send(self, request):
+        """Send a request as the page does (``model.send_msg``, app/bench/protocol.py)."""
+        self.session.document.callbacks.send_event(DataEvent(model=self.canvas, data=request))
+
     async def request(self, kind, **fields):
+        """Send a request with an id, and wait for the server to answer it."""
         self.seq += 1
         seq = self.seq
-        self.canvas.request = {"seq": seq, "kind": kind, **fields}
-        await self.until(lambda: self.canvas.ack >= seq, "ack")
+        self.send({"kind": kind, "id": seq, **fields})
+        await self.until(lambda: self.answered >= seq, "answered")
 
-    async def on_hold(self):
-        status = "playing" if self.playing_since is not None else "finished"
-        time_now = self.playback_time() if self.playing_since is not None else RUN_END
-        self.seq += 1
-        self.canvas.request = {"seq": self.seq, "kind": "held", "status": status, "time": time_now}
+    def on_command(self, event):
+        command = event.data
+        if command["kind"] == "answered":
+            self.answered = max(self.answered, command["id"])
+            self.events["answered"].set()
+        elif command["kind"] == "hold":
+            status = "playing" if self.playing_since is not None else "finished"
+            time_now = self.playback_time() if self.playing_since is not None else RUN_END
+            self.send({"kind": "held", "status": status, "time": time_now})
 
     async def set_fill(self):
         self.fill.value = self.random.choice([fill for fill in FILLS if fill != self.fill.value])

@@ -9,13 +9,17 @@ import pytest
 
 from app import asset
 from app.bench.plots import figures_spec
+from app.bench.view import TABLES
 from app.inputs import INPUTS, LABELS
 from app.texts import BROWSER_WORDS, LANGUAGES, WORDS, translate_message
 from model import simulate
 from model.scenario import ACTIONS, BUILTIN_NAMES, load_scenario
 from model.simulator import _EVENT_LABELS
 
-SCRIPT = (Path(__file__).resolve().parents[1] / "app" / "bench" / "bench_view.js").read_text(encoding="utf-8")
+SCRIPT = "\n".join(
+    path.read_text(encoding="utf-8")
+    for path in sorted((Path(__file__).resolve().parents[1] / "app" / "bench" / "js").glob("*.js"))
+)
 FRENCH = BROWSER_WORDS["fr"]
 STRING = r'"((?:[^"\\]|\\.)*)"'
 
@@ -25,16 +29,10 @@ def _said_in_script():
     said = set()
     for match in re.finditer(rf"say\(\s*({STRING}(?:\s*\+\s*{STRING})*)", SCRIPT):
         said.add("".join(re.findall(STRING, match.group(1))))
-    # A table's labels follow its identifiers: every string, every second or every third.
-    for table, labels in (
-        ("STATUS_TEXT", slice(None)),
-        ("BENCH_ACTIONS", slice(1, None, 2)),
-        ("UNIT_LABELS", slice(1, None, 2)),
-        ("AXIS_LABELS", slice(1, None, 3)),
-    ):
-        body = re.search(rf"const {table} = (.*?);\n", SCRIPT, re.S).group(1)
-        said.update(re.findall(STRING, body)[labels])
-    said.update(re.findall(rf'\[{STRING}, "\w*", \(\) =>', SCRIPT))  # the buttons of the bar
+    # The tables the server sends, and the words of the axes that carry a unit.
+    said.update(TABLES.actions.values(), TABLES.statuses.values(), TABLES.units.values())
+    said.update({"speed", "torque"})
+    said.update(re.findall(rf"\[{STRING}, \"\w*\", on\.\w+\]", SCRIPT))  # the buttons of the bar
     return said - {"rad/s", "N·m", "daN·m"}
 
 

@@ -34,6 +34,7 @@ from model.steady import characteristic
 
 from ..inputs import BY_KEY, INPUTS, PARAMETER_INPUTS, is_number
 from ..texts import MANUAL
+from .protocol import BENCH_ACTIONS, STATUSES
 
 MANUAL_DURATION = 600.0
 """Longest manual session [s]."""
@@ -42,8 +43,6 @@ MANUAL_HORIZON = 60.0
 CHECKPOINT_INTERVAL = 10.0
 """Simulated time [s] between the checkpoints of a manual run, so that acting costs at most this much."""
 SAMPLE_INTERVAL = {"scripted": 0.01, MANUAL: 0.05}
-STATUSES = ("ready", "playing", "paused", "finished")
-BENCH_ACTIONS = ("motor_on", "motor_off", "clutch_engage", "clutch_release", "brake_lock", "brake_release")
 CHARACTERISTIC_SPEED_RPM = 1000.0
 """Pump speed of the published characteristic; the steady torque scales with the pump speed squared."""
 

@@ -1,10 +1,9 @@
 """The bench on the page: playback, schematic and figures, drawn and played by the browser.
 
-``BenchCanvas`` is the wire: a Panel ``JSComponent`` whose parameters are
-what the server and the browser (``bench_view.js``) tell each other.
-``BenchView`` connects it to a ``BenchSession``: it publishes each run once
-(the rows after ``keep``, the events, the characteristic) and
-hands the browser's requests to the session.
+``BenchCanvas`` is the wire: a Panel ``JSComponent`` whose parameters are what the page shows, and whose
+messages are what the server and the browser code (``js/``, bundled in ``dist/bench.js``) tell each other
+(``protocol``).  ``BenchView`` connects it to a ``BenchSession``: it publishes each run once (the rows after
+``keep``, the events, the characteristic) and hands the page's requests to the session.
 """
 
 from pathlib import Path
@@ -20,37 +19,58 @@ from model import ModelInputError
 from .. import asset
 from ..inputs import BY_KEY
 from ..texts import BROWSER_WORDS
-from .plots import BENCH_STATE, PLOTTED, PRESENTED, PRESENTED_ELSE, SENT, event_data, figures_spec, run_data
+from . import protocol
+from .plots import (
+    BENCH_STATE,
+    PLOTTED,
+    PRESENTED,
+    PRESENTED_ELSE,
+    SENT,
+    UNIT_LABELS,
+    event_data,
+    figures_spec,
+    run_data,
+)
 from .state import CHARACTERISTIC_SPEED_RPM, BenchSession
+
+HERE = Path(__file__).parent
+ACTION_WORDS = {
+    "motor_on": "Motor on",
+    "motor_off": "Motor off",
+    "clutch_engage": "Clutch engage",
+    "clutch_release": "Clutch release",
+    "brake_lock": "Brake lock",
+    "brake_release": "Brake release",
+}
+STATUS_WORDS = {"ready": "Ready", "playing": "Playing", "paused": "Paused", "finished": "Finished"}
+TABLES = protocol.Tables(actions=ACTION_WORDS, statuses=STATUS_WORDS, units=UNIT_LABELS, columns=list(SENT))
 
 
 class BenchCanvas(JSComponent):
-    """What the server and the browser say to each other about the bench on this page."""
+    """What the page shows of the bench, and the messages about it (``protocol``)."""
 
     spec = param.String(doc="The figures as Bokeh JSON (app/bench/plots.py), the same for every page.")
     schematic = param.String(doc="The bench of Fig. 4 as SVG text.")
+    tables = param.Dict(default=protocol.as_message(TABLES), constant=True, doc="protocol.Tables.")
     run = param.ClassSelector(class_=ColumnDataSource, doc="The run's rows after directive['keep'], packed.")
-    columns = param.List(default=list(SENT), doc="The columns ``run`` packs, in its order.")
     run_events = param.ClassSelector(class_=ColumnDataSource, doc="The run's bench events, the bench after each.")
     measured = param.ClassSelector(class_=ColumnDataSource, doc="A measured recording, aligned.")
     characteristic = param.ClassSelector(class_=ColumnDataSource, doc="Steady torque against slip.")
-    directive = param.Dict(default={}, doc="How to show the run now published (revision, keep, status, ...).")
-    hold = param.Integer(default=0, doc="Increments to ask the browser to hold and report its time.")
-    ack = param.Integer(default=0, doc="The last request handled.")
-    request = param.Dict(default={}, doc="The browser's request: kind, seq, time, ...")
+    directive = param.Dict(default={}, doc="How to show the run now published (protocol.RunDirective).")
     speed = param.Number(default=1.0, doc="Playback speed [x real time].")
     units = param.Dict(default={"speed": "rpm", "torque": "N m"})
     present = param.List(default=[], doc="The plots a projector shows: large fonts, thick lines; empty: off.")
-    cue = param.Dict(default={"seq": 0}, doc="Play until a time: {seq, until, restart} (BenchSession.cue).")
     phases = param.Dict(default={"start_s": [], "end_s": [], "label": []}, doc="A lesson's phases, shaded.")
     words = param.Dict(default={}, doc="The page's words in its language, keyed by their English (texts.py).")
 
-    _esm = Path(__file__).with_name("bench_view.js")
-    # Plain JavaScript, so its own bundle: the page imports it by URL (and caches it) instead of compiling it
-    # with Sucrase on every load.
-    _bundle = _esm
-    # Panel holds a browser's change back 50 ms by default to merge bursts; a request waits for its answer anyway.
-    _debounce = 0
+    # The sources (js/), bundled by esbuild into one module that the page imports by URL (and caches) instead
+    # of compiling it on every load; `npm run build` writes it, and a test keeps it equal to its sources.
+    _esm = HERE / "js" / "index.js"
+    _bundle = HERE / "dist" / "bench.js"
+
+    def send(self, command):
+        """Send a ``protocol`` command (``Hold``, ``Cue``, ``Answered``) to the page."""
+        self._send_msg(protocol.as_message(command))
 
     def sources(self):
         return (self.run, self.run_events, self.measured, self.characteristic)
@@ -83,7 +103,7 @@ class BenchView(pn.viewable.Viewer):
         )
         self._characteristic_key = None
         self._characteristic_names = ()
-        self.canvas.param.watch(self._on_request, "request")
+        self.canvas.on_msg(self._on_request)
         self.publish()
         self.set_speed()
         self.set_units()
@@ -96,12 +116,7 @@ class BenchView(pn.viewable.Viewer):
         run = s.run
         keep = s.keep_until
         first = 0 if keep is None else int(np.searchsorted(run["time_s"], keep + 1e-9, side="right"))
-        # One buffer, not one per column: each buffer is a websocket frame of its own, and each frame costs the
-        # server a write and the page a message to decode.
-        columns = run_data(run)
-        canvas.run.data = {
-            "packed": np.concatenate([np.asarray(columns[name][first:], dtype=float) for name in canvas.columns])
-        }
+        canvas.run.data = {"packed": protocol.pack_run(run_data(run), TABLES.columns, first)}
         canvas.run_events.data = event_data(run.events)
         params = run.parameters
         key = (params["fill"], params["L"], params["characteristic"])
@@ -113,28 +128,30 @@ class BenchView(pn.viewable.Viewer):
             canvas.characteristic.data = {
                 name: curves[name].tolist() for name in ("slip", "torque_Nm", "compared_torque_Nm")
             }
-        canvas.directive = {
-            "revision": s.revision,
-            "keep": keep,
-            "status": s.status,
-            "time": s.time,
-            "ghost": s.ghost,
-            "end": s.end_time,
-            "manual": s.is_manual,
-            "title": s.scenario.title,
-            "user_actions": s.user_actions,
-            "plug_temperature": s.plug_temperature,
-            "brake_setting": params["brake_torque"],
-            "characteristic_speed": CHARACTERISTIC_SPEED_RPM,
-            "characteristic_names": self._named_characteristics(),
-            "initial": {name: s.initial_bench[name] for name in BENCH_STATE},
-        }
+        directive = protocol.RunDirective(
+            revision=s.revision,
+            keep=keep,
+            status=s.status,
+            time=s.time,
+            ghost=s.ghost,
+            end=s.end_time,
+            manual=s.is_manual,
+            title=s.scenario.title,
+            user_actions=s.user_actions,
+            plug_temperature=s.plug_temperature,
+            brake_setting=params["brake_torque"],
+            characteristic_speed=CHARACTERISTIC_SPEED_RPM,
+            characteristic_names=self._named_characteristics(),
+            initial={name: s.initial_bench[name] for name in BENCH_STATE},
+        )
+        canvas.directive = protocol.as_message(directive)
 
     def ask_hold(self):
-        self.canvas.hold = self.state.hold
+        self.canvas.send(protocol.Hold())
 
     def set_cue(self):
-        self.canvas.cue = self.state.cue
+        cue = self.state.cue
+        self.canvas.send(protocol.Cue(until=cue["until"], restart=cue["restart"]))
 
     def _named_characteristics(self):
         return [BY_KEY["characteristic"].choices[name][self.state.language] for name in self._characteristic_names]
@@ -168,35 +185,34 @@ class BenchView(pn.viewable.Viewer):
         self.canvas.measured.data = run_data(columns, columns=PLOTTED)
 
     def _on_request(self, event):
-        request = event.new or {}
+        data = event.data
         with pn.io.unlocked():
             try:
-                self._dispatch(request)
+                self._dispatch(protocol.parse_request(data))
             except ModelInputError as error:
                 self.state.error = str(error)
-            seq = request.get("seq")
-            if isinstance(seq, int) and not isinstance(seq, bool):
-                self.canvas.ack = seq
+            # After whatever run it made: the page lets a reveal it held for this request go on.
+            request_id = data.get("id") if isinstance(data, dict) else None
+            if isinstance(request_id, int) and not isinstance(request_id, bool):
+                self.canvas.send(protocol.Answered(request_id))
 
     def _dispatch(self, request):
         s = self.state
-        kind, time = request.get("kind"), request.get("time")
-        if kind == "play":
-            s.play(time)
-        elif kind == "pause":
-            s.pause(time)
-        elif kind == "reset":
-            s.reset()
-        elif kind == "finished":
-            s.finish()
-        elif kind == "act":
-            s.act(request.get("action"), time)
-        elif kind == "extend":
-            s.extend(time)
-        elif kind == "held":
-            s.held(request.get("status"), time)
-        else:
-            raise ModelInputError(f"unknown request {kind!r} from the page")
+        match request:
+            case protocol.Play(time=time):
+                s.play(time)
+            case protocol.Pause(time=time):
+                s.pause(time)
+            case protocol.Reset():
+                s.reset()
+            case protocol.Finished():
+                s.finish()
+            case protocol.Act(action=action, time=time):
+                s.act(action, time)
+            case protocol.Extend(time=time):
+                s.extend(time)
+            case protocol.Held(status=status, time=time):
+                s.held(status, time)
 
     def __panel__(self):
         return self.canvas

@@ -1,0 +1,178 @@
+// @ts-check
+// The page's own Bokeh document of figures, built from the server's JSON (app/bench/plots.py) and never
+// synced: revealing the run frame by frame sends the server nothing.  This module finds the models the page
+// drives by their names (plots.py's docstring lists them) and sets what a run, a unit or the projector
+// changes on them; the views are built by rows.js.
+
+import {axisRanges} from "./ranges.js";
+
+/** @typedef {any} Model  a BokehJS model (the page reads and sets its documented properties) */
+/** @typedef {import("./buffers.js").Shown} Shown */
+
+const PRESENTED_FONTS = {title: ["20px", "13px"], label: ["18px", "13px"], ticks: ["16px", "11px"]};
+/** The axes whose labels carry a unit: [word of the quantity, unit kind]. */
+export const AXIS_UNITS = {"speeds-axis": ["speed", "speed"], "torques-axis": ["torque", "torque"],
+  "characteristic-axis": ["torque", "torque"]};
+
+export class Figures {
+  /** @param {string} spec  the figures as the JSON of a Bokeh document */
+  constructor(spec) {
+    const {Document} = window.Bokeh.require("document");
+    /** @type {Model} */
+    this.doc = Document.from_json(JSON.parse(spec));
+    const models = [...this.doc.all_models];
+    /** @param {string} name */
+    const named = (name) => this.doc.get_model_by_name(name);
+    this.named = named;
+    this.runFigures = models.filter((m) => m.type === "Figure" && m.name !== "characteristic");
+    this.characteristic = named("characteristic");
+    this.energy = named("energy");
+    // What each played figure draws from: a run plot its live and ghost sources, the energy plot its own.
+    /** @type {Map<Model, Model[]>} */
+    this.played = new Map(this.runFigures.map((figure) => [figure, figure === this.energy ? [named("energy_live")] :
+      [named(`live-${figure.name}`), named(`ghost-${figure.name}`)]]));
+    this.liveSources = new Set([...this.played.values()].map(([live]) => live));
+    this.ghostSources = new Set([...this.played.values()].flatMap(([, ghost]) => (ghost ? [ghost] : [])));
+    /** @type {Map<Model, string[]>} */
+    this.columns = new Map([...this.played.values()].flat().map((source) => [source, Object.keys(source.data)]));
+    this.measured = named("measured");
+    this.events = named("events");
+    this.plug = named("plug_limit");
+    this.curve = named("characteristic_curve");
+    this.point = named("operating_point");
+    this.phases = named("phases");
+    this.timeRange = named("time_range");
+    this.energyRange = named("energy_time_range");
+    this.scaled = models.filter((m) => m.type === "GlyphRenderer" && m.tags.length > 0);
+    this.legends = models.filter((m) => m.type === "Legend");
+    this.measuredLegend = models.filter((m) => m.type === "LegendItem" && (m.name ?? "").endsWith("-measured"));
+    this.measuredRenderers = models.filter((m) => m.type === "GlyphRenderer" && m.data_source === this.measured);
+  }
+
+  /**
+   * Scale each line of a unit kind to its unit, and name the unit on its axis.
+   * @param {Record<string, string>} units  unit kind -> unit identifier
+   * @param {(kind: string, unit: string) => string} axisLabel
+   */
+  setUnits(units, axisLabel) {
+    for (const renderer of this.scaled) {
+      const kind = renderer.tags[0];
+      const glyph = renderer.glyph;
+      glyph.y = {field: glyph.y.field, transform: this.named(`${kind}:${units[kind]}`)};
+    }
+    for (const [name, [quantity, kind]] of Object.entries(AXIS_UNITS)) {
+      this.named(name).axis_label = axisLabel(quantity, units[kind]);
+    }
+  }
+
+  /**
+   * For a projector: only the plots `shown` (none: every plot, as on a desk), large type, thick lines.
+   * Returns the figures shown again.
+   * @param {string[]} shown
+   */
+  setPresentation(shown) {
+    const on = shown.length > 0;
+    const [title, label, ticks] = Object.values(PRESENTED_FONTS).map(([big, small]) => (on ? big : small));
+    const shownAgain = [];
+    for (const figure of [...this.runFigures, this.characteristic]) {
+      if (figure === this.energy) continue;  // its own button
+      const visible = !on || shown.includes(figure.name);
+      if (visible && !figure.visible) shownAgain.push(figure);
+      this.show(figure, visible);
+      figure.title.text_font_size = title;
+      for (const axis of [...figure.left, ...figure.below, ...figure.right]) {
+        axis.axis_label_text_font_size = label;
+        axis.major_label_text_font_size = ticks;
+        axis.axis_line_width = on ? 2 : 1;
+      }
+      for (const renderer of figure.renderers) {
+        if (renderer.glyph.type === "Line" && this.liveSources.has(renderer.data_source)) {
+          renderer.glyph.line_width = on ? 4 : 2;
+        }
+      }
+    }
+    return shownAgain;
+  }
+
+  /**
+   * Show or hide a figure with its legend.
+   * @param {Model} figure
+   * @param {boolean} visible
+   */
+  show(figure, visible) {
+    figure.visible = visible;
+    this.named(`${figure.name}-legend-html`).visible = visible;
+  }
+
+  /**
+   * Set each shown figure's y axes to span its lines (ranges.js), in the units shown.
+   * @param {(source: Model) => Shown | null} shownOf  what a played source shows (null: it is not played)
+   */
+  fitRanges(shownOf) {
+    for (const figure of this.runFigures) {
+      if (!figure.visible) continue;  // set when it is shown
+      const lines = [];
+      for (const renderer of figure.renderers) {
+        const field = renderer.glyph?.y?.field;
+        if (field === undefined || !renderer.visible) continue;
+        const source = renderer.data_source;
+        const played = shownOf(source);
+        const values = (played === null ? source.data : played.rows)[field] ?? [];
+        // The whole run, but the ghost only as it was shown.
+        const end = played !== null && this.ghostSources.has(source) ? played.count : values.length;
+        const factor = renderer.glyph.y.transform ? renderer.glyph.y.transform.compute(1) : 1;
+        lines.push({axis: renderer.y_range_name, values, end, factor});
+      }
+      for (const [axis, range] of axisRanges(lines, figure.tags.includes("from-zero"))) {
+        const extra = figure.extra_y_ranges;
+        (axis === "default" ? figure.y_range : extra.get?.(axis) ?? extra[axis]).setv(range);
+      }
+    }
+  }
+
+  /**
+   * Mark the run's events shown so far on every run plot; not when they are the ones marked already (five
+   * renderers to fill again).
+   * @param {number[]} times
+   * @param {string[]} labels
+   */
+  markEvents(times, labels) {
+    const shown = this.events.data;
+    if (times.length === shown.time_s.length &&
+        times.every((time, index) => time === shown.time_s[index] && labels[index] === shown.label[index])) return;
+    this.events.data = {time_s: times, label: labels};
+  }
+
+  /**
+   * Overlay a measured recording (the schema's columns, aligned), or clear it with empty columns.  Its dots
+   * join the figures with the first recording (plots.py keeps them off): under the live lines.
+   * @param {Record<string, ArrayLike<number>>} data
+   */
+  showMeasured(data) {
+    this.measured.data = {...data};
+    const any = (data.time_s?.length ?? 0) > 0;
+    for (const item of this.measuredLegend) {
+      item.visible = any;
+      const figure = this.named(item.name.replace(/-measured$/, ""));
+      if (!any || figure.renderers.includes(item.renderers[0])) continue;
+      const at = figure.renderers.findIndex((/** @type {Model} */ r) => this.liveSources.has(r.data_source));
+      figure.renderers = [...figure.renderers.slice(0, at), ...item.renderers, ...figure.renderers.slice(at)];
+    }
+    for (const renderer of this.measuredRenderers) renderer.visible = any;
+  }
+
+  /** @param {number} temperature  the fusible plug's melting point [°C] */
+  setPlugLimit(temperature) {
+    if (this.plug.data.oil_temperature_C[0] !== temperature) {
+      this.plug.data = {time_s: [0, 1e6], oil_temperature_C: [temperature, temperature]};
+    }
+  }
+
+  /**
+   * The energy plot has a time axis of its own, which follows the others only while it is shown, so that a
+   * hidden plot has nothing to redraw.
+   */
+  followTime() {
+    if (this.energy.visible) this.energyRange.setv({start: this.timeRange.start, end: this.timeRange.end});
+  }
+}

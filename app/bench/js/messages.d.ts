@@ -1,0 +1,97 @@
+// Written by app/bench/protocol.py (typescript()); a test keeps it equal. Do not edit.
+
+export type Status = "ready" | "playing" | "paused" | "finished";
+export type Action = "motor_on" | "motor_off" | "clutch_engage" | "clutch_release" | "brake_lock" | "brake_release";
+
+/** The page plays from ``time`` [s]. */
+export interface Play {
+  kind: "play";
+  time: number;
+  id?: number | null;
+}
+
+/** The page paused at ``time`` [s]. */
+export interface Pause {
+  kind: "pause";
+  time: number;
+}
+
+/** The page went back to t = 0. */
+export interface Reset {
+  kind: "reset";
+}
+
+/** The page played the run to its end, ``time`` [s]. */
+export interface Finished {
+  kind: "finished";
+  time: number;
+}
+
+/** A bench button pressed at playback time ``time`` [s]. */
+export interface Act {
+  kind: "act";
+  action: Action;
+  time: number;
+  id?: number | null;
+}
+
+/** A manual run's playback at ``time`` [s] nears the end of what was computed. */
+export interface Extend {
+  kind: "extend";
+  time: number;
+}
+
+/** The page holds its reveal at ``time`` [s], as ``Hold`` asked, in playback ``status``. */
+export interface Held {
+  kind: "held";
+  status: Status;
+  time: number;
+  id?: number | null;
+}
+
+/** Hold the reveal where it is and tell the time (``Held``): changes wait to act there. */
+export interface Hold {
+  kind: "hold";
+}
+
+/** Play, from the start if ``restart``, and pause at ``until`` [s] (None: the end). */
+export interface Cue {
+  until: number | null;
+  restart: boolean;
+  kind: "cue";
+}
+
+/** The request ``id`` has been handled, and any run it made published. */
+export interface Answered {
+  id: number;
+  kind: "answered";
+}
+
+/** How to show the run now published (``BenchCanvas.directive``). */
+export interface RunDirective {
+  revision: number;
+  keep: number | null;
+  status: Status;
+  time: number;
+  ghost: boolean;
+  end: number;
+  manual: boolean;
+  title: string;
+  user_actions: number;
+  plug_temperature: number;
+  brake_setting: number;
+  characteristic_speed: number;
+  characteristic_names: string[];
+  initial: Record<string, number>;
+}
+
+/** What the page's identifiers are called, in English (``BenchCanvas.tables``); ``words`` translates them. */
+export interface Tables {
+  actions: Record<Action, string>;
+  statuses: Record<Status, string>;
+  units: Record<string, string>;
+  columns: string[];
+}
+
+export type Request = Play | Pause | Reset | Finished | Act | Extend | Held;
+export type Command = Hold | Cue | Answered;
