@@ -36,7 +36,18 @@ _table_loss_coefficient = jit(characteristic.table_loss_coefficient)
 
 
 def layout(names):
-    """Each name's position in ``names``, as attributes: ``layout(("a", "b")).b == 1``."""
+    """Each name's position in ``names``, as attributes: ``layout(("a", "b")).b == 1``.
+
+    Parameters
+    ----------
+    names : sequence of str
+        Names, each a valid identifier.
+
+    Returns
+    -------
+    tuple
+        A named tuple of the positions 0, 1, ...
+    """
     return collections.namedtuple("Layout", names)(*range(len(names)))
 
 
@@ -141,8 +152,24 @@ _RELAY_TRIP = relay.TRIP_LEVEL
 
 @jit
 def motor_drive(speed, p, m):
-    """Motor air-gap torque [N m] and stator current [A] at ``speed`` [rad/s]: zero when switched off; the
-    constant-torque motor has no circuit, so its current is NaN."""
+    """Motor air-gap torque and stator current: zero when switched off.
+
+    Parameters
+    ----------
+    speed : float
+        Motor speed [rad/s].
+    p : numpy.ndarray
+        The packed parameters (``simulator.pack``).
+    m : numpy.ndarray
+        The discrete modes (``MODES``).
+
+    Returns
+    -------
+    torque : float
+        Air-gap torque [N m].
+    current : float
+        Stator line current [A]; NaN for the constant-torque motor, which has no circuit.
+    """
     if m[M.motor_on] == 0:
         return 0.0, 0.0
     if p[P.motor_model] == MOTOR_CONSTANT:
@@ -162,13 +189,43 @@ def motor_drive(speed, p, m):
 
 @jit
 def relay_on(p):
-    """Whether the overload relay watches the current (on, and a motor with a circuit)."""
+    """Whether the overload relay watches the current (on, and a motor with a circuit).
+
+    Parameters
+    ----------
+    p : numpy.ndarray
+        The packed parameters.
+
+    Returns
+    -------
+    bool
+        True unless ``relay_class`` is off or the motor is the constant-torque one.
+    """
     return p[P.relay_time_constant] != RELAY_OFF and p[P.motor_model] != MOTOR_CONSTANT
 
 
 @jit
 def loss_coefficient(w1, w2, r1e_sq, area, fill, p):
-    """Loss coefficient [-] of Eq. (16): ``L``, or the packed table's (``characteristic``)."""
+    """Loss coefficient of Eq. (16): ``L``, or the packed table's (``characteristic``).
+
+    Parameters
+    ----------
+    w1, w2 : float
+        Pump and turbine speeds [rad/s].
+    r1e_sq : float
+        Squared inner turning radius at ``fill`` [m^2].
+    area : float
+        Circulating section at ``fill`` [m^2].
+    fill : float
+        Oil fill [-].
+    p : numpy.ndarray
+        The packed parameters.
+
+    Returns
+    -------
+    float
+        Loss coefficient [-].
+    """
     if p[P.characteristic] != CHARACTERISTIC_TABLE:
         return p[P.L]
     n = int(p[P.table_points])
@@ -189,7 +246,20 @@ def loss_coefficient(w1, w2, r1e_sq, area, fill, p):
 
 @jit
 def brake_capacity(p, m):
-    """Friction torque [N m] the brake can exert in its present mode."""
+    """Friction torque the brake can exert in its present mode.
+
+    Parameters
+    ----------
+    p : numpy.ndarray
+        The packed parameters.
+    m : numpy.ndarray
+        The discrete modes.
+
+    Returns
+    -------
+    float
+        ``brake_lock_torque`` when locked, else ``brake_torque`` [N m].
+    """
     return p[P.brake_lock_torque] if m[M.brake_locked] else p[P.brake_torque]
 
 
@@ -203,6 +273,21 @@ def evaluate(y, p, m, dydt, obs):
     ``M_b = M_fluid``.  A slipping element transmits its capacity in its
     stored direction.  Torque meter 7 sits between turbine wheel and
     flywheel, so it reads the fluid torque less the wheel's inertia torque.
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        The state (``STATE``, indexed by ``S``), each in its unit: speeds [rad/s], ``c2`` [m/s],
+        temperature [degC], fill [-], energies [J].
+    p : numpy.ndarray
+        The packed parameters (``simulator.pack``).
+    m : numpy.ndarray
+        The discrete modes (``MODES``, indexed by ``M``): 0 or 1, a slip its direction -1, 0 or 1.
+    dydt : numpy.ndarray
+        Receives the time derivatives of ``y``, each in its unit per second.
+    obs : numpy.ndarray
+        Receives the observed quantities (``OBSERVED``, indexed by ``OBS``): torques [N m],
+        loss power [W], motor current [A].
     """
     c2, wm, w1, w2, fill = y[S.fluid_velocity], y[S.motor_speed], y[S.pump_speed], y[S.turbine_speed], y[S.fill]
     rho, r2 = p[P.rho], p[P.r2]
@@ -328,6 +413,18 @@ def event_values(y, p, m, g):
 
     A stuck element breaks away when its required torque exceeds its
     capacity; a slipping one ends when its relative speed reaches zero.
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        The state (``STATE``, indexed by ``S``), each in its unit: speeds [rad/s], ``c2`` [m/s],
+        temperature [degC], fill [-], energies [J].
+    p : numpy.ndarray
+        The packed parameters (``simulator.pack``).
+    m : numpy.ndarray
+        The discrete modes (``MODES``, indexed by ``M``): 0 or 1, a slip its direction -1, 0 or 1.
+    g : numpy.ndarray
+        Receives one value per event (``EVENTS``, indexed by ``EV``), in the unit of what it compares.
     """
     dydt = np.empty(N_STATE)
     obs = np.empty(N_OBS)
@@ -352,7 +449,20 @@ def event_values(y, p, m, g):
 
 @jit
 def record(y, p, m, row):
-    """Fill ``row`` with the state and the observed torques."""
+    """Fill ``row`` with the state and the observed torques.
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        The state (``STATE``, indexed by ``S``), each in its unit: speeds [rad/s], ``c2`` [m/s],
+        temperature [degC], fill [-], energies [J].
+    p : numpy.ndarray
+        The packed parameters (``simulator.pack``).
+    m : numpy.ndarray
+        The discrete modes (``MODES``, indexed by ``M``): 0 or 1, a slip its direction -1, 0 or 1.
+    row : numpy.ndarray
+        Receives ``[state..., observed...]``, the time excluded.
+    """
     dydt = np.empty(N_STATE)
     obs = np.empty(N_OBS)
     evaluate(y, p, m, dydt, obs)

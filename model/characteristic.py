@@ -56,13 +56,38 @@ class Table(NamedTuple):
 
 
 def table_loss_coefficient(w1, w2, r1e_sq, r2, area, fill, slips, factors, service_fill, fill_exponent, empty):
-    """Loss coefficient [-] with which Eq. (16)'s steady torque at pump and turbine speeds ``w1``, ``w2``
-    [rad/s] is the table's (module docstring).
+    """Loss coefficient with which Eq. (16)'s steady torque is the table's (module docstring).
 
-    The slip is the faster shaft's, at least ``SLIP_FLOOR``; the capacity factor is ``factors`` [-]
-    interpolated at it in ``slips`` [-], scaled by ``(fill / service_fill) ** fill_exponent`` (``fill``,
-    ``service_fill`` [-]).  ``r1e_sq`` [m^2], ``r2`` [m] and ``area`` [m^2] as in ``coupling``; ``empty``
-    is returned without oil, where no coefficient gives a torque.
+    The slip is the faster shaft's, at least ``SLIP_FLOOR``; the capacity factor is ``factors``
+    interpolated at it in ``slips``, scaled by ``(fill / service_fill) ** fill_exponent``.
+
+    Parameters
+    ----------
+    w1, w2 : float
+        Pump and turbine speeds [rad/s].
+    r1e_sq : float
+        Squared inner turning radius at ``fill`` [m^2].
+    r2 : float
+        Outer radius of the mean streamline [m].
+    area : float
+        Circulating section at ``fill`` [m^2].
+    fill : float
+        Oil fill [-].
+    slips : numpy.ndarray
+        The table's slips, rising from 0 to 1 [-].
+    factors : numpy.ndarray
+        The table's capacity factors at ``slips`` [-].
+    service_fill : float
+        Fill at which the table holds [-].
+    fill_exponent : float
+        Exponent ``n`` of the fill scaling [-].
+    empty : float
+        Coefficient [-] returned without oil, where no coefficient gives a torque.
+
+    Returns
+    -------
+    float
+        Loss coefficient ``L`` [-], positive and finite.
     """
     fast = max(abs(w1), abs(w2))
     slip = max(1.0 - min(abs(w1), abs(w2)) / fast if fast > 0.0 else 0.0, SLIP_FLOOR)
@@ -78,7 +103,24 @@ def table_loss_coefficient(w1, w2, r1e_sq, r2, area, fill, slips, factors, servi
 
 
 def read_table(path):
-    """The Table in the TOML file ``path``; ModelInputError naming the file and what is wrong."""
+    """The capacity-factor table in a TOML file.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A file with ``source``, ``service_fill`` [-], ``fill_exponent`` [-],
+        ``slip`` [-] and ``capacity_factor`` [-].
+
+    Returns
+    -------
+    Table
+        The table, checked.
+
+    Raises
+    ------
+    ModelInputError
+        Naming the file and what is wrong with it.
+    """
     path = Path(path)
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
@@ -112,8 +154,22 @@ CHOICES = (PAPER, *TABLES)
 
 
 def loss_coefficient(w1, w2, fill, params):
-    """Loss coefficient [-] of Eq. (16) at speeds ``w1``, ``w2`` [rad/s] and ``fill`` [-] with the
-    characteristic ``params.characteristic``: ``params.L``, or the table's (``table_loss_coefficient``)."""
+    """Loss coefficient of Eq. (16) with the characteristic ``params.characteristic``.
+
+    Parameters
+    ----------
+    w1, w2 : float
+        Pump and turbine speeds [rad/s].
+    fill : float
+        Oil fill [-].
+    params : BenchParameters or types.SimpleNamespace
+        The bench parameters (or their plain values).
+
+    Returns
+    -------
+    float
+        ``params.L`` [-] for the paper's loop, else the table's (``table_loss_coefficient``) [-].
+    """
     if params.characteristic == PAPER:
         return params.L
     table = TABLES[params.characteristic]

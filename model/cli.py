@@ -182,6 +182,7 @@ def _add_offset(parser):
 
 
 def build_parser():
+    """The parser of ``python -m model`` and its commands, each with its handler as ``handler``."""
     parser = _Parser(prog="python -m model", description="Virtual test bench of a hydrodynamic coupling.")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     params = commands.add_parser("params", help="list every parameter with unit, range and description")
@@ -219,6 +220,18 @@ def build_parser():
 
 
 def main(argv=None):
+    """Run one command of ``python -m model``.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments; by default the command line's.
+
+    Returns
+    -------
+    int
+        Exit status: 0, 2 for bad input (one line on stderr), 1 for an internal error.
+    """
     args = build_parser().parse_args(argv)
     try:
         args.handler(args)

@@ -25,15 +25,48 @@ COMPARED = (
 
 
 def simulated_at(recording, result, channel, offset):
-    """Simulated ``channel`` at the measured times shifted by ``offset`` [s], NaN outside the run."""
+    """A simulated channel at the measured times.
+
+    Parameters
+    ----------
+    recording : importer.Recording
+        The measured run.
+    result : Result
+        The simulated run.
+    channel : str
+        A schema column both have.
+    offset : float
+        Seconds added to the measured time [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        The simulated values at ``recording["time_s"] + offset``, linearly
+        interpolated, in the channel's unit; NaN outside the run.
+    """
     return np.interp(recording["time_s"] + offset, result["time_s"], result[channel], left=np.nan, right=np.nan)
 
 
 def metrics(recording, result, offset=0.0, channels=None):
     """RMSE, maximum error and R^2 per channel over the common time span.
 
-    ``offset`` [s] is added to the measured time.  Returns ``{channel:
-    {"rmse", "max_error", "r2", "samples"}}`` for each channel present in both.
+    Parameters
+    ----------
+    recording : importer.Recording
+        The measured run.
+    result : Result
+        The simulated run.
+    offset : float, default 0.0
+        Seconds added to the measured time [s].
+    channels : list of str, optional
+        Channels to compare; by default those of ``COMPARED`` the recording has.
+
+    Returns
+    -------
+    dict
+        ``{channel: {"rmse", "max_error", "r2", "samples"}}`` for each channel
+        with at least two common samples: the errors in the channel's unit,
+        ``r2`` [-] (NaN for a constant measurement) and the sample count.
     """
     channels = [c for c in (channels or COMPARED) if c in recording.columns]
     table = {}
@@ -55,12 +88,28 @@ def metrics(recording, result, offset=0.0, channels=None):
 
 
 def align(recording, result, channel="turbine_speed_rpm", max_shift=None):
-    """The offset [s] to add to the measured time that best lines ``channel`` up with the run.
+    """The offset to add to the measured time that best lines a channel up with the run.
 
-    Every shift on the run's time grid within ``max_shift`` [s] (default half
-    the run) is tried, and the one with the least mean squared difference over
-    the overlap wins, so the event onsets (a clutch, a brake) coincide.  A
-    shift must keep at least half of the recording inside the run.
+    Every shift on the run's time grid within ``max_shift`` is tried, and the
+    one with the least mean squared difference over the overlap wins, so the
+    event onsets (a clutch, a brake) coincide.  A shift must keep at least
+    half of the recording inside the run.
+
+    Parameters
+    ----------
+    recording : importer.Recording
+        The measured run.
+    result : Result
+        The simulated run.
+    channel : str, default "turbine_speed_rpm"
+        The channel to line up; if the recording lacks it, the first of ``COMPARED`` it has.
+    max_shift : float, optional
+        Largest shift tried either way [s]; by default half the run.
+
+    Returns
+    -------
+    float
+        The offset [s]; 0 when the recording has no channel to compare.
     """
     if channel not in recording.columns:
         channel = next((c for c in COMPARED if c in recording.columns), None)
@@ -90,8 +139,21 @@ MAX_WINDOW_S = 0.1
 
 
 def speed_noise(speed):
-    """The white-noise level [same unit] of a sampled ``speed``, from its second differences (robust to the
-    signal's own curvature: a median, not a mean)."""
+    """The white-noise level of a sampled speed, from its second differences.
+
+    A median absolute deviation, not a standard deviation, so that the
+    signal's own curvature at its transients hardly counts.
+
+    Parameters
+    ----------
+    speed : array_like
+        Speeds sampled at a constant interval, in any unit.
+
+    Returns
+    -------
+    float
+        Standard deviation of the noise, in the unit of ``speed``; 0 for fewer than three samples.
+    """
     second = np.diff(np.asarray(speed, dtype=float), 2)
     if second.size == 0:
         return 0.0
@@ -99,9 +161,28 @@ def speed_noise(speed):
 
 
 def smoothing_window(noise, dt, inertia, torque_noise=TORQUE_NOISE_NM):
-    """Samples [odd, >= 5] of a quadratic Savitzky-Golay derivative that keeps ``inertia`` [kg m^2] times
-    the derivative's noise under ``torque_noise`` [N m], for speed ``noise`` [rad/s] sampled every ``dt``
-    [s]: the slope of ``N`` points has a noise of ``noise sqrt(12 / N^3) / dt``; at most ``MAX_WINDOW_S``."""
+    """The window of a quadratic Savitzky-Golay derivative that keeps an inertia's torque noise low.
+
+    The slope of ``N`` points has a noise of ``noise sqrt(12 / N^3) / dt``; the
+    window is the shortest whose noise times ``inertia`` stays under
+    ``torque_noise``, and at most ``MAX_WINDOW_S`` long.
+
+    Parameters
+    ----------
+    noise : float
+        Noise of the speed [rad/s] (``speed_noise``).
+    dt : float
+        Sample interval [s].
+    inertia : float
+        The inertia multiplying the derivative [kg m^2].
+    torque_noise : float, default TORQUE_NOISE_NM
+        Torque noise allowed [N m].
+
+    Returns
+    -------
+    int
+        Window length [samples], odd and at least 5.
+    """
     wanted = (12.0 * (noise * inertia / (dt * torque_noise)) ** 2) ** (1.0 / 3.0) if noise > 0.0 else 0.0
     longest = max(5, int(MAX_WINDOW_S / dt))
     samples = int(min(max(5.0, math.ceil(wanted)), longest))
@@ -132,12 +213,33 @@ def torques_from_speeds(time_s, pump_speed_rpm, turbine_speed_rpm, params, fluid
     ``c2`` is integrated from the speeds (``_fluid_velocity``, stable for any
     sample interval), the fluid torque follows from Eq. (14), and ``M_P = J1
     dw1/dt + M``, ``M_T = M - (J2 - J_flywheel) dw2/dt`` with the derivatives
-    of a quadratic Savitzky-Golay filter over ``window`` samples (odd; by
-    default ``smoothing_window`` of the speeds' own noise), which also smooths
-    the speeds.  ``fluid_velocity_m_s`` [m/s] starts ``c2``; by default the
-    steady value at the first sample.  Returns ``{"fluid_velocity_m_s",
-    "pump_torque_Nm", "turbine_torque_Nm", "window"}`` [m/s, N m, samples].
+    of a quadratic Savitzky-Golay filter, which also smooths the speeds.
     ``dimensionless.torques_from_speeds`` is the paper's own explicit Eq. (18).
+
+    Parameters
+    ----------
+    time_s : array_like
+        Sample times [s], at a constant interval.
+    pump_speed_rpm, turbine_speed_rpm : array_like
+        Measured pump and turbine speeds [rpm].
+    params : BenchParameters
+        The bench parameters (fill, geometry, inertias, characteristic).
+    fluid_velocity_m_s : float, optional
+        ``c2`` at the first sample [m/s]; by default the steady value there.
+    window : int, optional
+        Savitzky-Golay window [samples], odd; by default ``smoothing_window`` of
+        the speeds' own noise.
+
+    Returns
+    -------
+    dict
+        ``fluid_velocity_m_s`` [m/s], ``pump_torque_Nm`` and ``turbine_torque_Nm``
+        [N m] as arrays, and the ``window`` used [samples].
+
+    Raises
+    ------
+    ModelInputError
+        For fewer than three samples.
     """
     from scipy.signal import savgol_filter
 

@@ -28,7 +28,23 @@ SOURCES_DIGEST = _sources_digest()
 
 
 def jit(func):
-    """``func`` compiled in nopython mode, cached on disk under ``SOURCES_DIGEST``."""
+    """A function compiled in nopython mode, cached on disk under ``SOURCES_DIGEST``.
+
+    Parameters
+    ----------
+    func : callable
+        A function of one of ``COMPILED_MODULES``.
+
+    Returns
+    -------
+    numba.core.registry.CPUDispatcher
+        The compiled function, callable as ``func``.
+
+    Raises
+    ------
+    RuntimeError
+        For a function of a module outside ``COMPILED_MODULES``, whose edits would not recompile its callers.
+    """
     module = func.__module__.rpartition(".")[2]
     if module not in COMPILED_MODULES:
         raise RuntimeError(

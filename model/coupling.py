@@ -53,35 +53,98 @@ import math
 
 
 def circulating_area(A2, fill):
-    """Meridian section [m^2] of the circulating oil ring at ``fill`` [-] of the
-    working space; ``A2`` [m^2] is the full-torus section."""
+    """Meridian section of the circulating oil ring at a partial fill.
+
+    Parameters
+    ----------
+    A2 : float
+        Meridian flow section of the full torus at the turbine inlet [m^2].
+    fill : float
+        Oil fill as a fraction of the working space [-].
+
+    Returns
+    -------
+    float
+        Section of the circulating ring [m^2], ``fill A2``.
+    """
     return A2 * fill
 
 
 def inner_radius_sq(r1, r2, fill):
-    """Squared inner turning radius [m^2] of the oil ring at ``fill`` [-],
-    from radii ``r1``, ``r2`` [m] of the full torus."""
+    """Squared inner turning radius of the oil ring at a partial fill.
+
+    The oil is flung outwards into a ring against the outer wall; its inner
+    radius moves out until the annulus holds the oil.
+
+    Parameters
+    ----------
+    r1 : float
+        Inner radius of the full torus's mean streamline [m].
+    r2 : float
+        Outer radius of the mean streamline [m].
+    fill : float
+        Oil fill as a fraction of the working space [-].
+
+    Returns
+    -------
+    float
+        ``r1e^2 = r2^2 - fill (r2^2 - r1^2)`` [m^2]; ``r1^2`` at ``fill = 1``.
+    """
     return r2 * r2 - fill * (r2 * r2 - r1 * r1)
 
 
 def fluid_acceleration(c2, w1, w2, r1e_sq, r2, Phi, L):
-    """dc2/dt [m/s^2] from Eq. (11)/(16) with the loss written ``L c2 |c2|``.
+    """Rate of change of the meridian velocity, Eq. (11)/(16), with the loss written ``L c2 |c2|``.
 
-    ``c2`` [m/s] meridian velocity, ``w1``, ``w2`` [rad/s] pump and turbine
-    speeds, ``r1e_sq`` [m^2] squared inner radius, ``r2`` [m] outer radius,
-    ``Phi`` [m] inertance length, ``L`` [-] loss coefficient.
+    Parameters
+    ----------
+    c2 : float
+        Meridian fluid velocity at the turbine inlet [m/s].
+    w1, w2 : float
+        Pump and turbine speeds [rad/s].
+    r1e_sq : float
+        Squared inner turning radius [m^2] (``inner_radius_sq``).
+    r2 : float
+        Outer radius of the mean streamline [m].
+    Phi : float
+        Inertance length [m].
+    L : float
+        Loss coefficient of one full circulation [-].
+
+    Returns
+    -------
+    float
+        ``dc2/dt`` [m/s^2].
     """
     head = (r2 * r2 - r1e_sq) * (w1 * w1 - w2 * w2)
     return 0.5 * (head - L * c2 * abs(c2)) / Phi
 
 
 def fluid_torque(c2, w1, w2, rho, area, r1e_sq, r2):
-    """Torque [N m] the stream takes from the pump and gives to the turbine.
+    """Torque the stream takes from the pump and gives to the turbine.
 
     Forward flow is the last term of Eq. (14)/(15), ``rho A2 c2 (r2^2 w1 -
-    r1^2 w2)``; reverse flow swaps the radii (module docstring).  ``c2`` [m/s],
-    ``w1``, ``w2`` [rad/s], ``rho`` [kg/m^3], ``area`` [m^2], ``r1e_sq``
-    [m^2], ``r2`` [m].
+    r1^2 w2)``; reverse flow swaps the radii (module docstring).
+
+    Parameters
+    ----------
+    c2 : float
+        Meridian fluid velocity [m/s]; negative in reverse flow.
+    w1, w2 : float
+        Pump and turbine speeds [rad/s].
+    rho : float
+        Oil density [kg/m^3].
+    area : float
+        Circulating section [m^2] (``circulating_area``).
+    r1e_sq : float
+        Squared inner turning radius [m^2] (``inner_radius_sq``).
+    r2 : float
+        Outer radius of the mean streamline [m].
+
+    Returns
+    -------
+    float
+        Fluid torque [N m].
     """
     r2_sq = r2 * r2
     if c2 >= 0.0:
@@ -90,22 +153,64 @@ def fluid_torque(c2, w1, w2, rho, area, r1e_sq, r2):
 
 
 def loss_power(c2, w1, w2, rho, area, r1e_sq, r2, L):
-    """Hydraulic loss power [W], Eq. (9) with ``|Q|``: shock at the wheel
-    inlets plus friction round the loop.  Arguments as ``fluid_torque`` and
-    ``L`` [-]."""
+    """Hydraulic loss power, Eq. (9) with ``|Q|``: shock at the wheel inlets plus friction round the loop.
+
+    Parameters
+    ----------
+    c2, w1, w2, rho, area, r1e_sq, r2 : float
+        As for ``fluid_torque`` [m/s, rad/s, rad/s, kg/m^3, m^2, m^2, m].
+    L : float
+        Loss coefficient of one full circulation [-].
+
+    Returns
+    -------
+    float
+        Loss power [W], never negative.
+    """
     dw = w1 - w2
     return 0.5 * rho * area * abs(c2) * ((r1e_sq + r2 * r2) * dw * dw + L * c2 * c2)
 
 
 def fluid_kinetic_energy(c2, rho, area, Phi):
-    """Kinetic energy [J] of the meridian circulation, Eq. (1):
-    ``rho area Phi c2^2 / 2`` with ``c2`` [m/s], ``rho`` [kg/m^3],
-    ``area`` [m^2], ``Phi`` [m]."""
+    """Kinetic energy of the meridian circulation, Eq. (1): ``rho area Phi c2^2 / 2``.
+
+    Parameters
+    ----------
+    c2 : float or numpy.ndarray
+        Meridian fluid velocity [m/s].
+    rho : float
+        Oil density [kg/m^3].
+    area : float or numpy.ndarray
+        Circulating section [m^2].
+    Phi : float
+        Inertance length [m].
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Kinetic energy [J].
+    """
     return 0.5 * rho * area * Phi * c2 * c2
 
 
 def steady_fluid_velocity(w1, w2, r1e_sq, r2, L):
-    """Steady meridian velocity [m/s]: Eq. (11) with ``dc2/dt = 0``,
-    ``c2 = sign(h) sqrt(|h| / L)`` where ``h = (r2^2 - r1e^2)(w1^2 - w2^2)``."""
+    """Steady meridian velocity: Eq. (11) with ``dc2/dt = 0``.
+
+    Parameters
+    ----------
+    w1, w2 : float
+        Pump and turbine speeds [rad/s].
+    r1e_sq : float
+        Squared inner turning radius [m^2].
+    r2 : float
+        Outer radius of the mean streamline [m].
+    L : float
+        Loss coefficient [-], positive.
+
+    Returns
+    -------
+    float
+        ``c2 = sign(h) sqrt(|h| / L)`` [m/s], where ``h = (r2^2 - r1e^2)(w1^2 - w2^2)`` [m^2/s^2].
+    """
     head = (r2 * r2 - r1e_sq) * (w1 * w1 - w2 * w2)
     return math.copysign(math.sqrt(abs(head) / L), head)

@@ -38,7 +38,23 @@ class FitCancelledError(ModelInputError):
 
 @dataclasses.dataclass
 class FitResult:
-    """Fitted values with standard errors, and the metrics before and after."""
+    """Fitted values with standard errors, and the metrics before and after.
+
+    Attributes
+    ----------
+    values : dict of float
+        ``{name: fitted value}``, each in its parameter's unit.
+    stderr : dict of float
+        ``{name: standard error}`` from the Jacobian, in the parameter's unit.
+    initial : dict of float
+        ``{name: starting value}``.
+    before, after : dict
+        ``compare.metrics`` of the run at the starting and at the fitted values.
+    evaluations : int
+        Simulations run.
+    message : str
+        ``scipy.optimize.least_squares``'s reason for stopping.
+    """
 
     values: dict
     stderr: dict
@@ -55,7 +71,13 @@ class FitResult:
     """The recorder's time offset [s], when it was fitted with the parameters."""
 
     def lines(self):
-        """``NAME = VALUE ± STDERR UNIT``, one per fitted parameter, a bound it stuck at named."""
+        """The fitted values as text.
+
+        Returns
+        -------
+        list of str
+            ``NAME = VALUE ± STDERR UNIT``, one per fitted parameter, a bound it stuck at named.
+        """
         lines = []
         for name, value in self.values.items():
             line = f"{name} = {value:.6g} ± {self.stderr[name]:.2g} {describe(name)['unit']}".rstrip(" -")
@@ -65,7 +87,13 @@ class FitResult:
         return lines
 
     def correlation_lines(self):
-        """The correlation matrix as text, one row per parameter."""
+        """The correlation matrix as text.
+
+        Returns
+        -------
+        list of str
+            A header of the names, then one row per parameter.
+        """
         names = list(self.values)
         width = max(len(name) for name in names)
         rows = [" " * width + "".join(f"{name:>9}" for name in names)]
@@ -96,19 +124,51 @@ def fit(
     max_evaluations=200,
     **fixed,
 ):
-    """Fit parameters ``names`` so that ``scenario`` reproduces ``recording``.
+    """Fit parameters so that a scenario reproduces a recording, by bounded least squares.
 
     Residuals are simulated minus measured, each channel divided by its
-    measured spread, over the common time span (measured time + ``offset``
-    [s]; with ``fit_offset`` the offset is fitted too, within a quarter of the
-    recording's span of the given one).  Bounds are the parameters' valid
-    ranges.  ``progress(evaluations, cost)`` is called after every
-    simulation; ``cancelled()`` returning true stops the fit with
-    FitCancelledError.  ``fixed`` are parameters held at given values.
-    Standard errors and correlations come from the Jacobian at the solution;
-    a parameter that ends on a bound is named in ``at_bound``.  Where a trial
-    cannot be simulated, the residuals are the last simulated ones, grown with
-    the distance from that trial, so that the cost rises smoothly into it.
+    measured spread, over the common time span.  Bounds are the parameters'
+    valid ranges.  Standard errors and correlations come from the Jacobian at
+    the solution; a parameter that ends on a bound is named in ``at_bound``.
+    Where a trial cannot be simulated, the residuals are the last simulated
+    ones, grown with the distance from that trial, so that the cost rises
+    smoothly into it.
+
+    Parameters
+    ----------
+    recording : importer.Recording
+        The measured run.
+    scenario : str, pathlib.Path, dict or Scenario
+        The scenario that the recording followed (``load_scenario``).
+    names : sequence of str
+        Parameters to fit, each of ``FITTABLE`` once, such as ``("L", "Phi", "J2")``.
+    offset : float, default 0.0
+        Seconds added to the measured time [s].
+    fit_offset : bool, default False
+        Fit the offset too, within a quarter of the recording's span of ``offset``.
+    channels : list of str, optional
+        Channels compared; by default those of ``compare.COMPARED`` the recording has.
+    progress : callable, optional
+        ``progress(evaluations, cost)``, called after every simulation.
+    cancelled : callable, optional
+        ``cancelled()`` returning true stops the fit with FitCancelledError.
+    max_evaluations : int, default 200
+        Most simulations before the fit stops.
+    **fixed
+        Parameters held at given values, each in its own unit.
+
+    Returns
+    -------
+    FitResult
+        The fitted values with standard errors and correlations, and the metrics before and after.
+
+    Raises
+    ------
+    ModelInputError
+        For a parameter that cannot be fitted, a recording with no channel to
+        compare, or no overlap with the run.
+    FitCancelledError
+        When ``cancelled()`` turned true.
     """
     names = list(names)
     _check_names(names)

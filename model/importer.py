@@ -133,7 +133,19 @@ class RecordingError(ModelInputError):
         super().__init__(self.worded(_as_argument))
 
     def worded(self, how_to_map):
-        """The message, ``how_to_map(source, channel)`` telling how to map the suggested column."""
+        """The message, with the remedy worded for where it is shown.
+
+        Parameters
+        ----------
+        how_to_map : callable
+            ``how_to_map(source, channel)``: how to map the suggested column there,
+            such as ``"add --map 'SOURCE=channel'"`` on the command line.
+
+        Returns
+        -------
+        str
+            ``row R, column 'C': problem; remedy``, each part where known.
+        """
         where = ", ".join(
             ([f"row {self.row}"] if self.row is not None else [])
             + ([f"column {self.column!r}"] if self.column is not None else [])
@@ -162,11 +174,25 @@ class Recording:
         return [name for name in self.columns if name != "time_s"]
 
     def to_frame(self):
+        """The recording as a table.
+
+        Returns
+        -------
+        pandas.DataFrame
+            ``time_s`` and the channels present, in schema order and units.
+        """
         import pandas as pd
 
         return pd.DataFrame(self.columns)
 
     def to_csv(self, path_or_buffer):
+        """Write the recording as CSV in the project's schema, which ``import_csv`` reads back unchanged.
+
+        Parameters
+        ----------
+        path_or_buffer : str, pathlib.Path or file
+            Where to write, as for ``pandas.DataFrame.to_csv``.
+        """
         self.to_frame().to_csv(path_or_buffer, index=False, float_format=CSV_FLOAT_FORMAT)
 
     def report(self):
@@ -184,7 +210,23 @@ def _normalise(text):
 
 
 def decode(data):
-    """Text from the bytes of a recorder file: BOMs, UTF-8, else Latin-1; binary data is refused."""
+    """Text from the bytes of a recorder file: a BOM's encoding, else UTF-8, else Latin-1.
+
+    Parameters
+    ----------
+    data : bytes
+        The file's contents.
+
+    Returns
+    -------
+    str
+        The file's text.
+
+    Raises
+    ------
+    RecordingError
+        For an empty file, or binary data (NUL bytes, many control characters).
+    """
     if not data:
         raise RecordingError("the file is empty")
     for bom, encoding in (
@@ -223,7 +265,25 @@ def _lines(text):
 
 
 def read_lines(data, max_bytes=MAX_BYTES):
-    """The lines of a recorder file's ``data`` (bytes or text), refused when too large, binary or empty."""
+    """The lines of a recorder file, numbered as an editor numbers them.
+
+    Parameters
+    ----------
+    data : bytes or str
+        The file's contents.
+    max_bytes : int, default MAX_BYTES
+        Largest file accepted [bytes], 20 MiB by default.
+
+    Returns
+    -------
+    list of str
+        The lines, split at LF, CRLF and CR.
+
+    Raises
+    ------
+    RecordingError
+        For a file that is too large, binary or empty.
+    """
     if isinstance(data, str):
         data = data.encode("utf-8")
     if len(data) > max_bytes:
@@ -287,7 +347,25 @@ class Table:
 
 
 def find_table(lines, dialect=recorders.GENERIC):
-    """The table in a file's ``lines`` as ``dialect`` writes it, past any preamble."""
+    """The table in a file's lines, past any preamble.
+
+    Parameters
+    ----------
+    lines : list of str
+        The file's lines (``read_lines``).
+    dialect : recorders.Dialect, default recorders.GENERIC
+        The recorder's separators, decimal marks and units row.
+
+    Returns
+    -------
+    Table
+        Header, units row (or None), data cells and their rows' numbers in the file.
+
+    Raises
+    ------
+    RecordingError
+        When no table is found, or a header with no data rows.
+    """
     syntax, start = _locate(lines, dialect)
     header = _split(lines[start], syntax.separator)
     trailing = len(header) > 1 and header[-1] == ""
@@ -367,10 +445,30 @@ class Column(typing.NamedTuple):
 
 
 def map_columns(table, mapping=None, dialect=recorders.GENERIC):
-    """The table's columns, each read as a channel or ignored (channel None).
+    """The table's columns, each read as a channel or ignored.
 
-    ``mapping`` (source header -> channel) comes first, then a header that is
-    a schema name, then one that is an alias of ``dialect``'s.
+    ``mapping`` comes first, then a header that is a schema name, then one that
+    is an alias of ``dialect``'s.
+
+    Parameters
+    ----------
+    table : Table
+        From ``find_table``.
+    mapping : dict, optional
+        ``{source header: schema channel}``, the header exactly as in the file.
+    dialect : recorders.Dialect, default recorders.GENERIC
+        Its aliases extend the recognised channel names.
+
+    Returns
+    -------
+    list of Column
+        Each column's index, header, channel (None: ignored) and unit (from the
+        header or the units row; None when neither gives one).
+
+    Raises
+    ------
+    RecordingError
+        For a mapping to no channel or of no column, a channel read twice, or a file without a time column.
     """
     mapping = dict(mapping or {})
     for source, channel in mapping.items():
@@ -479,7 +577,25 @@ def _numbers(cells, rows, column, syntax, allow_empty):
 
 
 def convert(table, columns):
-    """A Recording of the mapped ``columns`` of ``table`` as numbers in the schema's units."""
+    """The mapped columns of a table as numbers in the schema's units.
+
+    Parameters
+    ----------
+    table : Table
+        From ``find_table``.
+    columns : list of Column
+        From ``map_columns``.
+
+    Returns
+    -------
+    Recording
+        Each channel converted (rpm, N m, s, degC ...), with notes of the conversions.
+
+    Raises
+    ------
+    RecordingError
+        For a cell that is not a number or an unknown unit, naming its row and column.
+    """
     values, sources, conversions, missing = {}, {}, [], 0
     for column in columns:
         if column.channel is None:
@@ -513,7 +629,25 @@ def convert(table, columns):
 
 
 def check(recording, rows):
-    """``recording``, once its time is seen to increase and be finite; ``rows`` are its rows' numbers in the file."""
+    """A recording, once its time is seen to increase and be finite.
+
+    Parameters
+    ----------
+    recording : Recording
+        From ``convert``.
+    rows : list of int
+        Its rows' numbers in the file, from 1.
+
+    Returns
+    -------
+    Recording
+        ``recording`` itself.
+
+    Raises
+    ------
+    RecordingError
+        For a time that does not increase (naming the row) or is not finite.
+    """
     time, column = recording["time_s"], recording.source_columns["time_s"]
     steps = np.diff(time)
     if np.any(steps <= 0):
@@ -527,13 +661,38 @@ def check(recording, rows):
 
 
 def import_csv(data, mapping=None, max_bytes=MAX_BYTES, name="", dialect=None):
-    """Read recorder CSV ``data`` (bytes or text) into a Recording in the schema.
+    """Read a recorder's CSV into a Recording in the schema.
 
-    ``mapping`` maps a source header, exactly as the file has it, to a schema
-    channel; other columns are recognised by name or ignored.  ``dialect`` is
-    the recorder's; by default the first of ``recorders.DIALECTS`` that
-    recognises the file.  Raises RecordingError for every unreadable file,
-    naming the problem, the row and the column.
+    Five stages: ``read_lines``, ``find_table``, ``map_columns``, ``convert``
+    and ``check``.
+
+    Parameters
+    ----------
+    data : bytes or str
+        The file's contents: comma, semicolon or tab separated, decimal points
+        or commas, UTF-8, UTF-16 with BOM or Latin-1, a preamble allowed.
+    mapping : dict, optional
+        ``{source header: schema channel}``, the header exactly as the file has
+        it, such as ``{"Drehzahl T [U/min]": "turbine_speed_rpm"}``; other
+        columns are recognised by name or ignored.
+    max_bytes : int, default MAX_BYTES
+        Largest file accepted [bytes], 20 MiB by default.
+    name : str, default ""
+        The recording's name, such as its file name.
+    dialect : recorders.Dialect, optional
+        The recorder's; by default the first of ``recorders.DIALECTS`` that
+        recognises the file.
+
+    Returns
+    -------
+    Recording
+        ``time_s`` [s] and each channel found, in the schema's units.
+
+    Raises
+    ------
+    RecordingError
+        For every unreadable file, naming the problem and, where it has them,
+        the row (the line an editor shows) and the column.
     """
     lines = read_lines(data, max_bytes)
     dialect = dialect or recorders.recognise(lines)
@@ -544,7 +703,27 @@ def import_csv(data, mapping=None, max_bytes=MAX_BYTES, name="", dialect=None):
 
 
 def read_recording(path, mapping=None, max_bytes=MAX_BYTES):
-    """``import_csv`` of the file at ``path``."""
+    """``import_csv`` of a file.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The recorder's CSV file.
+    mapping : dict, optional
+        As for ``import_csv``.
+    max_bytes : int, default MAX_BYTES
+        Largest file accepted [bytes].
+
+    Returns
+    -------
+    Recording
+        As for ``import_csv``, named after ``path``.
+
+    Raises
+    ------
+    RecordingError
+        When the file cannot be read, or as for ``import_csv``.
+    """
     try:
         with open(path, "rb") as handle:
             data = handle.read(max_bytes + 1)

@@ -134,8 +134,49 @@ def integrate_adaptive(t, y, t_end, h, rtol, atol, h_max, p, m, armed, sample_ti
     the middle of each step, and where a parabola through its three values
     dips below zero, so that a breakaway and re-stick inside one step is not
     missed.  A step with a non-finite value is rejected; after ``max_steps``
-    attempts the run stops with ``STATUS_STEP_BUDGET``.  Returns ``(status,
-    t, h, n_samples, event, n_steps)``.
+    attempts the run stops with ``STATUS_STEP_BUDGET``.
+
+    Parameters
+    ----------
+    t : float
+        Start time [s].
+    y : numpy.ndarray
+        The bench's state (``bench.STATE``), advanced in place.
+    t_end : float
+        Time to reach [s].
+    h : float
+        First step size to try [s].
+    rtol, atol : float
+        Relative and absolute error tolerances [-].
+    h_max : float
+        Largest step [s].
+    p : numpy.ndarray
+        The packed parameters (``simulator.pack``).
+    m : numpy.ndarray
+        The discrete modes (``bench.MODES``).
+    armed : numpy.ndarray
+        Which events may fire (bool per ``bench.EVENTS``); an event is armed once its value is positive.
+    sample_times : numpy.ndarray
+        Times of the output rows [s], in ``(t, t_end]``.
+    samples : numpy.ndarray
+        Receives one row ``[state..., observed...]`` per sample time.
+    max_steps : int
+        Step attempts allowed.
+
+    Returns
+    -------
+    status : int
+        ``STATUS_DONE``, ``STATUS_EVENT``, ``STATUS_STEP_UNDERFLOW`` or ``STATUS_STEP_BUDGET``.
+    t : float
+        The time reached [s].
+    h : float
+        The step size to go on with [s].
+    n_samples : int
+        Rows of ``samples`` filled.
+    event : int
+        The event that fired (an index of ``bench.EVENTS``), -1 for none.
+    n_steps : int
+        Steps taken.
     """
     n = y.size
     k1 = np.empty(n)
@@ -246,6 +287,19 @@ def paper_step(y, h, p, m, y_new):
     update is explicit, so the scheme is first order.  (The x-line of Eq. (18)
     as printed lacks the ``x_i +`` of its forward difference; see
     ``dimensionless.paper_scheme``.)
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        The bench's state (``bench.STATE``).
+    h : float
+        Step [s].
+    p : numpy.ndarray
+        The packed parameters.
+    m : numpy.ndarray
+        The discrete modes.
+    y_new : numpy.ndarray
+        Receives the state after the step.
     """
     n = y.size
     dydt = np.empty(n)
@@ -265,7 +319,42 @@ def integrate_paper(t, y, t_end, dt, p, m, armed, sample_times, samples):
 
     Samples are interpolated linearly, and an armed event stops the run at
     the end of the step where it fired (first order, like the scheme).
-    Returns the same tuple as ``integrate_adaptive``.
+
+    Parameters
+    ----------
+    t : float
+        Start time [s].
+    y : numpy.ndarray
+        The bench's state, advanced in place.
+    t_end : float
+        Time to reach [s].
+    dt : float
+        Fixed step [s].
+    p : numpy.ndarray
+        The packed parameters (``simulator.pack``).
+    m : numpy.ndarray
+        The discrete modes (``bench.MODES``).
+    armed : numpy.ndarray
+        Which events may fire (bool per ``bench.EVENTS``); an event is armed once its value is positive.
+    sample_times : numpy.ndarray
+        Times of the output rows [s], in ``(t, t_end]``.
+    samples : numpy.ndarray
+        Receives one row ``[state..., observed...]`` per sample time.
+
+    Returns
+    -------
+    status : int
+        ``STATUS_DONE``, ``STATUS_EVENT``, ``STATUS_STEP_UNDERFLOW`` or ``STATUS_STEP_BUDGET``.
+    t : float
+        The time reached [s].
+    h : float
+        The step size to go on with [s].
+    n_samples : int
+        Rows of ``samples`` filled.
+    event : int
+        The event that fired (an index of ``bench.EVENTS``), -1 for none.
+    n_steps : int
+        Steps taken.
     """
     n = y.size
     y_new = np.empty(n)

@@ -25,24 +25,48 @@ OVERSPEED_BAND = 0.02
 
 
 def synchronous_speed(frequency, pole_pairs):
-    """Synchronous mechanical speed [rad/s] of a motor fed at ``frequency`` [Hz]
-    with ``pole_pairs`` [-]."""
+    """Synchronous mechanical speed of an induction motor.
+
+    Parameters
+    ----------
+    frequency : float
+        Supply frequency [Hz].
+    pole_pairs : float
+        Number of pole pairs [-].
+
+    Returns
+    -------
+    float
+        Synchronous speed [rad/s]: 157.08 rad/s (1500 rpm) for 2 pole pairs at 50 Hz.
+    """
     return 2.0 * math.pi * frequency / pole_pairs
 
 
 def induction_circuit(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm):
-    """Air-gap torque [N m] and RMS stator line current [A] of a star-connected induction motor at
-    ``speed`` [rad/s], from its per-phase equivalent circuit.
+    """Air-gap torque and RMS stator line current of a star-connected induction motor, from its
+    per-phase steady-state equivalent circuit.
 
     Parameters
     ----------
-    speed : rotor speed [rad/s]; above synchronous speed the torque is negative
-        (generating).
-    voltage : line-to-line RMS supply voltage [V].
-    frequency : supply frequency [Hz].
-    pole_pairs : number of pole pairs [-].
-    Rs, Rr : stator and rotor (referred) resistances [Ohm].
-    Ls, Lr, Lm : stator, rotor self and magnetising inductances [H].
+    speed : float
+        Rotor speed [rad/s]; above synchronous speed the torque is negative (generating).
+    voltage : float
+        Line-to-line RMS supply voltage [V].
+    frequency : float
+        Supply frequency [Hz].
+    pole_pairs : float
+        Number of pole pairs [-].
+    Rs, Rr : float
+        Stator and rotor (referred to the stator) resistances per phase [Ohm].
+    Ls, Lr, Lm : float
+        Stator and rotor self-inductances and magnetising inductance per phase [H].
+
+    Returns
+    -------
+    torque : float
+        Air-gap torque [N m].
+    current : float
+        RMS stator line current [A].
 
     Notes
     -----
@@ -73,22 +97,60 @@ def induction_circuit(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm)
 
 
 def induction_torque(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm):
-    """Air-gap torque [N m] at ``speed`` [rad/s] (``induction_circuit``'s arguments)."""
+    """Air-gap torque of the induction motor.
+
+    Parameters
+    ----------
+    speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm : float
+        As for ``induction_circuit`` [rad/s, V, Hz, -, Ohm, Ohm, H, H, H].
+
+    Returns
+    -------
+    float
+        Air-gap torque [N m].
+    """
     return induction_circuit(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm)[0]
 
 
 def stator_current(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm):
-    """RMS stator line current [A] at ``speed`` [rad/s] (``induction_circuit``'s arguments)."""
+    """RMS stator line current of the induction motor.
+
+    Parameters
+    ----------
+    speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm : float
+        As for ``induction_circuit`` [rad/s, V, Hz, -, Ohm, Ohm, H, H, H].
+
+    Returns
+    -------
+    float
+        Stator line current [A].
+    """
     return induction_circuit(speed, voltage, frequency, pole_pairs, Rs, Rr, Ls, Lr, Lm)[1]
 
 
 def constant_torque(speed, torque, frequency, pole_pairs):
-    """Torque [N m] of the ``constant`` motor model, the paper's ``M_p = torque``, at ``speed`` [rad/s].
+    """Torque of the ``constant`` motor model, the paper's ``M_p = torque``.
 
     Like a torque-controlled drive it does not run away when it has nothing to
-    drive: within ``OVERSPEED_BAND`` of the synchronous speed of ``frequency``
-    [Hz] and ``pole_pairs`` [-] the torque falls linearly to zero, and beyond
-    it the drive gives none (in either direction of rotation).
+    drive: within ``OVERSPEED_BAND`` of the synchronous speed the torque falls
+    linearly to zero, and beyond it the drive gives none (in either direction
+    of rotation).
+
+    Parameters
+    ----------
+    speed : float
+        Motor speed [rad/s].
+    torque : float
+        The set motor torque ``motor_torque`` [N m]; its sign is the drive's direction.
+    frequency : float
+        Supply frequency that sets the synchronous speed [Hz].
+    pole_pairs : float
+        Number of pole pairs [-].
+
+    Returns
+    -------
+    float
+        Motor torque [N m].
     """
     limit = 2.0 * math.pi * frequency / pole_pairs  # synchronous_speed, inline: numba compiles this alone
     ahead = speed if torque >= 0.0 else -speed

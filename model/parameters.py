@@ -192,12 +192,30 @@ class BenchParameters(param.Parameterized):
 
 
 def parameter_names():
-    """Names of every bench parameter, in declaration order."""
+    """Names of every bench parameter.
+
+    Returns
+    -------
+    list of str
+        The names, in declaration order.
+    """
     return [name for name in BenchParameters.param if name != "name"]
 
 
 def describe(name):
-    """``{"value", "unit", "min", "max", "description"}`` of parameter ``name``."""
+    """What ``python -m model params`` tells of one parameter.
+
+    Parameters
+    ----------
+    name : str
+        A parameter name (``parameter_names``).
+
+    Returns
+    -------
+    dict
+        ``value`` (the default, in ``unit``), ``unit``, ``min`` and ``max`` (None
+        for a choice), ``description``, and for a choice ``choices``.
+    """
     spec = BenchParameters.param[name]
     if isinstance(spec, param.Selector):
         return {
@@ -213,12 +231,34 @@ def describe(name):
 
 
 def is_live(name):
-    """Whether a ``set`` event may change ``name`` during a run."""
+    """Whether a ``set`` event may change a parameter during a run.
+
+    Parameters
+    ----------
+    name : str
+        A parameter name.
+
+    Returns
+    -------
+    bool
+        True for the live parameters (fill, torques, motor supply, thermal); geometry, density and inertias are not.
+    """
     return name in ("motor_model", "relay_class") or BenchParameters.param[name].live
 
 
 def valid_range(name):
-    """A human-readable valid range of parameter ``name``."""
+    """A parameter's valid range, as the messages write it.
+
+    Parameters
+    ----------
+    name : str
+        A parameter name.
+
+    Returns
+    -------
+    str
+        Such as ``"[0, 1]"`` or ``"[0, 10000] N m"``, or ``"one of 'fluid', 'rigid'"``.
+    """
     info = describe(name)
     if "choices" in info:
         return "one of " + ", ".join(repr(c) for c in info["choices"])
@@ -227,9 +267,24 @@ def valid_range(name):
 
 
 def coerce(name, value):
-    """``value`` (a number or text) as the type parameter ``name`` takes.
+    """A value as the type a parameter takes, checked against its valid range.
 
-    Raises ParameterError naming the parameter and its valid range.
+    Parameters
+    ----------
+    name : str
+        A parameter name.
+    value : float or str
+        A number (or its text) in the parameter's unit, or one of a choice's names.
+
+    Returns
+    -------
+    float or str
+        The number as a float, or the choice's name.
+
+    Raises
+    ------
+    ParameterError
+        For an unknown name, a non-number or a value outside the range, naming the parameter and its range.
     """
     if name not in parameter_names():
         raise ParameterError(f"unknown parameter {name!r}; known: {', '.join(parameter_names())}")
@@ -259,11 +314,25 @@ def _defaults():
 
 
 def check_parameters(base=None, **overrides):
-    """The values of ``base`` (a BenchParameters or dict) with ``overrides``, each checked, as a dict.
+    """The values of ``base`` with ``overrides``, each checked.
 
-    Raises ParameterError for an unknown name, a non-numeric value, a value
-    outside its range, ``r1 >= r2``, ``J_flywheel >= J2`` or ``Lm`` not below
-    ``Ls`` and ``Lr``.
+    Parameters
+    ----------
+    base : BenchParameters or dict, optional
+        Values to start from, each in its parameter's unit.
+    **overrides
+        Parameters and values replacing those of ``base``.
+
+    Returns
+    -------
+    dict
+        ``{name: value}`` of the values given, checked (``coerce``).
+
+    Raises
+    ------
+    ParameterError
+        For an unknown name, a non-numeric value, a value outside its range,
+        ``r1 >= r2``, ``J_flywheel >= J2`` or ``Lm`` not below ``Ls`` and ``Lr``.
     """
     values = dict(base.as_dict() if isinstance(base, BenchParameters) else base or {})
     values.update(overrides)
@@ -282,12 +351,46 @@ def check_parameters(base=None, **overrides):
 
 
 def make_parameters(base=None, **overrides):
-    """Validated BenchParameters: ``base`` (a BenchParameters or dict) with ``overrides`` (``check_parameters``)."""
+    """Validated bench parameters: the defaults, then ``base``, then ``overrides``.
+
+    Parameters
+    ----------
+    base : BenchParameters or dict, optional
+        Values to start from, each in its parameter's unit.
+    **overrides
+        Parameters and values replacing those of ``base``, such as ``fill=0.7`` [-].
+
+    Returns
+    -------
+    BenchParameters
+        Every parameter, checked as by ``check_parameters``.
+
+    Raises
+    ------
+    ParameterError
+        Naming the parameter and its valid range.
+
+    Examples
+    --------
+    >>> make_parameters(fill=0.7, J2=0.5).fill
+    0.7
+    """
     return BenchParameters(**check_parameters(base, **overrides))
 
 
 def fill_warning(fill):
-    """The over-fill warning for ``fill`` [-], or None below the recommended maximum."""
+    """The over-fill warning, above the recommended maximum fill of 80 %.
+
+    Parameters
+    ----------
+    fill : float
+        Oil fill [-].
+
+    Returns
+    -------
+    str or None
+        The warning, or None at or below ``MAX_RECOMMENDED_FILL``.
+    """
     if fill > MAX_RECOMMENDED_FILL + 1e-9:
         return (
             f"fill {100 * fill:.0f} % is above the {100 * MAX_RECOMMENDED_FILL:.0f} % maximum: "

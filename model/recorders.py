@@ -62,6 +62,19 @@ DIALECTS = (GENERIC,)
 
 
 def recognise(lines, dialects=None):
-    """The first of ``dialects`` (``DIALECTS``) whose signature the head of ``lines`` holds."""
+    """The recorder that wrote a file, from its first lines.
+
+    Parameters
+    ----------
+    lines : list of str
+        The file's lines.
+    dialects : sequence of Dialect, optional
+        Dialects to try, in order; by default ``DIALECTS``, the generic one last.
+
+    Returns
+    -------
+    Dialect
+        The first whose signature the file's first ``SIGNATURE_LINES`` lines hold.
+    """
     head = "\n".join(lines[:SIGNATURE_LINES])
     return next(dialect for dialect in dialects or DIALECTS if re.search(dialect.signature, head, re.MULTILINE))

@@ -36,21 +36,62 @@ CLASS_SHARE = 0.8
 
 
 def time_constant(trip_class):
-    """Thermal time constant [s] of a relay of ``trip_class`` (10, 20 or 30 [s])."""
+    """Thermal time constant of a relay of a trip class.
+
+    Parameters
+    ----------
+    trip_class : float
+        Trip class [s]: 10, 20 or 30, the class's cold trip-time limit at 7.2 times the setting.
+
+    Returns
+    -------
+    float
+        Time constant ``tau`` [s] that trips from cold at 7.2 times the setting in 80 % of the class's limit.
+    """
     m_sq = LOCKED_ROTOR_MULTIPLE**2
     return CLASS_SHARE * trip_class / math.log(m_sq / (m_sq - TRIP_LEVEL))
 
 
 def heating_rate(theta, current, setting, tau):
-    """d theta / dt [1/s] of a relay in thermal state ``theta`` [-] carrying ``current`` [A] at setting
-    current ``setting`` [A] with time constant ``tau`` [s]."""
+    """Rate of change of the relay's thermal state, ``tau dtheta/dt = (I / I_set)^2 - theta``.
+
+    Parameters
+    ----------
+    theta : float
+        Thermal state [-]: 0 cold, 1 settled at the setting current.
+    current : float
+        RMS motor line current [A].
+    setting : float
+        Setting current of the relay [A].
+    tau : float
+        Thermal time constant [s] (``time_constant``).
+
+    Returns
+    -------
+    float
+        ``dtheta/dt`` [1/s].
+    """
     ratio = current / setting
     return (ratio * ratio - theta) / tau
 
 
 def trip_time(multiple, trip_class, theta=0.0):
-    """Seconds to trip at a steady ``multiple`` [-] of the setting from thermal state ``theta`` [-] (0 is
-    cold, 1 hot at the setting current); ``math.inf`` if it never trips."""
+    """Time to trip at a steady current, in closed form.
+
+    Parameters
+    ----------
+    multiple : float
+        Steady current as a multiple of the setting current [-].
+    trip_class : float
+        Trip class [s]: 10, 20 or 30.
+    theta : float, default 0.0
+        Thermal state at the start [-]: 0 cold, 1 hot at the setting current.
+
+    Returns
+    -------
+    float
+        Time to trip [s]; 0 if already at the trip level, ``math.inf`` if it never trips.
+    """
     m_sq = multiple * multiple
     if theta >= TRIP_LEVEL:
         return 0.0

@@ -51,8 +51,36 @@ def _columns(rows, params):
 class Result:
     """Rows of a run with their parameters, bench events and warnings.
 
-    ``result["turbine_speed_rpm"]`` is a column as a NumPy array;
-    ``to_frame()`` gives a pandas DataFrame in schema order.
+    ``result["turbine_speed_rpm"]`` is a column as a NumPy array, in the unit of
+    ``schema.COLUMNS``; ``len(result)`` is the number of rows; ``to_frame()``
+    gives a pandas DataFrame in schema order.
+
+    Parameters
+    ----------
+    rows : numpy.ndarray
+        Raw rows ``[time, state..., observed...]`` as the simulator records them.
+    params : BenchParameters
+        The parameters of the run.
+    scenario : str, default ""
+        The scenario's name.
+    events : sequence of dict, default ()
+        Each event's ``time_s`` [s], ``action``, ``label``, ``source``
+        (``scenario``, ``user`` or ``bench``) and ``modes`` after it.
+    warnings : sequence of str, default ()
+        Over-fill, plug and relay warnings.
+
+    Attributes
+    ----------
+    columns : dict of numpy.ndarray
+        Every schema column by name.
+    parameters : dict
+        ``{name: value}`` of the run's parameters.
+    scenario : str
+        The scenario's name.
+    events : list of dict
+        What happened, in time order.
+    warnings : list of str
+        Warnings of the run.
     """
 
     def __init__(self, rows, params, scenario="", events=(), warnings=()):
@@ -69,7 +97,18 @@ class Result:
         return len(self.columns["time_s"])
 
     def until(self, time):
-        """The rows and events up to ``time`` [s], as a Result."""
+        """The rows and events up to a time.
+
+        Parameters
+        ----------
+        time : float
+            Simulated time [s], included.
+
+        Returns
+        -------
+        Result
+            The head of this run.
+        """
         head = copy.copy(self)
         count = int(np.searchsorted(self.columns["time_s"], time + 1e-9, side="right"))
         head.columns = {name: values[:count] for name, values in self.columns.items()}
@@ -77,23 +116,52 @@ class Result:
         return head
 
     def row(self, index):
-        """Row ``index`` as ``{column: float}``."""
+        """One row.
+
+        Parameters
+        ----------
+        index : int
+            Row number, from 0 (negative counts from the end).
+
+        Returns
+        -------
+        dict of float
+            ``{column: value}`` in the schema's units.
+        """
         return {name: float(values[index]) for name, values in self.columns.items()}
 
     def to_frame(self):
-        """A pandas DataFrame with the schema's columns, in order."""
+        """The run as a table.
+
+        Returns
+        -------
+        pandas.DataFrame
+            The schema's columns, in order, in their units.
+        """
         import pandas as pd
 
         return pd.DataFrame({name: self.columns[name] for name in COLUMN_NAMES})
 
     def to_csv(self, path_or_buffer):
-        """Write the run as CSV in the project's schema (``.`` decimals, comma separated)."""
+        """Write the run as CSV in the project's schema (``.`` decimals, comma separated).
+
+        Parameters
+        ----------
+        path_or_buffer : str, pathlib.Path or file
+            Where to write, as for ``pandas.DataFrame.to_csv``.
+        """
         self.to_frame().to_csv(path_or_buffer, index=False, float_format=CSV_FLOAT_FORMAT)
 
     def energy_residual(self):
-        """Motor work less brake, hydraulic and clutch losses and the kinetic energy gained [J].
+        """The energy balance's residual at every row.
 
         Meaningful for a Result that starts at t = 0 (``Simulator.result()``).
+
+        Returns
+        -------
+        numpy.ndarray
+            Motor work less brake, hydraulic and clutch losses and the kinetic energy gained [J];
+            zero up to the integration error.
         """
         c = self.columns
         return (

@@ -75,6 +75,7 @@ class Event:
 
     @property
     def label(self):
+        """The event as the logs and plots name it: ``"clutch engage"``, ``"set brake_torque = 10"``."""
         if self.action == "set":
             return "set " + ", ".join(
                 f"{name} = {value:g}" if isinstance(value, float) else f"{name} = {value}"
@@ -186,7 +187,27 @@ def _parse_event(table, index):
 
 
 def parse_scenario(data, name="scenario"):
-    """A Scenario from the table ``data`` (as read from TOML); raises ScenarioError."""
+    """A Scenario from a table as read from TOML.
+
+    Parameters
+    ----------
+    data : dict
+        The scenario's fields: ``duration`` [s], ``[initial]``, optional
+        ``[parameters]``, ``[[events]]`` (``time`` [s], ``action``), ``name``,
+        ``title`` and ``description`` (module docstring).
+    name : str, default "scenario"
+        The name, unless ``data`` gives one.
+
+    Returns
+    -------
+    Scenario
+        The scenario, validated.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the field and what is wrong, such as ``events[2].time``.
+    """
     data = _table(data, "scenario")
     for key in data:
         if key not in _TOP_LEVEL:
@@ -221,7 +242,23 @@ def parse_scenario(data, name="scenario"):
 
 
 def read_scenario_file(path):
-    """The Scenario in the TOML file at ``path``; raises ScenarioError."""
+    """The Scenario in a TOML file.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A scenario file (module docstring); its stem names the scenario.
+
+    Returns
+    -------
+    Scenario
+        The scenario, validated.
+
+    Raises
+    ------
+    ScenarioError
+        When the file cannot be read, is not TOML or is not a valid scenario.
+    """
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
@@ -235,7 +272,29 @@ def read_scenario_file(path):
 
 
 def load_scenario(source):
-    """A Scenario from a built-in name, a TOML path, a table or a Scenario."""
+    """A Scenario from a built-in name, a TOML path, a table or a Scenario.
+
+    Parameters
+    ----------
+    source : str, pathlib.Path, dict or Scenario
+        A name of ``BUILTIN_NAMES``, a path ending in ``.toml``, a table as read
+        from TOML, or a Scenario (returned as it is).
+
+    Returns
+    -------
+    Scenario
+        The scenario, validated.
+
+    Raises
+    ------
+    ScenarioError
+        For an unknown name or a bad file or table.
+
+    Examples
+    --------
+    >>> load_scenario("mode2").title
+    'Mode 2: clutch start with a free turbine'
+    """
     if isinstance(source, Scenario):
         return source
     if isinstance(source, dict):

@@ -70,7 +70,19 @@ class Checkpoint:
 
 
 def pack(params):
-    """The parameters as the float array the compiled bench reads (``bench.PACKED_PARAMETERS``)."""
+    """The parameters as the float array the compiled bench reads (``bench.PACKED_PARAMETERS``).
+
+    Parameters
+    ----------
+    params : BenchParameters
+        Validated bench parameters; the selectors (motor model, relay class,
+        coupling, characteristic) are coded as numbers, a table's points appended.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``bench.N_PACKED`` floats, each in the parameter's own unit.
+    """
     values = params.as_dict()
     values["motor_model"] = bench.MOTOR_CONSTANT if values["motor_model"] == "constant" else 0.0
     trip_class = values["relay_class"]
@@ -103,15 +115,33 @@ def _check_option(name, value, low, high):
 class Simulator:
     """The bench, advanced step by step.
 
+    The scenario's events fire at their times; ``apply`` acts at the present
+    time, the way a hand on the bench would.
+
     Parameters
     ----------
-    scenario : a built-in name, a TOML path, a table or a Scenario.
-    method : ``"adaptive"`` (error-controlled Dormand-Prince 5(4), default)
-        or ``"paper"`` (the explicit scheme of Eq. (18), fixed ``step``).
-    sample_interval : spacing of the output rows [s].
-    rtol, atol : tolerances of the adaptive method [-].
-    step : time step of the paper's scheme [s].
-    **parameters : overrides of the scenario's parameters.
+    scenario : str, pathlib.Path, dict or Scenario
+        A built-in name (``BUILTIN_NAMES``), a TOML path, a table as read from
+        TOML, or a Scenario (``load_scenario``).
+    method : {"adaptive", "paper"}, default "adaptive"
+        ``"adaptive"``: error-controlled Dormand-Prince 5(4) with dense output;
+        ``"paper"``: the explicit scheme of Eq. (18) of [1] with a fixed ``step``.
+    sample_interval : float, default 0.01
+        Spacing of the output rows [s], in (0, 10].
+    rtol : float, default 1e-6
+        Relative tolerance of the adaptive method [-], in (0, 0.1].
+    atol : float, default 1e-8
+        Absolute tolerance of the adaptive method [-], in (0, 1].
+    step : float, default 1e-4
+        Time step of the paper's scheme [s], in (0, 0.1].
+    **parameters
+        Bench parameters overriding the scenario's, each in its own unit
+        (``python -m model params``).
+
+    Raises
+    ------
+    ModelInputError
+        For a bad scenario, option or parameter, naming it and its valid range.
     """
 
     def __init__(
@@ -316,10 +346,26 @@ class Simulator:
         self._warn_fill()
 
     def apply(self, action, source="user", **values):
-        """Carry out ``action`` (one of ``scenario.ACTIONS``) at the present time.
+        """Carry out ``action`` at the present time.
 
-        ``set`` takes live parameters as keywords.  Raises ModelInputError for
-        an unknown action or a bad value, leaving the bench unchanged.
+        Parameters
+        ----------
+        action : str
+            One of ``scenario.ACTIONS``: ``motor_on``, ``motor_off``,
+            ``clutch_engage``, ``clutch_release``, ``brake_lock``,
+            ``brake_release`` or ``set``.
+        source : str, default "user"
+            Who acted, recorded with the event (``"scenario"`` for a scenario's own).
+        **values
+            For ``set`` only: live parameters (``parameters.is_live``) and their
+            new values, each in its own unit, such as ``brake_torque=10.0`` [N m].
+
+        Raises
+        ------
+        ModelInputError
+            For an unknown action, a bad value, or ``motor_on`` by a user while a
+            tripped relay is still hot (the message says how long it needs), leaving
+            the bench unchanged.
         """
         if action not in ACTIONS:
             raise ModelInputError(f"unknown action {action!r}; actions: {', '.join(ACTIONS)}")
@@ -447,14 +493,40 @@ class Simulator:
         return nearest_sample if abs(until - nearest_sample) < 1e-9 * self.sample_interval else until
 
     def reached(self, time):
-        """Whether the run has got to ``time`` [s], as ``advance(time)`` takes it."""
+        """Whether the run has got to ``time``, as ``advance(time)`` takes it.
+
+        Parameters
+        ----------
+        time : float
+            Simulated time [s].
+
+        Returns
+        -------
+        bool
+            True once ``advance(time)`` would add no row.
+        """
         return self.time >= self._stop_time(time)
 
     def advance(self, until):
-        """Run to time ``until`` [s], firing scenario events on the way; returns the new rows.
+        """Run to time ``until``, firing scenario events on the way.
 
         It stops at a sample ``until`` is within a clock's rounding of, so a caller's loop on the time must
         test ``reached``, not ``time < until``.
+
+        Parameters
+        ----------
+        until : float
+            Simulated time to stop at [s].
+
+        Returns
+        -------
+        Result
+            The rows added by this call, with every event and warning so far.
+
+        Raises
+        ------
+        ModelInputError
+            When the bench is too stiff to simulate or chatters, naming its fastest part and what to change.
         """
         until = self._stop_time(_check_option("until", until, -math.inf, math.inf))
         start = len(self._rows)
@@ -472,7 +544,13 @@ class Simulator:
         return self._result(start)
 
     def checkpoint(self):
-        """The present state, from which ``restore`` resumes exactly as this run goes on."""
+        """The present state, from which ``restore`` resumes exactly as this run goes on.
+
+        Returns
+        -------
+        Checkpoint
+            The continuous and discrete state, the events still to come and the output so far.
+        """
         return Checkpoint(
             self.time,
             self._y.copy(),
@@ -489,7 +567,18 @@ class Simulator:
         )
 
     def restore(self, checkpoint):
-        """Go back to ``checkpoint``, taken earlier on this run; the rows, events and warnings after it go."""
+        """Go back to ``checkpoint``, taken earlier on this run; the rows, events and warnings after it go.
+
+        Parameters
+        ----------
+        checkpoint : Checkpoint
+            From ``checkpoint()`` on this simulator, at or before the present time.
+
+        Raises
+        ------
+        ModelInputError
+            When the checkpoint lies after the present time.
+        """
         if checkpoint.time > self.time:
             raise ModelInputError(
                 f"cannot restore a checkpoint at t = {checkpoint.time:g} s, after the present t = {self.time:g} s"
@@ -509,13 +598,30 @@ class Simulator:
         del self._rows[checkpoint.chunks :]
 
     def run(self, duration=None):
-        """Run to the end of the scenario (or ``duration`` [s]) and return the whole Result."""
+        """Run to the end of the scenario, or to ``duration``.
+
+        Parameters
+        ----------
+        duration : float, optional
+            Run length [s], in (0, 100000]; by default the scenario's.
+
+        Returns
+        -------
+        Result
+            Every row from t = 0, with the events and warnings.
+        """
         duration = self.scenario.duration if duration is None else duration
         self.advance(_check_option("duration", duration, 0.0, 1e5))
         return self.result()
 
     def result(self):
-        """Every row so far, as a Result."""
+        """Every row so far.
+
+        Returns
+        -------
+        Result
+            The rows from t = 0 to the present time, with the events and warnings.
+        """
         return self._result(0)
 
     def _result(self, first_chunk, chunks=None):
@@ -544,10 +650,44 @@ class Simulator:
 def simulate(
     scenario, *, duration=None, method="adaptive", sample_interval=0.01, rtol=1e-6, atol=1e-8, step=1e-4, **parameters
 ):
-    """Run ``scenario`` (built-in name, TOML path or Scenario) to its end; returns a Result.
+    """Run ``scenario`` to its end.
 
-    ``duration`` [s] overrides the scenario's; other keywords are bench
-    parameters (see ``python -m model params``).
+    Parameters
+    ----------
+    scenario : str, pathlib.Path, dict or Scenario
+        A built-in name (``mode1`` ... ``mode4``, ``braking``, ``runup``,
+        ``locked_start``), a TOML path, a table as read from TOML, or a Scenario.
+    duration : float, optional
+        Run length [s], in (0, 100000]; by default the scenario's.
+    method : {"adaptive", "paper"}, default "adaptive"
+        Integration method, as for ``Simulator``.
+    sample_interval : float, default 0.01
+        Spacing of the output rows [s].
+    rtol : float, default 1e-6
+        Relative tolerance of the adaptive method [-].
+    atol : float, default 1e-8
+        Absolute tolerance of the adaptive method [-].
+    step : float, default 1e-4
+        Time step of the paper's scheme [s].
+    **parameters
+        Bench parameters overriding the scenario's, each in its own unit, such
+        as ``fill=0.7`` [-] or ``brake_torque=20.0`` [N m]
+        (``python -m model params`` lists them).
+
+    Returns
+    -------
+    Result
+        The rows in the schema's columns, the events and the warnings.
+
+    Raises
+    ------
+    ModelInputError
+        For a bad scenario, option or parameter, naming it and its valid range.
+
+    Examples
+    --------
+    >>> result = simulate("braking", fill=0.7)
+    >>> frame = result.to_frame()  # a pandas DataFrame in schema order
     """
     simulator = Simulator(
         scenario, method=method, sample_interval=sample_interval, rtol=rtol, atol=atol, step=step, **parameters

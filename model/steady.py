@@ -26,18 +26,43 @@ def _plain(params):
 
 
 def steady_velocity(w1, w2, params, fill=None):
-    """Steady meridian velocity [m/s] at pump and turbine speeds ``w1``, ``w2`` [rad/s], with the loss
-    coefficient of ``params.characteristic``; ``params`` and ``fill`` as in ``steady_torque``."""
+    """Steady meridian velocity, with the loss coefficient of ``params.characteristic``.
+
+    Parameters
+    ----------
+    w1, w2 : float
+        Pump and turbine speeds [rad/s].
+    params : BenchParameters or types.SimpleNamespace
+        The bench parameters (or their plain values).
+    fill : float, optional
+        Oil fill [-]; by default ``params.fill``.
+
+    Returns
+    -------
+    float
+        Steady ``c2`` [m/s].
+    """
     fill = params.fill if fill is None else fill
     r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, fill)
     return coupling.steady_fluid_velocity(w1, w2, r1e_sq, params.r2, loss_coefficient(w1, w2, fill, params))
 
 
 def steady_torque(w1, w2, params, fill=None):
-    """Steady coupling torque [N m] at pump and turbine speeds ``w1``, ``w2`` [rad/s].
+    """Steady coupling torque: Eq. (14) at the steady ``c2`` of Eq. (16).
 
-    ``params`` is a BenchParameters (or its plain values); ``fill`` [-]
-    defaults to ``params.fill``.
+    Parameters
+    ----------
+    w1, w2 : float
+        Pump and turbine speeds [rad/s].
+    params : BenchParameters or types.SimpleNamespace
+        The bench parameters (or their plain values).
+    fill : float, optional
+        Oil fill [-]; by default ``params.fill``.
+
+    Returns
+    -------
+    float
+        Torque carried from pump to turbine [N m].
     """
     fill = params.fill if fill is None else fill
     r1e_sq = coupling.inner_radius_sq(params.r1, params.r2, fill)
@@ -46,18 +71,52 @@ def steady_torque(w1, w2, params, fill=None):
 
 
 def capacity_factor(torque, rho, speed, diameter):
-    """Dimensionless capacity factor ``lambda = M / (rho w^2 D^5)`` of a coupling
-    carrying ``torque`` [N m] at pump ``speed`` [rad/s], oil density ``rho``
-    [kg/m^3] and profile ``diameter`` [m]."""
+    """Capacity factor of a coupling, ``lambda = M / (rho w^2 D^5)``.
+
+    Parameters
+    ----------
+    torque : float or numpy.ndarray
+        Torque carried [N m].
+    rho : float
+        Oil density [kg/m^3].
+    speed : float
+        Pump speed [rad/s], not zero.
+    diameter : float
+        Profile diameter ``D`` [m], ``2 r2`` for this bench.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Capacity factor [-].
+    """
     return torque / (rho * speed * speed * diameter**5)
 
 
 def characteristic(params=None, pump_speed_rpm=1436.0, fill=None, slips=None):
     """The catalogue curve: steady torque against slip at a fixed pump speed.
 
-    Returns ``{"slip", "turbine_speed_rpm", "torque_Nm", "capacity_factor"}``
-    as arrays; ``slips`` [-] default to 0..1 in 201 points, the diameter of
-    the capacity factor is ``2 r2``.
+    Parameters
+    ----------
+    params : BenchParameters, optional
+        The bench parameters; by default the defaults (``make_parameters()``).
+    pump_speed_rpm : float, default 1436.0
+        Pump speed [rpm]; the rated speed by default.
+    fill : float, optional
+        Oil fill [-]; by default ``params.fill``.
+    slips : array_like, optional
+        Slips ``1 - w2/w1`` [-] to evaluate; by default 0 to 1 in 201 points.
+
+    Returns
+    -------
+    dict of numpy.ndarray
+        ``slip`` [-], ``turbine_speed_rpm`` [rpm], ``torque_Nm`` [N m] and
+        ``capacity_factor`` [-] (``capacity_factor`` with ``D = 2 r2``; NaN at a
+        pump at rest).
+
+    Examples
+    --------
+    >>> curve = characteristic(pump_speed_rpm=1436, fill=0.8)
+    >>> stall_torque = curve["torque_Nm"][-1]
     """
     params = _plain(make_parameters() if params is None else params)
     slips = np.linspace(0.0, 1.0, 201) if slips is None else np.asarray(slips, dtype=float)
@@ -104,11 +163,30 @@ def _highest_root(function, high, points=400):
 
 
 def operating_point(params, brake="released"):
-    """Steady speeds [rad/s] and fluid velocity [m/s] with the motor on and the clutch engaged.
+    """The steady operating point with the motor on and the clutch engaged.
 
-    ``brake`` is ``"locked"`` or ``"released"`` (friction at ``brake_torque``).
-    Returns ``{"motor_speed", "turbine_speed", "fluid_velocity", "torque"}``;
-    the pump turns with the motor.  Raises ScenarioError when there is none.
+    The motor curve meets the coupling's steady torque.  Where the brake can
+    hold the coupling's stall torque the turbine stays at rest; otherwise it
+    turns, and the coupling carries the brake's torque.
+
+    Parameters
+    ----------
+    params : BenchParameters or types.SimpleNamespace
+        The bench parameters (or their plain values).
+    brake : {"released", "locked"}, default "released"
+        The brake's state: released, it is the friction load ``brake_torque``
+        [N m]; locked, it holds up to ``brake_lock_torque`` [N m].
+
+    Returns
+    -------
+    dict of float
+        ``motor_speed`` [rad/s] (the pump turns with it), ``turbine_speed``
+        [rad/s], ``fluid_velocity`` [m/s] and ``torque`` [N m].
+
+    Raises
+    ------
+    ScenarioError
+        When the motor cannot carry the load below its synchronous speed.
     """
     values = params.as_dict() if hasattr(params, "as_dict") else vars(params)
     # The search costs milliseconds and a class starts the same scenarios again and again.

@@ -19,7 +19,20 @@ STOPPED_RPM = 1.0
 
 
 def peak_turbine_torque(columns, events=()):
-    """The turbine torque M_T of largest magnitude [N·m], with its sign (the signed value at max |M_T|)."""
+    """The turbine torque M_T of largest magnitude, with its sign.
+
+    Parameters
+    ----------
+    columns : Result or dict of array_like
+        The run's schema columns (``turbine_torque_Nm``).
+    events : sequence of dict, default ()
+        The run's events (``Result.events``); unused, for the common signature of ``SUMMARIES``.
+
+    Returns
+    -------
+    float
+        The signed M_T at the largest ``|M_T|`` [N m].
+    """
     torque = np.asarray(columns["turbine_torque_Nm"], dtype=float)
     return float(torque[np.nanargmax(np.abs(torque))])
 
@@ -30,7 +43,19 @@ def steady_slip(columns, events=()):
     A mean, not the last sample: a run may end while the speeds still swing (the oil's inertance, a motor
     settling after a step), and one sample would catch the swing at whatever phase the run stopped; over a
     run that has settled the mean is the end value.  Samples where the slip is undefined (the pump at rest,
-    NaN) are left out; NaN if no sample of the window has a slip.
+    NaN) are left out.
+
+    Parameters
+    ----------
+    columns : Result or dict of array_like
+        The run's schema columns (``time_s``, ``slip``).
+    events : sequence of dict, default ()
+        The run's events (``Result.events``); unused, for the common signature of ``SUMMARIES``.
+
+    Returns
+    -------
+    float
+        The mean slip [-]; NaN if no sample of the window has a slip.
     """
     time = np.asarray(columns["time_s"], dtype=float)
     slip = np.asarray(columns["slip"], dtype=float)
@@ -45,17 +70,38 @@ def steady_slip(columns, events=()):
 
 
 def braking_time(events):
-    """When the brake first locks in the run [s] (a scenario's or a user's ``brake_lock``), None if it never
-    does."""
+    """When the brake first locks in the run (a scenario's or a user's ``brake_lock``).
+
+    Parameters
+    ----------
+    events : sequence of dict
+        The run's events (``Result.events``).
+
+    Returns
+    -------
+    float or None
+        The time of the first ``brake_lock`` [s], None if the brake never locks.
+    """
     return next((event["time_s"] for event in events if event["action"] == "brake_lock"), None)
 
 
 def time_to_stop(columns, events=()):
-    """Time from the brake's locking to the turbine's stop [s], NaN if the brake never locks or the turbine
-    never stops.
+    """Time from the brake's locking to the turbine's stop.
 
     The stop is the first time after the lock at which |turbine speed| falls below ``STOPPED_RPM``, found by
     linear interpolation between the samples either side, so that it does not step with the sample interval.
+
+    Parameters
+    ----------
+    columns : Result or dict of array_like
+        The run's schema columns (``time_s``, ``turbine_speed_rpm``).
+    events : sequence of dict, default ()
+        The run's events (``Result.events``).
+
+    Returns
+    -------
+    float
+        Time from the lock to the stop [s]; NaN if the brake never locks or the turbine never stops.
     """
     lock = braking_time(events)
     if lock is None:
@@ -73,7 +119,20 @@ def time_to_stop(columns, events=()):
 
 
 def peak_oil_temperature(columns, events=()):
-    """The highest oil temperature of the run [°C]."""
+    """The highest oil temperature of the run.
+
+    Parameters
+    ----------
+    columns : Result or dict of array_like
+        The run's schema columns (``oil_temperature_C``).
+    events : sequence of dict, default ()
+        The run's events (``Result.events``); unused, for the common signature of ``SUMMARIES``.
+
+    Returns
+    -------
+    float
+        The peak oil temperature [degC].
+    """
     return float(np.nanmax(np.asarray(columns["oil_temperature_C"], dtype=float)))
 
 
@@ -106,5 +165,16 @@ BY_SUMMARY = {summary.key: summary for summary in SUMMARIES}
 
 
 def summarize(result):
-    """Every figure of ``SUMMARIES`` for a Result, ``{key: value}``."""
+    """Every figure of ``SUMMARIES`` for a run.
+
+    Parameters
+    ----------
+    result : Result
+        The run.
+
+    Returns
+    -------
+    dict of float
+        ``{key: value}``, each in its summary's unit.
+    """
     return {summary.key: summary.function(result, result.events) for summary in SUMMARIES}
