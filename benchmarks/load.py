@@ -9,7 +9,7 @@ balancer) and drives ``--sessions`` concurrent sessions for ``--seconds``:
 - the bulk as ``bokeh.client`` sessions, each a student who plays, presses a bench
   button mid-run, changes the fill while playing and once the run has finished, and
   starts again, over the websocket exactly as the page does (the requests of
-  ``app/bench/bench_view.js``, with their playback times);
+  ``app/bench/js/``, with their playback times);
 - ``--browsers`` of them as headless Chromium pages that upload the sample recording,
   play, and measure in the browser how long a change takes to be redrawn and how
   evenly the frames come while playing.
@@ -44,7 +44,7 @@ import numpy as np
 from bokeh.client import pull_session
 from bokeh.events import DocumentReady
 from bokeh.protocol.message import Message
-from panel.models.esm import DataEvent
+from panel.models.esm import DataEvent, ESMEvent
 from playwright.async_api import async_playwright
 from playwright.sync_api import sync_playwright
 from tornado.ioloop import IOLoop
@@ -319,12 +319,16 @@ class Student:
         document = self.session.document
         # What a page sends once it has rendered: until then Panel holds back its components' changes.
         document.callbacks.send_event(DocumentReady())
-        self.canvas = next(m for m in document.models if type(m).__name__.startswith("BenchCanvas"))
+        # Panel renders a component as two models: its parameters (a DataModel named after the class, which
+        # holds ``directive``) and the ReactiveESM that carries messages, whose ``data`` they are.
+        self.parameters = next(m for m in document.models if type(m).__name__.startswith("BenchCanvas"))
+        self.canvas = next(m for m in document.models if getattr(m, "data", None) is self.parameters)
         self.fill = fill_box(document)
         self.events = {name: asyncio.Event() for name in ("answered", "directive")}
         self.answered = 0
-        self.canvas.on_change("directive", lambda _attr, _old, _new: self.events["directive"].set())
-        self.canvas.on_event("esm_event", self.on_command)
+        self.parameters.on_change("directive", lambda _attr, _old, _new: self.events["directive"].set())
+        # Not ``canvas.on_event``: bokeh.client subscribes a model to events only when it is attached.
+        document.callbacks.on_message("bokeh_event", self.on_event)
         self.playing_since = None
         await self.phase.wait_for_all()
         await asyncio.sleep(self.random.uniform(0.0, PAUSE[1]))
@@ -371,8 +375,11 @@ class Student:
         self.send({"kind": kind, "id": seq, **fields})
         await self.until(lambda: self.answered >= seq, "answered")
 
-    def on_command(self, event):
-        command = event.data
+    def on_event(self, event):
+        if isinstance(event, ESMEvent) and event.model is self.canvas:
+            self.on_command(event.data)
+
+    def on_command(self, command):
         if command["kind"] == "answered":
             self.answered = max(self.answered, command["id"])
             self.events["answered"].set()
@@ -386,10 +393,10 @@ class Student:
 
     async def timed(self, action):
         """Do ``action`` and wait for the new run it brings; its latency is a change's."""
-        revision = self.canvas.directive["revision"]
+        revision = self.parameters.directive["revision"]
         start = time.perf_counter()
         await action
-        await self.until(lambda: self.canvas.directive["revision"] > revision, "directive")
+        await self.until(lambda: self.parameters.directive["revision"] > revision, "directive")
         self.record.changes.append(time.perf_counter() - start)
 
 
