@@ -25,13 +25,13 @@ RUN useradd --create-home --uid 1000 --user-group --shell /bin/sh bench \
 USER bench
 WORKDIR /home/bench
 RUN python3 -m venv /opt/venv
-COPY --chown=bench:bench pyproject.toml README.md /opt/src/
+COPY --chown=bench:bench pyproject.toml README.md constraints.txt /opt/src/
 COPY --chown=bench:bench model /opt/src/model
 COPY --chown=bench:bench app /opt/src/app
 COPY --chown=bench:bench assets /opt/src/assets
 # Not editable: the assets ship as package data (app.assets); the sources are removed so only site-packages
-# is imported.
-RUN python -m pip install --no-cache-dir --disable-pip-version-check /opt/src \
+# is imported.  constraints.txt pins every package to the versions CI tests (deploy/lock.sh writes it).
+RUN python -m pip install --no-cache-dir --disable-pip-version-check -c /opt/src/constraints.txt /opt/src \
     && rm -rf /opt/src/* \
     && python -c "from model import simulate; simulate('runup', duration=0.1)" \
     && python -c "import app; print('assets:', app.asset('bench.svg').parent)"

@@ -37,6 +37,14 @@ def sent_together():
         yield
 
 
+def send_to_page(component, message):
+    """Send ``message`` (JSON-able) to a Panel ``JSComponent``'s page, where ``model.on("msg:custom")`` hears it.
+
+    ``ReactiveESM._send_msg``: the way Panel's JSComponent guide sends from Python, private by its name.
+    """
+    component._send_msg(message)
+
+
 def client_stream(session):
     """The Tornado ``IOStream`` under a ``bokeh.client`` session's websocket, e.g. to ``set_nodelay(True)``.
 

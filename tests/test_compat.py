@@ -20,7 +20,14 @@ from panel.custom import JSComponent
 from panel.reactive import Syncable
 from tornado.ioloop import IOLoop
 
-from app.compat import answer_after, certificates_unchecked, client_stream, run_until_closed, sent_together
+from app.compat import (
+    answer_after,
+    certificates_unchecked,
+    client_stream,
+    run_until_closed,
+    send_to_page,
+    sent_together,
+)
 
 # Run on CI's second stack too: the newest Panel and Bokeh allowed are where a private name disappears first.
 pytestmark = pytest.mark.smoke
@@ -61,6 +68,18 @@ def test_a_model_in_tags_joins_the_document():
         document = Document()
         document.add_root(Carrier(source=source, tags=[source] if tagged else []).get_root(document))
         assert (document.get_model_by_id(source.id) is source) is tagged
+
+
+def test_send_to_page_sends_an_esm_event_to_the_components_model():
+    component = Carrier()
+    document = Document()
+    root = component.get_root(document)
+    document.add_root(root)
+    sent = []
+    document.callbacks.send_event = sent.append
+    send_to_page(component, {"kind": "answered", "id": 3})
+    [event] = sent
+    assert (event.event_name, event.model, event.data) == ("esm_event", root, {"kind": "answered", "id": 3})
 
 
 def test_the_figures_are_one_document_of_rows():

@@ -3,7 +3,7 @@
 What the page shows is state, in ``BenchCanvas``'s parameters: the run (its rows packed by ``pack_run``), its
 ``RunDirective``, the units, the words.  What happens is a message: the page's requests
 (``model.send_msg`` in the browser, ``parse_request`` here) and the server's commands (``Hold``, ``Cue``,
-``Answered``, sent with ``BenchCanvas._send_msg``).  ``typescript()`` writes these definitions as the
+``Answered``, sent with ``compat.send_to_page``).  ``typescript()`` writes these definitions as the
 TypeScript declarations that type-check the browser code (``js/messages.d.ts``, kept equal by a test), so
 that the two sides cannot drift apart.
 

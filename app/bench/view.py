@@ -17,6 +17,7 @@ from panel.custom import JSComponent
 from model import ModelInputError
 
 from .. import asset
+from ..compat import send_to_page
 from ..inputs import BY_KEY
 from ..texts import BROWSER_WORDS
 from . import protocol
@@ -70,17 +71,13 @@ class BenchCanvas(JSComponent):
 
     def send(self, command):
         """Send a ``protocol`` command (``Hold``, ``Cue``, ``Answered``) to the page."""
-        self._send_msg(protocol.as_message(command))
+        send_to_page(self, protocol.as_message(command))
 
-    def sources(self):
-        return (self.run, self.run_events, self.measured, self.characteristic)
-
-    def _get_model(self, doc, root=None, parent=None, comm=None):
-        # The sources travel inside parameters, which Bokeh does not follow: the model's tags refer to them, so
-        # that they join the document with it.
-        model = super()._get_model(doc, root, parent, comm)
-        model.tags = list(self.sources())
-        return model
+    def __init__(self, **params):
+        super().__init__(**params)
+        # Bokeh does not follow models inside a JSComponent's parameters, but it follows its model's tags: so
+        # the sources join the document with it.
+        self.tags = [self.run, self.run_events, self.measured, self.characteristic]
 
 
 class BenchView(pn.viewable.Viewer):
