@@ -615,7 +615,8 @@ function powerFlow(run, row) {
   };
 }
 function powerText(watts) {
-  return Math.abs(watts) >= 1e3 ? `${(watts / 1e3).toFixed(2)} kW` : `${watts.toFixed(0)} W`;
+  const whole = Number(watts.toFixed(0));
+  return Math.abs(whole) >= 1e3 ? `${(watts / 1e3).toFixed(2)} kW` : `${whole === 0 ? 0 : whole} W`;
 }
 function powerLine(flow, say) {
   const { efficiency, ...powers } = flow;

@@ -47,9 +47,14 @@ export function powerFlow(run, row) {
   };
 }
 
-/** @param {number} watts */
+/**
+ * A power in whole watts below 1 kW, else in kW: decided on the watts as written, so that 999.7 W reads
+ * "1.00 kW", not "1000 W", and a power a hair below zero "0 W", not "-0 W".
+ * @param {number} watts
+ */
 export function powerText(watts) {
-  return Math.abs(watts) >= 1000 ? `${(watts / 1000).toFixed(2)} kW` : `${watts.toFixed(0)} W`;
+  const whole = Number(watts.toFixed(0));
+  return Math.abs(whole) >= 1000 ? `${(watts / 1000).toFixed(2)} kW` : `${whole === 0 ? 0 : whole} W`;
 }
 
 /**
