@@ -402,7 +402,7 @@ var Figures = class {
 };
 
 // app/bench/js/legends.js
-var plainValue = (property) => property?.value ?? property;
+var plainValue = (property) => property !== null && typeof property === "object" && "value" in property ? property.value : property;
 function legendItems(legend) {
   return legend.items.map((item) => {
     if (!item.visible) return null;

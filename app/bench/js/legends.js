@@ -14,8 +14,9 @@
  * @property {boolean} shown  whether its lines are shown
  */
 
-/** @param {Model} property  a glyph's visual property: a value, or {value} */
-const plainValue = (property) => property?.value ?? property;
+/** @param {Model} property  a glyph's visual property: a value, or {value} (whose value may be null: none) */
+const plainValue = (property) => (property !== null && typeof property === "object" && "value" in property ?
+  property.value : property);
 
 /**
  * @param {Model} legend  a Bokeh Legend
