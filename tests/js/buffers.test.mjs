@@ -40,6 +40,8 @@ describe("rowsUpTo", () => {
     assert.equal(rowsUpTo(times, 2 - EPS / 2), 3);
     assert.equal(rowsUpTo(times, 2 - 2 * EPS), 2);
     assert.equal(rowsUpTo(times, -2 * EPS), 0);
+    // A sample exactly EPS after the time (1 + EPS is a double of its own) is still at it.
+    assert.equal(rowsUpTo(Float64Array.of(1, 1 + EPS), 1), 2);
     assert.equal(rowsUpTo(new Float64Array(0), 5), 0);
   });
 });

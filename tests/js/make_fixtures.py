@@ -25,6 +25,8 @@ WHOLE = {
 }
 # The run that replaces it after a bench action at 1 s: the same rows up to 1 s, others after.
 KEEP = 1.0
+# Where the whole run is paused: between rows, and not a whole second, so that a time rounded shows.
+TIME = 1.2
 CONTINUED = {
     "time_s": [*WHOLE["time_s"][:4], 1.25, 1.75, 2.5],
     "pump_speed_rpm": [*WHOLE["pump_speed_rpm"][:4], 1000.0, 1100.0, 1200.0],
@@ -66,25 +68,25 @@ def fixture():
         "about": "Written by tests/js/make_fixtures.py from app.bench.protocol; a test keeps it equal. Do not edit.",
         "columns": NAMES,
         "whole": {
-            "directive": directive(1, None, KEEP),
+            "directive": directive(1, None, TIME),
             "packed": protocol.pack_run(WHOLE, NAMES).tolist(),
-            "expected": {"columns": WHOLE, "shown": rows_up_to(WHOLE["time_s"], KEEP)},
+            "expected": {"columns": WHOLE, "shown": rows_up_to(WHOLE["time_s"], TIME)},
         },
         "continued": {
             "directive": directive(2, KEEP, KEEP),
             "packed": protocol.pack_run(CONTINUED, NAMES, first).tolist(),
             "expected": {"columns": CONTINUED, "kept": first},
         },
-        # The page's answer to each command, paused at 1 s after the continuation, as the server parses it.
+        # The page's answer to each command, paused in the whole run, as the server parses it.
         "replies": [
             {
                 "command": protocol.as_message(protocol.Hold()),
-                "request": protocol.as_message(protocol.Held(kind="held", status="paused", time=KEEP)),
+                "request": protocol.as_message(protocol.Held(kind="held", status="paused", time=TIME)),
             },
         ],
-        # What the page sends for a bench button and the reset, paused at 1 s.
+        # What the page sends for a bench button and the reset, paused there.
         "requests": {
-            "act": protocol.as_message(protocol.Act(kind="act", action="motor_on", time=KEEP)),
+            "act": protocol.as_message(protocol.Act(kind="act", action="motor_on", time=TIME)),
             "reset": protocol.as_message(protocol.Reset(kind="reset")),
         },
     }

@@ -100,9 +100,13 @@ describe("applyPatches", () => {
     view.compute_indices();
     assert.equal(view.computed, 1, "a row more: computed");
     length = 3;
+    view.model.indices = {size: 3, count: 2};
+    view.compute_indices();
+    assert.equal(view.computed, 2, "a row of the 3 not drawn: computed");
+    view.model.indices = indices;
     view.model.filter = {type: "BooleanFilter"};
     view.compute_indices();
-    assert.equal(view.computed, 2, "a filter: computed");
+    assert.equal(view.computed, 3, "a filter: computed");
   });
 
   it("reports a patch whose target is missing and applies the others", () => {

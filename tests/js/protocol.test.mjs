@@ -33,6 +33,14 @@ describe("the protocol's fixture", () => {
     assert.equal(bench.clock.t, fixture.whole.directive.time);
   });
 
+  it("takes a directive once: the same revision again (Panel sending the state anew) changes nothing", () => {
+    const {player: bench} = player();
+    bench.take(fixture.whole.directive, Float64Array.from(fixture.whole.packed), fixture.columns);
+    bench.setShown(1);
+    bench.take(fixture.whole.directive, Float64Array.from(fixture.whole.packed), fixture.columns);
+    assert.equal(bench.run.shown, 1);
+  });
+
   it("keeps the rows the server did not send again and appends its continuation: the new run whole", () => {
     const {player: bench} = player();
     bench.take(fixture.whole.directive, Float64Array.from(fixture.whole.packed), fixture.columns);
