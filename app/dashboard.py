@@ -14,13 +14,13 @@ from .bench.state import BenchSession
 from .bench.view import BenchView
 from .families.state import Families
 from .families.view import FamilyPanel
-from .inputs import INPUTS, LABELS
+from .i18n import LANGUAGES, message, render, word
+from .inputs import INPUTS
 from .lessons.state import LessonSession
 from .lessons.view import LessonPanel
 from .measured.state import MeasuredSession
 from .measured.view import MeasuredPanel
 from .serving.collector import COLLECTOR
-from .texts import LANGUAGES, translate_message, word
 from .widgets import Controls
 
 POLL_MS = 150
@@ -52,25 +52,29 @@ class Dashboard(pn.viewable.Viewer):
         self.lesson.param.watch(self._on_phases, "phases")
         self.measured = MeasuredSession(bench=s)
         # Built on demand: most sessions never upload, and the card's widgets cost page time and memory.
-        self.open_measured = pn.widgets.Button(name=word("open_measured", s.language), button_type="light")
+        self.open_measured = pn.widgets.Button(label=word("dashboard.open_measured", s.language), color="light")
         self.open_measured.on_click(self._show_measured_panel)
         self.measured_slot = pn.Column(self.open_measured, sizing_mode="stretch_width")
+        self.measured_panel = None
         self.measured.param.watch(self._on_measured, "revision")
         self.measured.param.watch(self._on_busy, "busy")
         self.families = Families(bench=s)
         # Built on demand too, and for the same reason.
-        self.open_families = pn.widgets.Button(name=word("open_families", s.language), button_type="light")
+        self.open_families = pn.widgets.Button(label=word("dashboard.open_families", s.language), color="light")
         self.open_families.on_click(self._show_family_panel)
         self.family_slot = pn.Column(self.open_families, sizing_mode="stretch_width")
+        self.family_panel = None
         self.families.param.watch(self._on_busy, "busy")
         self._poll_callback = None
         self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
         self.warning = pn.pane.Alert("", alert_type="warning", visible=False, sizing_mode="stretch_width")
-        self.header = pn.pane.Markdown(f"## {word('title', s.language)}", margin=(0, 10), styles={"color": "white"})
+        self.header = pn.pane.Markdown(
+            f"## {word('dashboard.title', s.language)}", margin=(0, 10), styles={"color": "white"}
+        )
         # Folds the inputs away, in the browser alone: on a tablet the plots take the width.
         self.sidebar = pn.Column(self.controls, margin=(0, 0, 0, 5))
         self.fold = pn.widgets.Toggle(
-            name=word("inputs", s.language), value=True, width=110, margin=(8, 10), button_type="light"
+            label=word("dashboard.inputs_toggle", s.language), value=True, width=110, margin=(8, 10), color="light"
         )
         self.fold.jslink(self.sidebar, value="visible")
         s.param.watch(
@@ -118,12 +122,12 @@ class Dashboard(pn.viewable.Viewer):
         self.bench.set_language()
         self.bench.show_phases(self.lesson.phases)
         self.lesson_panel.language = language
-        self.header.object = f"## {word('title', language)}"
-        self.open_measured.name = word("open_measured", language)
-        self.open_families.name = word("open_families", language)
-        self.fold.name = word("inputs", language)
-        for panel in (*self.measured_slot.objects, *self.family_slot.objects):
-            if hasattr(panel, "language"):
+        self.header.object = f"## {word('dashboard.title', language)}"
+        self.open_measured.label = word("dashboard.open_measured", language)
+        self.open_families.label = word("dashboard.open_families", language)
+        self.fold.label = word("dashboard.inputs_toggle", language)
+        for panel in (self.measured_panel, self.family_panel):
+            if panel is not None:
                 panel.language = language
 
     def _on_phases(self, *_):
@@ -131,10 +135,12 @@ class Dashboard(pn.viewable.Viewer):
             self.bench.show_phases(self.lesson.phases)
 
     def _show_measured_panel(self, *_):
-        self.measured_slot.objects = [MeasuredPanel(measured=self.measured, language=self.state.language)]
+        self.measured_panel = MeasuredPanel(measured=self.measured, language=self.state.language)
+        self.measured_slot.objects = [self.measured_panel]
 
     def _show_family_panel(self, *_):
-        self.family_slot.objects = [FamilyPanel(families=self.families, language=self.state.language)]
+        self.family_panel = FamilyPanel(families=self.families, language=self.state.language)
+        self.family_slot.objects = [self.family_panel]
 
     def _on_measured(self, *_):
         with unlocked():
@@ -160,7 +166,7 @@ class Dashboard(pn.viewable.Viewer):
 
     def _on_messages(self):
         s = self.state
-        say = lambda text: html.escape(translate_message(text, s.language, LABELS[s.language]))  # noqa: E731
+        say = lambda text: html.escape(render(text, s.language))  # noqa: E731
         self.error.object = say(s.error)
         self.error.visible = bool(s.error)
         self.warning.object = "<br>".join(say(w) for w in s.warnings)
@@ -230,10 +236,7 @@ def report_failure(exception):
     LOG.error("a callback of a session failed", exc_info=exception)
     dashboard = _DASHBOARDS.get(pn.state.curdoc)
     if dashboard is not None:
-        dashboard.state.error = (
-            f"Something went wrong on the server ({type(exception).__name__}); it has been "
-            "logged. The last good run stays: change a control or reload the page."
-        )
+        dashboard.state.error = message("server.error", kind=type(exception).__name__)
 
 
 def create_app(max_sessions):
@@ -244,7 +247,9 @@ def create_app(max_sessions):
     pn.config.exception_handler = report_failure
     if len(_DASHBOARDS) >= max_sessions:
         language = (pn.state.session_args or {}).get("lang", [b"en"])[-1].decode("utf-8", "replace")
-        return pn.pane.Markdown(word("bench_full", language if language in LANGUAGES else "en", sessions=max_sessions))
+        return pn.pane.Markdown(
+            word("dashboard.bench_full", language if language in LANGUAGES else "en", sessions=max_sessions)
+        )
     # The link's values are checked like the inputs' before the first run, so that a link costs one run.
     fields = {key: field for field, key in URL_FIELDS.items()}
     link = {

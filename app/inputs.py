@@ -1,5 +1,6 @@
-"""Every dashboard input, declared once: its identifier, labels in each language, unit, step, range,
-slider, link key, and whether the fit offers it.  No Panel import: the session and the views read it.
+"""Every dashboard input, declared once: its identifier, unit, step, range, slider, link key, and whether the
+fit offers it; its label and its choices' labels are the catalogue's (``inputs.KEY.label``,
+``inputs.KEY.choices.CHOICE``, ``app.i18n``).  No Panel import: the session and the views read it.
 
 An input's identifier is the ``BenchSession`` parameter and the stable name in links, CSV files and
 code, whatever the language shown (``?mode=braking``); only its labels are translated.  A model
@@ -8,13 +9,16 @@ parameter's range comes from ``model.parameters``, scaled into the input's unit.
 
 import dataclasses
 import math
+from collections.abc import Mapping
 
+from model import ModelInputError
 from model.characteristic import CHOICES as CHARACTERISTICS
 from model.characteristic import PAPER
 from model.parameters import describe
 
+from .i18n import LANGUAGE_NAMES, Word, message
 from .lessons.state import NO_LESSON, check_settings, lesson_choices
-from .texts import LANGUAGES, MODE_LABELS, same
+from .modes import MODES
 
 
 @dataclasses.dataclass(frozen=True)
@@ -22,26 +26,29 @@ class Input:
     """One input of the dashboard (module docstring).
 
     ``parameter`` is the model parameter it sets (None for a setting of the session), ``scale`` the
-    input's units per model unit, ``choices`` ``{identifier: {language: label}}`` for a choice,
-    ``slider`` the range of a slider beside the number box (None: no slider), ``bounds`` and
-    ``default`` a setting's own (a parameter's come from the model), ``buttons`` whether a choice shows
-    as a row of buttons rather than a list.  A link may give a choice by its
-    identifier or, as older links did, by a label.
+    input's units per model unit, ``unit`` the same in every language or a ``Word``, ``choices``
+    ``{identifier: its label in every language}`` for a choice, ``slider`` the range of a slider beside the
+    number box (None: no slider), ``bounds`` and ``default`` a setting's own (a parameter's come from the
+    model), ``buttons`` whether a choice shows as a row of buttons rather than a list.  A link may give a
+    choice by its identifier or, as older links did, by a label.
     """
 
     key: str
-    label: dict
-    unit: str | dict = ""
+    unit: str | Word = ""
     parameter: str | None = None
     scale: float = 1.0
     step: float | None = None
     slider: tuple | None = None
     fit: bool = False
     url: str | None = None
-    choices: dict | None = None
+    choices: Mapping | None = None
     bounds: tuple | None = None
     default: object = None
     buttons: bool = False
+
+    @property
+    def label(self):
+        return Word(f"inputs.{self.key}.label")
 
     @property
     def link_key(self):
@@ -77,29 +84,33 @@ class Input:
         low, high = self.range
         return is_number(value) and low <= value <= high
 
-    def range_text(self, language="en"):
+    def range_message(self):
+        """The range as a Message: ``[0, 100] %``."""
         low, high = self.range
-        return f"[{low:g}, {high:g}] {translated(self.unit, language)}".rstrip()
+        unit = self.unit.message() if isinstance(self.unit, Word) else self.unit
+        return message("input.range", low=low, high=high, unit=unit)
 
     def options(self, language="en"):
         """``{label: identifier}`` of a choice, as a select shows it."""
         return {labels[language]: key for key, labels in self.choices.items()}
 
-    def from_link(self, text):
-        """The value a link's ``text`` stands for; a ValueError says why it stands for none."""
+    def from_link(self, text, name=None):
+        """The value a link's ``text`` stands for; a ModelInputError says why it stands for none, naming the
+        value ``name`` (by default its link key)."""
+        name = name or self.link_key
         if self.is_choice:
             if text in self.choices:
                 return text
             labels = {label: key for key, labels in self.choices.items() for label in labels.values()}
             if text in labels:
                 return labels[text]
-            raise ValueError("not one of " + ", ".join(self.choices))
+            raise ModelInputError(message("link.not_a_choice", key=name, text=text, choices=", ".join(self.choices)))
         try:
             value = float(text)
         except ValueError:
-            raise ValueError("not a number") from None
+            raise ModelInputError(message("link.not_a_number", key=name, text=text)) from None
         if not self.accepts(value):
-            raise ValueError(f"outside its valid range {self.range_text()}")
+            raise ModelInputError(message("link.out_of_range", key=name, text=text, range=self.range_message()))
         return value
 
 
@@ -109,15 +120,20 @@ def is_number(value):
 
 
 def translated(text, language):
-    return text[language] if isinstance(text, dict) else text
+    """``text`` in ``language``: a Word's, or the same in every language."""
+    return text[language] if isinstance(text, Mapping) else text
+
+
+def catalogued(key, identifiers):
+    """The choices ``identifiers`` of input ``key``, each labelled by the catalogue's ``inputs.KEY.choices.ID``."""
+    return {identifier: Word(f"inputs.{key}.choices.{identifier}") for identifier in identifiers}
 
 
 INPUTS = (
-    Input("mode", {"en": "Mode", "fr": "Mode"}, choices=MODE_LABELS, default="braking"),
-    Input("lesson", {"en": "Lesson", "fr": "Leçon"}, choices=lesson_choices(), default=NO_LESSON),
+    Input("mode", choices=catalogued("mode", MODES), default="braking"),
+    Input("lesson", choices=lesson_choices(), default=NO_LESSON),
     Input(
         "fill_percent",
-        {"en": "Oil fill", "fr": "Remplissage d'huile"},
         "%",
         parameter="fill",
         scale=100.0,
@@ -128,7 +144,6 @@ INPUTS = (
     ),
     Input(
         "J1",
-        {"en": "J1, pump side", "fr": "J1, côté pompe"},
         "kg·m²",
         parameter="J1",
         step=0.01,
@@ -137,7 +152,6 @@ INPUTS = (
     ),
     Input(
         "J2",
-        {"en": "J2, turbine side with flywheel", "fr": "J2, côté turbine avec volant"},
         "kg·m²",
         parameter="J2",
         step=0.05,
@@ -146,7 +160,6 @@ INPUTS = (
     ),
     Input(
         "L",
-        {"en": "Loss coefficient L", "fr": "Coefficient de pertes L"},
         "-",
         parameter="L",
         step=0.1,
@@ -155,7 +168,6 @@ INPUTS = (
     ),
     Input(
         "Phi",
-        {"en": "Inertance length Φ", "fr": "Longueur d'inertance Φ"},
         "m",
         parameter="Phi",
         step=0.01,
@@ -164,30 +176,22 @@ INPUTS = (
     ),
     Input(
         "characteristic",
-        {"en": "Characteristic", "fr": "Caractéristique"},
         parameter="characteristic",
         choices={
-            name: (
-                {"en": "Paper's loop (L)", "fr": "Boucle de l'article (L)"}
-                if name == PAPER
-                else {"en": f"Table: {name}", "fr": f"Table : {name}"}
-            )
+            name: Word("inputs.characteristic.choices.paper")
+            if name == PAPER
+            else Word("inputs.characteristic.table", name=name)
             for name in CHARACTERISTICS
         },
     ),
     Input(
         "motor_model",
-        {"en": "Motor", "fr": "Moteur"},
         parameter="motor_model",
         url="motor",
-        choices={
-            "induction": {"en": "Induction curve", "fr": "Courbe asynchrone"},
-            "constant": {"en": "Constant torque", "fr": "Couple constant"},
-        },
+        choices=catalogued("motor_model", ("induction", "constant")),
     ),
     Input(
         "motor_torque",
-        {"en": "Motor torque, constant", "fr": "Couple moteur, constant"},
         "N·m",
         parameter="motor_torque",
         step=1.0,
@@ -195,7 +199,6 @@ INPUTS = (
     ),
     Input(
         "brake_torque",
-        {"en": "Brake torque", "fr": "Couple de frein"},
         "N·m",
         parameter="brake_torque",
         step=1.0,
@@ -203,8 +206,7 @@ INPUTS = (
     ),
     Input(
         "playback",
-        {"en": "Playback speed", "fr": "Vitesse de lecture"},
-        {"en": "× real time", "fr": "× temps réel"},
+        Word("inputs.playback.unit"),
         step=0.5,
         bounds=(0.1, 10.0),
         default=1.0,
@@ -212,30 +214,26 @@ INPUTS = (
     ),
     Input(
         "language",
-        {"en": "Language", "fr": "Langue"},
-        choices={"en": same("English"), "fr": same("Français")},
+        choices=LANGUAGE_NAMES,
         default="en",
         buttons=True,
         url="lang",
     ),
     Input(
         "torque_unit",
-        {"en": "Torque unit", "fr": "Unité de couple"},
-        choices={"N m": same("N·m"), "daN m": same("daN·m")},
+        choices=catalogued("torque_unit", ("N m", "daN m")),
         default="N m",
         buttons=True,
     ),
     Input(
         "speed_unit",
-        {"en": "Speed unit", "fr": "Unité de vitesse"},
-        choices={"rpm": {"en": "rpm", "fr": "tr/min"}, "rad/s": same("rad/s")},
+        choices=catalogued("speed_unit", ("rpm", "rad/s")),
         default="rpm",
         buttons=True,
     ),
     Input(
         "present",
-        {"en": "Presentation", "fr": "Présentation"},
-        choices={"0": {"en": "Off", "fr": "Non"}, "1": {"en": "Projector", "fr": "Projecteur"}},
+        choices=catalogued("present", ("0", "1")),
         default="0",
         buttons=True,
     ),
@@ -247,5 +245,3 @@ PARAMETER_INPUTS = tuple(spec.key for spec in INPUTS if spec.parameter is not No
 FIT_CHOICES = tuple(spec.parameter for spec in INPUTS if spec.fit)
 """Model parameters the dashboard's fit offers."""
 BY_PARAMETER = {spec.parameter: spec for spec in INPUTS if spec.parameter is not None}
-LABELS = {language: {spec.label["en"]: spec.label[language] for spec in INPUTS} for language in LANGUAGES}
-"""An input's English label -> its label in each language, for the messages that name it."""

@@ -6,8 +6,8 @@ import panel as pn
 import param
 
 from .bench.state import BenchSession
+from .i18n import word
 from .inputs import INPUTS
-from .texts import word
 
 VISUALLY_HIDDEN = (
     ":host .bk-slider-title {position: absolute; width: 1px; height: 1px; overflow: hidden; "
@@ -51,7 +51,7 @@ class Slider(pn.widgets.FloatSlider):
 def number_input(parameter, label, step, **options):
     """A number box for ``parameter``. Its label says what it is: the param's doc as a hover tooltip would
     add two models to every page."""
-    return NumberInput.from_param(parameter, name=label, step=step, description=None, **options)
+    return NumberInput.from_param(parameter, label=label, step=step, description=None, **options)
 
 
 def input_widgets(state, spec, language="en"):
@@ -60,9 +60,13 @@ def input_widgets(state, spec, language="en"):
     parameter = state.param[spec.key]
     label = spec.text(language)
     if spec.buttons:
-        return [pn.widgets.RadioButtonGroup.from_param(parameter, name=label, options=spec.options(language))]
+        return [
+            pn.widgets.RadioButtonGroup.from_param(
+                parameter, label=label, options=spec.options(language), description=None
+            )
+        ]
     if spec.is_choice:
-        return [Choice.from_param(parameter, name=label, options=spec.options(language), description=None)]
+        return [Choice.from_param(parameter, label=label, options=spec.options(language), description=None)]
     box = number_input(parameter, label, spec.step)
     if spec.slider is None:
         return [box]
@@ -71,7 +75,7 @@ def input_widgets(state, spec, language="en"):
         box,
         Slider.from_param(
             parameter,
-            name=label,
+            label=label,
             start=low,
             end=high,
             step=(high - low) / 200,
@@ -94,21 +98,21 @@ class Controls(pn.viewable.Viewer):
         self.download = pn.widgets.FileDownload(
             callback=lambda: io.StringIO(s.csv()),
             filename=s.csv_filename(),
-            label=word("download_run", s.language),
-            button_type="light",
+            label=word("dashboard.download_run", s.language),
+            color="light",
         )
-        self.heading = pn.pane.Markdown(f"**{word('units_and_view', s.language)}**", margin=(10, 5, 0, 5))
+        self.heading = pn.pane.Markdown(f"**{word('dashboard.units_and_view', s.language)}**", margin=(10, 5, 0, 5))
         s.param.watch(lambda _: setattr(self.download, "filename", s.csv_filename()), "mode")
 
     def relabel(self, language):
         """Every label in ``language``; the values, identifiers, stay."""
         for spec in INPUTS:
             for widget in self.widgets[spec.key]:
-                widget.name = spec.text(language)
+                widget.label = spec.text(language)
                 if spec.is_choice:
                     widget.options = spec.options(language)
-        self.download.label = word("download_run", language)
-        self.heading.object = f"**{word('units_and_view', language)}**"
+        self.download.label = word("dashboard.download_run", language)
+        self.heading.object = f"**{word('dashboard.units_and_view', language)}**"
 
     def __panel__(self):
         inputs = [widget for spec in INPUTS if not spec.buttons for widget in self.widgets[spec.key]]

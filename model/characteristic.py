@@ -37,6 +37,7 @@ import numpy as np
 
 from . import coupling
 from .errors import ModelInputError
+from .messages import message
 
 PAPER = "paper"
 """The characteristic of the paper's loop, Eq. (16) with the constant ``L``."""
@@ -86,23 +87,20 @@ def read_table(path):
         factors = np.asarray(data["capacity_factor"], dtype=float)
         table = Table(str(data["source"]), float(data["service_fill"]), float(data["fill_exponent"]), slip, factors)
     except (OSError, tomllib.TOMLDecodeError, KeyError, TypeError, ValueError) as error:
-        raise ModelInputError(
-            f"characteristic table {path.name}: {error}; it needs source, service_fill, "
-            "fill_exponent, slip and capacity_factor"
-        ) from None
+        raise ModelInputError(message("table.unreadable", file=path.name, reason=str(error))) from None
     problems = []
     if slip.ndim != 1 or slip.shape != factors.shape or not 3 <= slip.size <= MAX_POINTS:
-        problems.append(f"slip and capacity_factor must be two lists of 3 to {MAX_POINTS} numbers")
+        problems.append(message("table.lengths", most=MAX_POINTS))
     elif not (slip[0] == 0.0 and slip[-1] == 1.0 and np.all(np.diff(slip) > 0.0)):
-        problems.append("slip must rise strictly from 0 to 1")
+        problems.append(message("table.slip_not_rising"))
     elif not (factors[0] == 0.0 and np.all(factors[1:] > 0.0) and np.all(np.isfinite(factors))):
-        problems.append("capacity_factor must be 0 at no slip and positive beyond")
+        problems.append(message("table.factor_sign"))
     if not 0.0 < table.service_fill <= 1.0:
-        problems.append("service_fill must be in (0, 1]")
+        problems.append(message("table.service_fill"))
     if not 0.0 <= table.fill_exponent <= 5.0:
-        problems.append("fill_exponent must be in [0, 5]")
+        problems.append(message("table.fill_exponent"))
     if problems:
-        raise ModelInputError(f"characteristic table {path.name}: " + "; ".join(problems))
+        raise ModelInputError(message("table.problems", file=path.name, problems=problems))
     return table
 
 

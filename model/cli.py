@@ -12,6 +12,7 @@ from .compare import align, metrics, torques_from_speeds
 from .errors import ModelInputError
 from .fit import fit
 from .importer import RecordingError, read_recording
+from .messages import message
 from .parameters import describe, make_parameters, parameter_names
 from .scenario import BUILTIN_NAMES, load_scenario
 from .simulator import METHODS, simulate
@@ -25,7 +26,7 @@ class _Parser(argparse.ArgumentParser):
 def _parse_assignment(text, option="--set", example="--set fill=0.7"):
     name, sep, value = text.rpartition("=")
     if not sep or not name.strip():
-        raise ModelInputError(f"{option} expects NAME=VALUE, such as {example}, not {text!r}")
+        raise ModelInputError(message("cli.expects_assignment", option=option, example=example, text=text))
     return name.strip(), value.strip()
 
 
@@ -33,7 +34,7 @@ def _number(text, option):
     try:
         return float(text)
     except ValueError:
-        raise ModelInputError(f"{option} must be a number of seconds, not {text!r}") from None
+        raise ModelInputError(message("cli.not_seconds", option=option, text=text)) from None
 
 
 def _params(args):
@@ -56,14 +57,11 @@ def _run(args):
     duration = None if args.duration is None else _number(args.duration, "--duration")
     interval = _number(args.sample_interval, "--sample-interval")
     if duration is not None and not 0.0 < duration <= 1e5:
-        raise ModelInputError(f"--duration must be in (0, 100000] s, not {args.duration}")
+        raise ModelInputError(message("cli.duration_out_of_range", text=args.duration))
     result = simulate(
         args.mode or args.scenario, duration=duration, method=args.method, sample_interval=interval, **overrides
     )
-    try:
-        result.to_csv(args.out)
-    except OSError as error:
-        raise ModelInputError(f"cannot write {args.out!r}: {error.strerror or error}") from None
+    _write(result, args.out)
     for warning in result.warnings:
         print(f"warning: {warning}", file=sys.stderr)
     last = result.row(len(result) - 1)
@@ -76,12 +74,20 @@ def _run(args):
         print(f"  t = {event['time_s']:8.4f} s  {event['label']}")
 
 
+def _write(table, path):
+    """Write a Result's or a Recording's ``table`` as CSV to ``path``; a ModelInputError says why it cannot."""
+    try:
+        table.to_csv(path)
+    except OSError as error:
+        raise ModelInputError(message("cli.cannot_write", path=path, reason=str(error.strerror or error))) from None
+
+
 def _mapping(args):
     return dict(_parse_assignment(text, "--map", "--map 'Drehzahl [U/min]=turbine_speed_rpm'") for text in args.map)
 
 
 def _as_option(source, channel):
-    return "add --map " + shlex.quote(f"{source}={channel}")
+    return message("cli.map_option", option=shlex.quote(f"{source}={channel}"))
 
 
 def _recording(path, args):
@@ -109,10 +115,7 @@ def _offset(args, recording, result):
 
 def _import(args):
     recording = _recording(args.input, args)
-    try:
-        recording.to_csv(args.out)
-    except OSError as error:
-        raise ModelInputError(f"cannot write {args.out!r}: {error.strerror or error}") from None
+    _write(recording, args.out)
     for line in recording.report():
         print(line)
     print(f"wrote {args.out}")
@@ -125,7 +128,7 @@ def _compare(args):
     offset = _offset(args, recording, result)
     table = metrics(recording, result, offset)
     if not table:
-        raise ModelInputError("the recording and the run share no channel over a common time span")
+        raise ModelInputError(message("cli.no_common_channel"))
     print(f"{recording.name} against {result.scenario}, measured time + {offset:g} s:")
     print("\n".join(_metrics_lines(table)))
     speeds = ("pump_speed_rpm", "turbine_speed_rpm")

@@ -7,6 +7,7 @@ import numpy as np
 from . import coupling
 from .characteristic import loss_coefficient
 from .errors import ModelInputError
+from .messages import message
 from .schema import RPM
 from .steady import steady_velocity
 
@@ -152,7 +153,7 @@ def torques_from_speeds(time_s, pump_speed_rpm, turbine_speed_rpm, params, fluid
         )
     window = min(window, len(time_s) - (1 - len(time_s) % 2))
     if window < 3:
-        raise ModelInputError(f"torques from speeds need at least 3 samples, not {len(time_s)}")
+        raise ModelInputError(message("api.torques_need_samples", samples=len(time_s)))
     order = min(2, window - 1)
     smooth = [savgol_filter(w, window, order) for w in (w1, w2)]
     rates = [savgol_filter(w, window, order, deriv=1, delta=dt) for w in (w1, w2)]

@@ -22,6 +22,7 @@ import numpy as np
 
 from .coupling import circulating_area, inner_radius_sq
 from .errors import ModelInputError
+from .messages import message
 
 
 @dataclasses.dataclass(frozen=True)
@@ -48,9 +49,7 @@ def groups(params, w0, *, pump_inertia=None, turbine_inertia=None, fill=None):
     """
     fill = params.fill if fill is None else fill
     if not fill > 0.0:
-        raise ModelInputError(
-            f"fill = {fill!r}: the groups of Eq. (17) scale with the circulating oil, so they need a fill above 0"
-        )
+        raise ModelInputError(message("api.groups_need_fill", fill=fill))
     pump_inertia = params.J1 if pump_inertia is None else pump_inertia
     turbine_inertia = params.J2 if turbine_inertia is None else turbine_inertia
     inertia_scale = params.rho * circulating_area(params.A2, fill) * params.r2**3

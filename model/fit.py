@@ -7,6 +7,7 @@ from scipy.optimize import least_squares
 
 from .compare import COMPARED, metrics, simulated_at
 from .errors import ModelInputError
+from .messages import message
 from .parameters import describe, make_parameters
 from .scenario import load_scenario
 from .simulator import simulate
@@ -28,6 +29,8 @@ FITTABLE = (
     "clutch_capacity",
     "motor_torque",
 )
+AT_BOUND = {"lower": "fit.at_lower_bound", "upper": "fit.at_upper_bound"}
+"""A bound a fitted value ended on -> the id of the line that says so."""
 SAMPLE_INTERVAL = 0.005
 """Row spacing of the simulations a fit compares [s]."""
 
@@ -55,12 +58,17 @@ class FitResult:
     """The recorder's time offset [s], when it was fitted with the parameters."""
 
     def lines(self):
-        """``NAME = VALUE ± STDERR UNIT``, one per fitted parameter, a bound it stuck at named."""
+        """``NAME = VALUE ± STDERR UNIT`` (Messages), one per fitted parameter, a bound it stuck at named."""
         lines = []
         for name, value in self.values.items():
-            line = f"{name} = {value:.6g} ± {self.stderr[name]:.2g} {describe(name)['unit']}".rstrip(" -")
+            unit = describe(name)["unit"]
+            line = (
+                message("fit.value", name=name, value=value, stderr=self.stderr[name])
+                if unit == "-"
+                else message("fit.value_unit", name=name, value=value, stderr=self.stderr[name], unit=unit)
+            )
             if name in self.at_bound:
-                line += f"   (at its {self.at_bound[name]} bound: the best value may lie beyond the valid range)"
+                line = message(AT_BOUND[self.at_bound[name]], line=line)
             lines.append(line)
         return lines
 
@@ -75,12 +83,12 @@ class FitResult:
 
 def _check_names(names):
     if not names:
-        raise ModelInputError(f"name at least one parameter to fit; fittable: {', '.join(FITTABLE)}")
+        raise ModelInputError(message("fit.no_names", fittable=", ".join(FITTABLE)))
     for name in names:
         if name not in FITTABLE:
-            raise ModelInputError(f"{name!r} cannot be fitted; fittable: {', '.join(FITTABLE)}")
+            raise ModelInputError(message("fit.not_fittable", name=name, fittable=", ".join(FITTABLE)))
     if len(set(names)) != len(names):
-        raise ModelInputError("each parameter may be fitted once")
+        raise ModelInputError(message("fit.twice"))
 
 
 def fit(
@@ -115,17 +123,14 @@ def fit(
     scenario = load_scenario(scenario)
     base = make_parameters(scenario.parameters, **fixed).as_dict()
     if "L" in names and base["characteristic"] != "paper":
-        raise ModelInputError(
-            f"L has no effect with the characteristic table {base['characteristic']!r}, which "
-            "sets the loss coefficient itself; fit Phi, or use characteristic = 'paper'"
-        )
+        raise ModelInputError(message("fit.L_with_table", table=base["characteristic"]))
     channels = [c for c in (channels or COMPARED) if c in recording.columns]
     if not channels:
-        raise ModelInputError("the recording has no channel to fit: it needs a speed, torque or temperature")
+        raise ModelInputError(message("fit.no_channel"))
     spans = {c: float(np.nanstd(recording[c])) or 1.0 for c in channels}
     duration = min(scenario.duration, float(recording["time_s"][-1] + offset))
     if duration <= 0:
-        raise ModelInputError(f"the recording and the run do not overlap with offset {offset:g} s")
+        raise ModelInputError(message("fit.no_overlap", offset_s=offset))
     start = np.array([base[name] for name in names], dtype=float)
     scale = np.where(start != 0.0, np.abs(start), 1.0)
     low = np.array([describe(name)["min"] for name in names]) / scale
@@ -150,7 +155,7 @@ def fit(
     def residuals(x):
         nonlocal evaluations
         if cancelled is not None and cancelled():
-            raise FitCancelledError(f"fit cancelled after {evaluations} simulations")
+            raise FitCancelledError(message("fit.cancelled", evaluations=evaluations))
         evaluations += 1
         try:
             result = run(x)

@@ -33,11 +33,24 @@ import pint
 
 from . import recorders
 from .errors import ModelInputError
+from .messages import message
 from .schema import COLUMN_NAMES, CSV_FLOAT_FORMAT, UNITS
 
 MAX_BYTES = 20 * 1024 * 1024
 """Largest file accepted [bytes]."""
 
+KIND_NAMES = {
+    "time": "recording.kind_time",
+    "speed": "recording.kind_speed",
+    "torque": "recording.kind_torque",
+    "temperature": "recording.kind_temperature",
+    "velocity": "recording.kind_velocity",
+    "energy": "recording.kind_energy",
+    "power": "recording.kind_power",
+    "ratio": "recording.kind_ratio",
+    "current": "recording.kind_current",
+}
+"""A kind of quantity -> the id of its name."""
 KINDS = {
     "s": "time",
     "rpm": "speed",
@@ -114,32 +127,39 @@ _UNITS = pint.UnitRegistry()
 
 
 def _as_argument(source, channel):
-    return f"pass mapping={{{source!r}: {channel!r}}}"
+    return message("api.map_argument", source=source, channel=channel)
 
 
 class RecordingError(ModelInputError):
     """A recording that cannot be read.
 
-    ``problem`` says what is wrong; ``row`` (the file's line, from 1), ``column``
+    ``problem`` (a Message) says what is wrong; ``row`` (the file's line, from 1), ``column``
     (its header) and ``value`` (the offending text or number) say where, when
-    known.  Where mapping a column would help, ``remedy`` says so with ``{map}``
+    known.  Where mapping a column would help, ``remedy`` is the id of a message that says so with ``{map}``
     for the mapping ``suggested``, ``(source, channel)``: ``worded`` phrases it
     in the caller's terms, ``str`` as ``import_csv``'s ``mapping`` argument.
     """
 
-    def __init__(self, problem, row=None, column=None, value=None, remedy="", suggested=None):
+    def __init__(self, problem, row=None, column=None, value=None, remedy=None, suggested=None):
         self.problem, self.row, self.column, self.value = problem, row, column, value
         self.remedy, self.suggested = remedy, suggested
         super().__init__(self.worded(_as_argument))
 
     def worded(self, how_to_map):
-        """The message, ``how_to_map(source, channel)`` telling how to map the suggested column."""
-        where = ", ".join(
-            ([f"row {self.row}"] if self.row is not None else [])
-            + ([f"column {self.column!r}"] if self.column is not None else [])
+        """The Message, ``how_to_map(source, channel)`` (a Message) telling how to map the suggested column."""
+        if self.row is not None and self.column is not None:
+            text = message("recording.at_row_column", row=self.row, column=self.column, problem=self.problem)
+        elif self.row is not None:
+            text = message("recording.at_row", row=self.row, problem=self.problem)
+        elif self.column is not None:
+            text = message("recording.at_column", column=self.column, problem=self.problem)
+        else:
+            text = self.problem
+        if self.remedy is None:
+            return text
+        return message(
+            "recording.with_remedy", problem=text, remedy=message(self.remedy, map=how_to_map(*self.suggested))
         )
-        text = f"{where}: {self.problem}" if where else self.problem
-        return f"{text}; {self.remedy.format(map=how_to_map(*self.suggested))}" if self.remedy else text
 
 
 @dataclasses.dataclass
@@ -170,12 +190,16 @@ class Recording:
         self.to_frame().to_csv(path_or_buffer, index=False, float_format=CSV_FLOAT_FORMAT)
 
     def report(self):
-        """Lines telling what was mapped, converted, ignored and skipped."""
-        lines = [f"{source!r} -> {channel}" for channel, source in self.source_columns.items()]
+        """Lines (Messages) telling what was mapped, converted, ignored and skipped."""
+        lines = [
+            message("recording.mapped", source=source, channel=channel)
+            for channel, source in self.source_columns.items()
+        ]
         lines += self.conversions
         if self.ignored_columns:
-            lines.append("ignored columns: " + ", ".join(repr(c) for c in self.ignored_columns))
-        lines.append(f"{len(self.columns['time_s'])} rows read, {self.skipped_rows} skipped")
+            columns = ", ".join(repr(column) for column in self.ignored_columns)
+            lines.append(message("recording.ignored_columns", columns=columns))
+        lines.append(message("recording.rows", rows=len(self.columns["time_s"]), skipped=self.skipped_rows))
         return lines
 
 
@@ -186,7 +210,7 @@ def _normalise(text):
 def decode(data):
     """Text from the bytes of a recorder file: BOMs, UTF-8, else Latin-1; binary data is refused."""
     if not data:
-        raise RecordingError("the file is empty")
+        raise RecordingError(message("recording.empty"))
     for bom, encoding in (
         (codecs.BOM_UTF8, "utf-8-sig"),
         (codecs.BOM_UTF16_LE, "utf-16"),
@@ -196,18 +220,18 @@ def decode(data):
             try:
                 text = data.decode(encoding)
             except UnicodeDecodeError as error:
-                raise RecordingError(f"the file starts as {encoding} but cannot be decoded: {error.reason}") from None
+                raise RecordingError(message("recording.undecodable", encoding=encoding, reason=error.reason)) from None
             break
     else:
         if b"\x00" in data:
-            raise RecordingError("the file is binary or undecodable (it holds NUL bytes), not a CSV text")
+            raise RecordingError(message("recording.nul_bytes"))
         try:
             text = data.decode("utf-8")
         except UnicodeDecodeError:
             text = data.decode("latin-1")
     controls = len(_CONTROL.findall(text))
     if controls > max(2, len(text) // 100):
-        raise RecordingError("the file is binary or undecodable (it holds control characters), not a CSV text")
+        raise RecordingError(message("recording.control_characters"))
     return text
 
 
@@ -227,10 +251,10 @@ def read_lines(data, max_bytes=MAX_BYTES):
     if isinstance(data, str):
         data = data.encode("utf-8")
     if len(data) > max_bytes:
-        raise RecordingError(f"the file is {len(data) / 2**20:.1f} MiB, over the {max_bytes / 2**20:.0f} MiB limit")
+        raise RecordingError(message("recording.too_large", size_MiB=len(data) / 2**20, limit_MiB=max_bytes / 2**20))
     lines = _lines(decode(data))
     if not any(line.strip() for line in lines):
-        raise RecordingError("the file is empty")
+        raise RecordingError(message("recording.empty"))
     return lines
 
 
@@ -307,7 +331,7 @@ def find_table(lines, dialect=recorders.GENERIC):
             rows.append(number)
             cells.append(row)
     if not cells:
-        raise RecordingError("the file has a header but no data rows")
+        raise RecordingError(message("recording.no_data_rows"))
     return Table(syntax, header, units, rows, cells, len(lines) - first - len(rows))
 
 
@@ -348,12 +372,10 @@ def _locate_in(lines, dialect):
         if best is None or numeric > best[0]:
             best = (numeric, syntax, header)
     if best is None and header_only:
-        raise RecordingError("the file has a header but no data rows")
+        raise RecordingError(message("recording.no_data_rows"))
     if best is None:
         separators = ", ".join("tab" if separator == "\t" else repr(separator) for separator in dialect.separators)
-        raise RecordingError(
-            f"no table found: a CSV needs a header row naming its columns, and columns separated by one of {separators}"
-        )
+        raise RecordingError(message("recording.no_table", separators=separators))
     return best[1], best[2]
 
 
@@ -376,15 +398,15 @@ def map_columns(table, mapping=None, dialect=recorders.GENERIC):
     for source, channel in mapping.items():
         if channel not in COLUMN_NAMES:
             raise RecordingError(
-                f"the mapping reads column {source!r} as {channel!r}, which is not a channel; "
-                f"channels: {', '.join(COLUMN_NAMES)}",
+                message(
+                    "recording.mapped_to_no_channel", source=source, channel=channel, channels=", ".join(COLUMN_NAMES)
+                ),
                 value=channel,
             )
         if source not in table.header:
+            columns = ", ".join(repr(cell) for cell in table.header)
             raise RecordingError(
-                f"the mapping names column {source!r}, which the file does not have; its columns: "
-                + ", ".join(repr(cell) for cell in table.header),
-                value=source,
+                message("recording.mapped_column_missing", source=source, columns=columns), value=source
             )
     known = {
         _normalise(alias): channel
@@ -405,17 +427,22 @@ def map_columns(table, mapping=None, dialect=recorders.GENERIC):
     for column in columns:
         if column.channel in used:
             raise RecordingError(
-                f"columns {used[column.channel]!r} and {column.source!r} are both {column.channel}: duplicated channel",
-                remedy="to read one of them as another channel, {map}",
-                suggested=(column.source, "CHANNEL"),
+                message(
+                    "recording.duplicated_channel",
+                    first=used[column.channel],
+                    second=column.source,
+                    channel=column.channel,
+                ),
+                remedy="recording.remedy_other_channel",
+                suggested=(column.source, message("recording.any_channel")),
             )
         if column.channel is not None:
             used[column.channel] = column.source
     if "time_s" not in used:
         raise RecordingError(
-            "no time column: none of " + ", ".join(repr(cell) for cell in table.header) + " is recognised as time",
-            remedy="name it 'Time [s]' or {map}",
-            suggested=("COLUMN", "time_s"),
+            message("recording.no_time_column", columns=", ".join(repr(cell) for cell in table.header)),
+            remedy="recording.remedy_time",
+            suggested=(message("recording.any_column"), "time_s"),
         )
     return columns
 
@@ -425,7 +452,9 @@ def _parse_unit(kind, text, column):
     if unit is None:
         known = ", ".join(sorted(key for key in _SPELLINGS[kind] if key))
         raise RecordingError(
-            f"unit {text!r} is not a {kind} unit this importer knows ({known})", column=column, value=text
+            message("recording.unknown_unit", unit=text, kind=message(KIND_NAMES[kind]), known=known),
+            column=column,
+            value=text,
         )
     return unit
 
@@ -440,9 +469,9 @@ def _convert(values, kind, unit, channel):
         factor = _UNITS.Quantity(1.0, unit).to(target).magnitude
         converted = values * factor
         if channel == "time_s":
-            return converted, f"time: {unit} -> s (x {factor:g})"
-        return converted, f"{channel}: {unit} -> {UNITS[channel]} (x {factor:g})"
-    return converted, f"{channel}: {unit} -> {UNITS[channel]}"
+            return converted, message("recording.time_scaled", unit=unit, factor=factor)
+        return converted, message("recording.scaled", channel=channel, unit=unit, target=UNITS[channel], factor=factor)
+    return converted, message("recording.converted", channel=channel, unit=unit, target=UNITS[channel])
 
 
 def _timestamps(cells, rows, column):
@@ -455,8 +484,10 @@ def _timestamps(cells, rows, column):
             try:
                 pd.to_datetime(cell)
             except (ValueError, TypeError):
-                raise RecordingError(f"{cell!r} is neither a number nor a timestamp", row, column, cell) from None
-        raise RecordingError("the timestamps cannot be read", column=column) from None
+                raise RecordingError(
+                    message("recording.neither_number_nor_timestamp", cell=cell), row, column, cell
+                ) from None
+        raise RecordingError(message("recording.timestamps_unreadable"), column=column) from None
     return (stamps - stamps.iloc[0]).dt.total_seconds().to_numpy()
 
 
@@ -471,7 +502,7 @@ def _numbers(cells, rows, column, syntax, allow_empty):
     if not (syntax.column.fullmatch(joined) and (allow_empty or not empty)):
         for cell, row in zip(cells, rows, strict=True):  # the slow way, to name the cell at fault
             if (cell or not allow_empty) and not _is_number(cell, syntax):
-                raise RecordingError(f"{cell!r} is not a number", row, column, cell)
+                raise RecordingError(message("recording.not_a_number", cell=cell), row, column, cell)
     for mark in syntax.marks.replace(".", ""):
         joined = joined.replace(mark, ".")
     texts = joined.split("\n")
@@ -487,7 +518,7 @@ def convert(table, columns):
         cells = [row[column.index] for row in table.cells]
         if column.channel == "time_s" and not _are_numbers(cells, table.syntax):
             values[column.channel] = _timestamps(cells, table.rows, column.source)
-            conversions.append(f"time: timestamps -> s from {cells[0]}")
+            conversions.append(message("recording.timestamps", first=cells[0]))
         else:
             numbers, empty = _numbers(
                 cells, table.rows, column.source, table.syntax, allow_empty=column.channel != "time_s"
@@ -500,7 +531,7 @@ def convert(table, columns):
                 conversions.append(note)
         sources[column.channel] = column.source
     if missing:
-        conversions.append(f"{missing} empty cells read as missing values")
+        conversions.append(message("recording.empty_cells", count=missing))
     ordered = [name for name in COLUMN_NAMES if name in values]
     ignored = [column.source for column in columns if column.channel is None]
     return Recording(
@@ -519,10 +550,13 @@ def check(recording, rows):
     if np.any(steps <= 0):
         bad = int(np.argmax(steps <= 0)) + 1
         raise RecordingError(
-            f"time {time[bad]:g} s does not increase (previous {time[bad - 1]:g} s)", rows[bad], column, time[bad]
+            message("recording.time_not_increasing", time_s=time[bad], previous_s=time[bad - 1]),
+            rows[bad],
+            column,
+            time[bad],
         )
     if not np.all(np.isfinite(time)):
-        raise RecordingError("time holds values that are not finite", column=column)
+        raise RecordingError(message("recording.time_not_finite"), column=column)
     return recording
 
 
@@ -549,5 +583,7 @@ def read_recording(path, mapping=None, max_bytes=MAX_BYTES):
         with open(path, "rb") as handle:
             data = handle.read(max_bytes + 1)
     except OSError as error:
-        raise RecordingError(f"cannot read {str(path)!r}: {error.strerror or error}") from None
+        raise RecordingError(
+            message("api.cannot_read_recording", path=str(path), reason=str(error.strerror or error))
+        ) from None
     return import_csv(data, mapping, max_bytes, name=str(path))

@@ -21,6 +21,7 @@ import param
 
 from .characteristic import CHOICES as CHARACTERISTICS
 from .errors import ParameterError
+from .messages import message
 from .relay import TRIP_CLASSES
 
 SERVICE_FILL = 1.84 / 2.3
@@ -218,12 +219,14 @@ def is_live(name):
 
 
 def valid_range(name):
-    """A human-readable valid range of parameter ``name``."""
+    """A human-readable valid range of number parameter ``name``: ``[0, 1]``, ``[0.01, 10] m``."""
     info = describe(name)
-    if "choices" in info:
-        return "one of " + ", ".join(repr(c) for c in info["choices"])
     unit = "" if info["unit"] == "-" else f" {info['unit']}"
     return f"[{info['min']:g}, {info['max']:g}]{unit}"
+
+
+def _not_a_number(name, value):
+    return ParameterError(message("parameter.not_a_number", name=name, range=valid_range(name), value=value))
 
 
 def coerce(name, value):
@@ -232,24 +235,25 @@ def coerce(name, value):
     Raises ParameterError naming the parameter and its valid range.
     """
     if name not in parameter_names():
-        raise ParameterError(f"unknown parameter {name!r}; known: {', '.join(parameter_names())}")
+        raise ParameterError(message("parameter.unknown", name=name, known=", ".join(parameter_names())))
     spec = BenchParameters.param[name]
     if isinstance(spec, param.Selector):
         text = str(value).strip()
         if text not in spec.objects:
-            raise ParameterError(f"{name} = {value!r} is not valid; {name} must be {valid_range(name)}")
+            choices = ", ".join(repr(choice) for choice in spec.objects)
+            raise ParameterError(message("parameter.not_a_choice", name=name, value=value, choices=choices))
         return text
     if isinstance(value, bool):
-        raise ParameterError(f"{name} must be a number in {valid_range(name)}, not {value!r}")
+        raise _not_a_number(name, value)
     try:
         number = float(value)
     except (TypeError, ValueError):
-        raise ParameterError(f"{name} must be a number in {valid_range(name)}, not {value!r}") from None
+        raise _not_a_number(name, value) from None
     low, high = spec.bounds
     if not math.isfinite(number) or not low <= number <= high:
-        raise ParameterError(f"{name} = {value!r} is outside its valid range {valid_range(name)}")
+        raise ParameterError(message("parameter.out_of_range", name=name, value=value, range=valid_range(name)))
     if name in WHOLE_NUMBERS and number != round(number):
-        raise ParameterError(f"{name} = {value!r} must be a whole number in {valid_range(name)}")
+        raise ParameterError(message("parameter.not_whole", name=name, value=value, range=valid_range(name)))
     return number
 
 
@@ -270,14 +274,13 @@ def check_parameters(base=None, **overrides):
     checked = {name: coerce(name, value) for name, value in values.items()}
     merged = {**_defaults(), **checked}
     if merged["r1"] >= merged["r2"]:
-        raise ParameterError(f"r1 = {merged['r1']:g} m must be smaller than r2 = {merged['r2']:g} m")
+        raise ParameterError(message("parameter.r1_not_below_r2", r1=merged["r1"], r2=merged["r2"]))
     if merged["J_flywheel"] >= merged["J2"]:
         raise ParameterError(
-            f"J_flywheel = {merged['J_flywheel']:g} kg m^2 must be smaller than J2 = {merged['J2']:g} kg m^2 "
-            "(J2 includes the flywheel and the turbine wheel)"
+            message("parameter.flywheel_not_below_J2", J_flywheel=merged["J_flywheel"], J2=merged["J2"])
         )
     if merged["Lm"] >= min(merged["Ls"], merged["Lr"]):
-        raise ParameterError(f"Lm = {merged['Lm']:g} H must be smaller than Ls and Lr (leakage must be positive)")
+        raise ParameterError(message("parameter.Lm_not_below_Ls_Lr", Lm=merged["Lm"]))
     return checked
 
 
@@ -289,8 +292,5 @@ def make_parameters(base=None, **overrides):
 def fill_warning(fill):
     """The over-fill warning for ``fill`` [-], or None below the recommended maximum."""
     if fill > MAX_RECOMMENDED_FILL + 1e-9:
-        return (
-            f"fill {100 * fill:.0f} % is above the {100 * MAX_RECOMMENDED_FILL:.0f} % maximum: "
-            "thermal expansion of the hot oil can overpressure the casing"
-        )
+        return message("parameter.over_fill", fill_percent=100 * fill, limit_percent=100 * MAX_RECOMMENDED_FILL)
     return None

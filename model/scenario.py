@@ -34,6 +34,7 @@ import tomllib
 from pathlib import Path
 
 from .errors import ParameterError, ScenarioError
+from .messages import message
 from .parameters import coerce, is_live, make_parameters, parameter_names
 
 ACTIONS = ("motor_on", "motor_off", "clutch_engage", "clutch_release", "brake_lock", "brake_release", "set")
@@ -96,17 +97,17 @@ class Scenario:
     description: str = ""
 
 
-def _number(value, field, low=-math.inf, high=math.inf, unit=""):
+def _number(value, field, low, high, unit):
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise ScenarioError(f"{field} must be a number in [{low:g}, {high:g}] {unit}, not {value!r}".rstrip())
+        raise ScenarioError(message("scenario.not_a_number", field=field, low=low, high=high, unit=unit, value=value))
     if not low <= value <= high:
-        raise ScenarioError(f"{field} = {value!r} is outside its valid range [{low:g}, {high:g}] {unit}".rstrip())
+        raise ScenarioError(message("scenario.out_of_range", field=field, value=value, low=low, high=high, unit=unit))
     return float(value)
 
 
 def _table(value, field):
     if not isinstance(value, dict):
-        raise ScenarioError(f"{field} must be a table, not {value!r}")
+        raise ScenarioError(message("scenario.not_a_table", field=field, value=value))
     return value
 
 
@@ -115,22 +116,23 @@ def _parse_initial(table):
     known = (*_INITIAL_SWITCHES, *_INITIAL_NUMBERS, "steady")
     for key in table:
         if key not in known:
-            raise ScenarioError(f"initial.{key} is not a known field; known: {', '.join(known)}")
+            raise ScenarioError(message("scenario.unknown_initial", key=key, known=", ".join(known)))
     values = {}
     for key, choices in _INITIAL_SWITCHES.items():
         value = table.get(key, InitialState.__dataclass_fields__[key].default)
         if value not in choices:
-            raise ScenarioError(f"initial.{key} must be one of {', '.join(repr(c) for c in choices)}, not {value!r}")
+            choices = ", ".join(repr(choice) for choice in choices)
+            raise ScenarioError(message("scenario.initial_choice", key=key, choices=choices, value=value))
         values[key] = value
     steady = table.get("steady", False)
     if not isinstance(steady, bool):
-        raise ScenarioError(f"initial.steady must be true or false, not {steady!r}")
+        raise ScenarioError(message("scenario.steady_not_boolean", value=steady))
     if steady:
         given = [key for key in _INITIAL_NUMBERS[:4] if key in table]
         if given:
-            raise ScenarioError(f"initial.steady = true computes the speeds; remove initial.{given[0]}")
+            raise ScenarioError(message("scenario.steady_with_speed", key=given[0]))
         if values["motor"] != "on" or values["clutch"] != "engaged":
-            raise ScenarioError("initial.steady = true needs initial.motor = 'on' and initial.clutch = 'engaged'")
+            raise ScenarioError(message("scenario.steady_needs_drive"))
     values["steady"] = steady
     for key in _INITIAL_NUMBERS[:3]:
         if key == "motor_speed_rpm" and table.get(key) == NO_LOAD:
@@ -154,11 +156,11 @@ def _parse_parameters(table, field):
         try:
             values[name] = coerce(name, value)
         except ParameterError as error:
-            raise ScenarioError(f"{field}: {error}") from None
+            raise ScenarioError(message("scenario.in_field", field=field, problem=error.message)) from None
     try:
         make_parameters(**values)
     except ParameterError as error:
-        raise ScenarioError(f"{field}: {error}") from None
+        raise ScenarioError(message("scenario.in_field", field=field, problem=error.message)) from None
     return values
 
 
@@ -166,22 +168,24 @@ def _parse_event(table, index):
     field = f"events[{index}]"
     table = dict(_table(table, field))
     if "time" not in table:
-        raise ScenarioError(f"{field}.time is missing")
+        raise ScenarioError(message("scenario.time_missing", field=field))
     if "action" not in table:
-        raise ScenarioError(f"{field}.action is missing; actions: {', '.join(ACTIONS)}")
+        raise ScenarioError(message("scenario.action_missing", field=field, actions=", ".join(ACTIONS)))
     time = _number(table.pop("time"), f"{field}.time", 0.0, MAX_DURATION, "s")
     action = table.pop("action")
     if action not in ACTIONS:
-        raise ScenarioError(f"{field}.action {action!r} is not a known action; actions: {', '.join(ACTIONS)}")
+        raise ScenarioError(message("scenario.unknown_action", field=field, action=action, actions=", ".join(ACTIONS)))
     if action != "set":
         if table:
-            raise ScenarioError(f"{field}: action {action!r} takes no values, got {', '.join(table)}")
+            raise ScenarioError(
+                message("scenario.action_takes_no_values", field=field, action=action, names=", ".join(table))
+            )
         return Event(time, action)
     if not table:
-        raise ScenarioError(f"{field}: action 'set' needs at least one parameter, such as brake_torque = 10")
+        raise ScenarioError(message("scenario.set_needs_values", field=field))
     for name in table:
         if name in parameter_names() and not is_live(name):
-            raise ScenarioError(f"{field}.{name} cannot change during a run; set it in [parameters]")
+            raise ScenarioError(message("scenario.not_live", field=field, name=name))
     return Event(time, action, _parse_parameters(table, field))
 
 
@@ -190,33 +194,38 @@ def parse_scenario(data, name="scenario"):
     data = _table(data, "scenario")
     for key in data:
         if key not in _TOP_LEVEL:
-            raise ScenarioError(f"{key} is not a known scenario field; known: {', '.join(_TOP_LEVEL)}")
+            raise ScenarioError(message("scenario.unknown_field", key=key, known=", ".join(_TOP_LEVEL)))
     if "duration" not in data:
-        raise ScenarioError("duration is missing: give the run length in seconds, such as duration = 10")
+        raise ScenarioError(message("scenario.duration_missing"))
     duration = _number(data["duration"], "duration", 0.0, MAX_DURATION, "s")
     if duration <= 0.0:
-        raise ScenarioError(f"duration must be positive, in (0, {MAX_DURATION:g}] s")
+        raise ScenarioError(message("scenario.duration_not_positive", most_s=MAX_DURATION))
     if "initial" not in data:
-        raise ScenarioError("[initial] is missing: give at least motor, clutch and brake")
+        raise ScenarioError(message("scenario.initial_missing"))
     initial = _parse_initial(data["initial"])
     parameters = _parse_parameters(data.get("parameters", {}), "parameters")
     raw_events = data.get("events", [])
     if not isinstance(raw_events, list):
-        raise ScenarioError("events must be a list of [[events]] tables")
+        raise ScenarioError(message("scenario.events_not_a_list"))
     events = tuple(_parse_event(table, index) for index, table in enumerate(raw_events))
     for index in range(1, len(events)):
         if events[index].time < events[index - 1].time:
             raise ScenarioError(
-                f"events[{index}].time = {events[index].time:g} s is earlier than events[{index - 1}].time = "
-                f"{events[index - 1].time:g} s: events must be in time order"
+                message(
+                    "scenario.events_out_of_order",
+                    index=index,
+                    time_s=events[index].time,
+                    previous=index - 1,
+                    previous_s=events[index - 1].time,
+                )
             )
     text = {key: data.get(key, "") for key in ("title", "description")}
     for key, value in text.items():
         if not isinstance(value, str):
-            raise ScenarioError(f"{key} must be text, not {value!r}")
+            raise ScenarioError(message("scenario.not_text", key=key, value=value))
     scenario_name = data.get("name", name)
     if not isinstance(scenario_name, str):
-        raise ScenarioError(f"name must be text, not {scenario_name!r}")
+        raise ScenarioError(message("scenario.not_text", key="name", value=scenario_name))
     return Scenario(scenario_name, duration, initial, parameters, events, **text)
 
 
@@ -226,11 +235,11 @@ def read_scenario_file(path):
     try:
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as error:
-        raise ScenarioError(f"cannot read scenario file {str(path)!r}: {error}") from None
+        raise ScenarioError(message("scenario.unreadable", path=str(path), reason=str(error))) from None
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
-        raise ScenarioError(f"{path.name} is not valid TOML: {error}") from None
+        raise ScenarioError(message("scenario.not_toml", file=path.name, reason=str(error))) from None
     return parse_scenario(data, name=path.stem)
 
 
@@ -244,4 +253,4 @@ def load_scenario(source):
         return read_scenario_file(BUILTIN_DIR / f"{source}.toml")
     if isinstance(source, (str, Path)) and Path(source).suffix == ".toml":
         return read_scenario_file(source)
-    raise ScenarioError(f"unknown scenario {source!r}: give a built-in ({', '.join(BUILTIN_NAMES)}) or a .toml file")
+    raise ScenarioError(message("scenario.unknown", source=source, builtins=", ".join(BUILTIN_NAMES)))

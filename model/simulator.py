@@ -18,6 +18,7 @@ from . import bench, characteristic, integrators, relay
 from .bench import EV, OBS, M, P, S
 from .coupling import circulating_area, fluid_kinetic_energy
 from .errors import ModelInputError, ParameterError
+from .messages import message
 from .motor import synchronous_speed
 from .parameters import coerce, fill_warning, is_live, make_parameters
 from .results import Result
@@ -39,15 +40,13 @@ about a second instead of running for minutes."""
 MAX_EVENTS = 5_000
 """Discrete events in one run beyond which the bench is taken to chatter between stick and slip."""
 _STIFFNESS = {
-    S.motor_speed: (
-        "the motor",
-        "J_motor, Rr, motor_pole_pairs, motor_frequency",
-        "raise J_motor or Rr, or use fewer pole pairs or a higher supply frequency",
-    ),
-    S.fluid_velocity: ("the fluid", "Phi, L, fill", "raise Phi or lower L"),
-    S.pump_speed: ("the pump shaft", "J1", "raise J1"),
-    S.turbine_speed: ("the turbine shaft", "J2", "raise J2"),
+    S.motor_speed: ("run.part_motor", "J_motor, Rr, motor_pole_pairs, motor_frequency", "run.advice_motor"),
+    S.fluid_velocity: ("run.part_fluid", "Phi, L, fill", "run.advice_fluid"),
+    S.pump_speed: ("run.part_pump_shaft", "J1", "run.advice_pump_shaft"),
+    S.turbine_speed: ("run.part_turbine_shaft", "J2", "run.advice_turbine_shaft"),
 }
+"""The state a stiff mode moves most -> the id of the part's name, the parameters that set its time constant,
+the id of what to change."""
 _EVENT_LABELS = {"clutch": ("clutch locked", "clutch slipping"), "brake": ("turbine held", "turbine turning")}
 
 
@@ -96,7 +95,7 @@ def pack(params):
 
 def _check_option(name, value, low, high):
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not low < value <= high:
-        raise ModelInputError(f"{name} must be a number in ({low:g}, {high:g}], not {value!r}")
+        raise ModelInputError(message("api.option_out_of_range", name=name, low=low, high=high, value=value))
     return float(value)
 
 
@@ -119,7 +118,7 @@ class Simulator:
     ):
         self.scenario = load_scenario(scenario)
         if method not in METHODS:
-            raise ModelInputError(f"method must be one of {', '.join(METHODS)}, not {method!r}")
+            raise ModelInputError(message("api.unknown_method", methods=", ".join(METHODS), method=method))
         self.method = method
         self.sample_interval = _check_option("sample_interval", sample_interval, 0.0, MAX_SAMPLE_INTERVAL)
         self.rtol = _check_option("rtol", rtol, 0.0, 0.1)
@@ -168,10 +167,7 @@ class Simulator:
         y[S.fill] = self.params.fill
         if self.params.coupling == "rigid":
             if initial.steady or y[S.pump_speed] != y[S.turbine_speed] or y[S.fluid_velocity] != 0.0:
-                raise ModelInputError(
-                    "coupling = 'rigid' joins pump and turbine: start them at one speed with no "
-                    "fluid velocity, and give the speeds rather than initial.steady"
-                )
+                raise ModelInputError(message("scenario.rigid_start"))
             y[S.fill] = 0.0  # a solid shaft holds no oil
         if initial.steady and bench.relay_on(self._p):
             # A bench in steady operation has run long enough for its relay to be warm.
@@ -227,10 +223,7 @@ class Simulator:
         )
         self._h = FIRST_STEP
         if len(self.events) > MAX_EVENTS:
-            raise ModelInputError(
-                f"the bench switched {MAX_EVENTS} times by t = {self.time:.6g} s (clutch or brake chattering "
-                "between stick and slip); change clutch_capacity, brake_torque or the inertias"
-            )
+            raise ModelInputError(message("run.chattering", events=MAX_EVENTS, time_s=self.time))
 
     def _snap_clutch(self):
         y, jm, j1 = self._y, self.params.J_motor, self.params.J1
@@ -265,10 +258,7 @@ class Simulator:
             m[M.plug_melted] = 1
             self._settle()
             self._log("plug_melted", "fusible plug melted", "bench")
-            self.warnings.append(
-                f"the fusible plug melted at t = {self.time:.2f} s (oil at {self._y[S.oil_temperature]:.0f} degC): "
-                "the oil drains and the coupling stops transmitting torque"
-            )
+            self.warnings.append(message("run.plug_melted", time_s=self.time, oil_C=self._y[S.oil_temperature]))
         elif event == EV.drain:
             self._y[S.energy_hydraulic_loss] += self._fluid_energy(self._y[S.fill])
             self._y[S.fill] = 0.0
@@ -282,9 +272,13 @@ class Simulator:
             self._settle()
             self._log("relay_tripped", "relay tripped", "bench")
             self.warnings.append(
-                f"the motor's overload relay (class {self.params.relay_class}, set at "
-                f"{self.params.relay_current:g} A) tripped at t = {self.time:.2f} s with the motor drawing "
-                f"{current:.1f} A: the motor is off"
+                message(
+                    "run.relay_tripped",
+                    relay_class=self.params.relay_class,
+                    setting_A=self.params.relay_current,
+                    time_s=self.time,
+                    current_A=current,
+                )
             )
 
     def _warn_fill(self):
@@ -297,11 +291,11 @@ class Simulator:
         for name, value in values.items():
             checked[name] = coerce(name, value)
             if not is_live(name):
-                raise ParameterError(f"{name} cannot change during a run; start a new run with it")
+                raise ParameterError(message("api.not_live", name=name))
         params = make_parameters(self.params, **checked)
         if "fill" in checked:
             if self._m[M.plug_melted]:
-                raise ParameterError("fill cannot be set after the fusible plug has melted; start a new run")
+                raise ParameterError(message("run.fill_after_melt"))
             y, old, new = self._y, self._y[S.fill], checked["fill"]
             if new > old:
                 # Fresh oil joins at rest: the stream's momentum is shared, the rest is a mixing loss.
@@ -322,11 +316,11 @@ class Simulator:
         an unknown action or a bad value, leaving the bench unchanged.
         """
         if action not in ACTIONS:
-            raise ModelInputError(f"unknown action {action!r}; actions: {', '.join(ACTIONS)}")
+            raise ModelInputError(message("api.unknown_action", action=action, actions=", ".join(ACTIONS)))
         if action != "set" and values:
-            raise ModelInputError(f"action {action!r} takes no values, got {', '.join(values)}")
+            raise ModelInputError(message("api.action_takes_no_values", action=action, names=", ".join(values)))
         if action == "set" and not values:
-            raise ModelInputError("action 'set' needs at least one parameter, such as brake_torque=10")
+            raise ModelInputError(message("api.set_needs_values"))
         m = self._m
         if action == "set":
             self._set(values)
@@ -336,7 +330,7 @@ class Simulator:
                 raise ModelInputError(hot)
             if hot:
                 # The script presses "on" as a hand would; a tripped relay keeps the motor off.
-                self.warnings.append(f"t = {self.time:.2f} s, motor_on: {hot}")
+                self.warnings.append(message("run.scripted_start_refused", time_s=self.time, reason=hot))
                 self._log(action, "motor on refused: relay tripped", source)
                 return
             if action == "motor_on":
@@ -355,10 +349,7 @@ class Simulator:
         if heat <= relay.RESET_LEVEL or not bench.relay_on(self._p):
             return None
         wait = self._p[P.relay_time_constant] * math.log(heat / relay.RESET_LEVEL)
-        return (
-            f"the overload relay tripped and is still hot: it can be reset, and the motor started, in about "
-            f"{wait:.0f} s (relay_class = {self.params.relay_class})"
-        )
+        return message("run.relay_still_hot", wait_s=wait, relay_class=self.params.relay_class)
 
     # --- integration ----------------------------------------------------
 
@@ -428,16 +419,19 @@ class Simulator:
         if moved == S.pump_speed and clutch_stuck:
             moved = S.motor_speed  # a stuck clutch makes motor and pump one shaft, and the motor's slope its stiffness
         part, names, advice = _STIFFNESS[moved]
-        if part == "the motor" and self.params.motor_model == "constant":
-            names, advice = (
-                "motor_torque, motor_frequency, motor_pole_pairs, J_motor",
-                "lower motor_torque, raise J_motor, or use fewer pole pairs or a higher frequency",
-            )
+        if moved == S.motor_speed and self.params.motor_model == "constant":
+            names, advice = "motor_torque, motor_frequency, motor_pole_pairs, J_motor", "run.advice_constant_motor"
         speed = abs(values[fastest])
-        time_constant = f"{1.0 / speed:.2g} s" if speed > 0.0 else "no finite time constant"
-        return (
-            f"the bench is too stiff to simulate at t = {self.time:.6g} s: {part} has a time constant of "
-            f"{time_constant} (set by {names}); {advice}"
+        time_constant = (
+            message("run.time_constant", seconds=1.0 / speed) if speed > 0.0 else message("run.no_time_constant")
+        )
+        return message(
+            "run.too_stiff",
+            time_s=self.time,
+            part=message(part),
+            time_constant=time_constant,
+            names=names,
+            advice=message(advice),
         )
 
     def _stop_time(self, until):
@@ -491,9 +485,7 @@ class Simulator:
     def restore(self, checkpoint):
         """Go back to ``checkpoint``, taken earlier on this run; the rows, events and warnings after it go."""
         if checkpoint.time > self.time:
-            raise ModelInputError(
-                f"cannot restore a checkpoint at t = {checkpoint.time:g} s, after the present t = {self.time:g} s"
-            )
+            raise ModelInputError(message("api.restore_later", checkpoint_s=checkpoint.time, time_s=self.time))
         self.time, self._h, self._next_sample, self.steps = (
             checkpoint.time,
             checkpoint.h,

@@ -16,6 +16,7 @@ from scipy.optimize import brentq
 from . import coupling, motor
 from .characteristic import loss_coefficient
 from .errors import ScenarioError
+from .messages import message
 from .parameters import make_parameters
 from .schema import RPM
 
@@ -133,11 +134,7 @@ def _operating_point(items, brake):
     if w1 is None:
         name = "brake_lock_torque" if brake == "locked" else "brake_torque"
         most = max(drive(w) for w in np.linspace(0.0, w_top, 100))
-        raise ScenarioError(
-            f"initial.steady: below its synchronous speed the motor gives at most {most:.3g} N m, "
-            f"so it cannot carry {name} = {capacity:.3g} N m; lower {name}, strengthen the "
-            "motor, or give the initial speeds instead"
-        )
+        raise ScenarioError(message("run.no_steady_point", most_Nm=most, name=name, load_Nm=capacity))
     w2 = brentq(lambda w: steady_torque(w1, w, params) - capacity, 0.0, w1, xtol=1e-13, rtol=1e-14)
     return {
         "motor_speed": w1,

@@ -12,6 +12,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .messages import Message, message
+
 STEADY_SHARE = 0.1
 """The share of a run, at its end, over which the steady slip is averaged."""
 STOPPED_RPM = 1.0
@@ -78,29 +80,19 @@ def peak_oil_temperature(columns, events=()):
 
 
 class Summary(NamedTuple):
-    """One figure of a run: its key, its label ``{language: text}``, its unit and its function."""
+    """One figure of a run: its key, its label (a Message, ``summary.KEY``), its unit and its function."""
 
     key: str
-    label: dict
+    label: Message
     unit: str
     function: Callable
 
 
 SUMMARIES = (
-    Summary(
-        "peak_turbine_torque",
-        {"en": "Peak turbine torque M_T", "fr": "Couple turbine M_T maximal"},
-        "N·m",
-        peak_turbine_torque,
-    ),
-    Summary("steady_slip", {"en": "Slip in steady running", "fr": "Glissement en régime établi"}, "-", steady_slip),
-    Summary("time_to_stop", {"en": "Time to stop the turbine", "fr": "Temps d'arrêt de la turbine"}, "s", time_to_stop),
-    Summary(
-        "peak_oil_temperature",
-        {"en": "Peak oil temperature", "fr": "Température d'huile maximale"},
-        "°C",
-        peak_oil_temperature,
-    ),
+    Summary("peak_turbine_torque", message("summary.peak_turbine_torque"), "N·m", peak_turbine_torque),
+    Summary("steady_slip", message("summary.steady_slip"), "-", steady_slip),
+    Summary("time_to_stop", message("summary.time_to_stop"), "s", time_to_stop),
+    Summary("peak_oil_temperature", message("summary.peak_oil_temperature"), "°C", peak_oil_temperature),
 )
 BY_SUMMARY = {summary.key: summary for summary in SUMMARIES}
 

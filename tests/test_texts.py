@@ -1,5 +1,6 @@
-"""Every word a user reads has its French: the inputs, the dashboard's words, the page's script, the figures,
-the schematic, the run's events and the scenarios' titles; and the messages are translated, not mangled."""
+"""Every word the page's script, figures and schematic show, the run's events and the scenarios' titles have
+their French (``texts.BROWSER_WORDS``); and the messages are told in French piece by piece, from their ids.
+The catalogues' own completeness is tests/test_catalogue.py's."""
 
 import json
 import re
@@ -9,9 +10,12 @@ import pytest
 
 from app import asset
 from app.bench.plots import figures_spec
-from app.inputs import INPUTS, LABELS
-from app.texts import BROWSER_WORDS, LANGUAGES, WORDS, translate_message
-from model import simulate
+from app.bench.state import BenchSession
+from app.dashboard import URL_FIELDS
+from app.i18n import render
+from app.modes import MODES
+from app.texts import BROWSER_WORDS
+from model import ModelInputError, Simulator, simulate
 from model.scenario import ACTIONS, BUILTIN_NAMES, load_scenario
 from model.simulator import _EVENT_LABELS
 
@@ -95,41 +99,40 @@ def test_every_event_the_model_logs_and_every_scenario_title_has_its_french():
     assert logged <= labels
 
 
-def test_every_input_and_dashboard_word_is_in_every_language():
-    for spec in INPUTS:
-        assert set(spec.label) == set(LANGUAGES), spec.key
-        for labels in (spec.choices or {}).values():
-            assert set(labels) == set(LANGUAGES), spec.key
-    for key, texts in WORDS.items():
-        assert set(texts) == set(LANGUAGES), key
-        fields = {language: set(re.findall(r"\{(\w+)\}", text)) for language, text in texts.items()}
-        assert fields["fr"] == fields["en"], key
+@pytest.fixture
+def session():
+    return BenchSession(mode="braking")
 
 
-@pytest.mark.parametrize(
-    ("english", "french"),
-    [
-        (
-            "Oil fill = 150.0 is outside its valid range [0, 100] %; the run has finished: press Play to run it again, "
-            "or Reset",
-            "Remplissage d'huile = 150.0 est hors de sa plage valide [0, 100] %; l'essai est terminé : appuyez sur "
-            "Lecture pour le rejouer, ou sur Remise à zéro",
-        ),
-        (
-            "The link holds values that could not be used: fill = 'abc' is not a number; mode = 'x' is not one of mode1",
-            "Le lien contient des valeurs inutilisables : fill = 'abc' n'est pas un nombre; mode = 'x' n'est pas l'un de "
-            "mode1",
-        ),
-        (
-            "fill cannot be set after the fusible plug has melted; start a new run",
-            "le remplissage ne peut plus changer une fois le bouchon fusible fondu ; lancez un nouvel essai",
-        ),
-        ("a message nobody translated", "a message nobody translated"),
-    ],
-)
-def test_a_message_is_translated_piece_by_piece_and_an_unknown_one_stays_whole(english, french):
-    assert translate_message(english, "fr", LABELS["fr"]) == french
-    assert translate_message(english, "en", LABELS["en"]) == english
+def test_a_rejected_input_is_told_in_french_with_the_inputs_french_label(session):
+    session.fill_percent = 150.0
+    assert render(session.error, "fr") == "Remplissage d'huile = 150.0 est hors de sa plage valide [0, 100] %"
+    session.playback = 20.0
+    assert render(session.error, "fr") == "Vitesse de lecture = 20.0 est hors de sa plage valide [0.1, 10] × temps réel"
+    session.act("motor_off", 6.0)
+    assert render(session.error, "fr") == (
+        "l'essai est terminé : appuyez sur Lecture pour le rejouer, ou sur Remise à zéro"
+    )
+
+
+def test_a_link_is_told_in_french_piece_by_piece():
+    session = BenchSession.from_link({"fill_percent": "abc", "mode": "x", "J2": "0.1"}, names=URL_FIELDS)
+    assert render(session.error, "fr") == (
+        "Le lien contient des valeurs inutilisables : fill = 'abc' n'est pas un nombre ; mode = 'x' n'est pas l'un "
+        f"de {', '.join(MODES)} ; J_flywheel = 0.25 kg m^2 doit être inférieur à J2 = 0.1 kg m^2 (J2 comprend le "
+        "volant et la roue de turbine)"
+    )
+    assert render(session.error, "en") == session.error
+
+
+def test_a_fill_after_the_plug_melted_is_refused_in_french():
+    with pytest.raises(ModelInputError) as refused:
+        simulator = Simulator("braking", relay_class="off")
+        simulator.advance(180.0)
+        simulator.apply("set", fill=0.5)
+    assert render(refused.value.message, "fr") == (
+        "le remplissage ne peut plus changer une fois le bouchon fusible fondu ; lancez un nouvel essai"
+    )
 
 
 @pytest.mark.parametrize(
@@ -138,5 +141,6 @@ def test_a_message_is_translated_piece_by_piece_and_an_unknown_one_stays_whole(e
 )
 def test_a_long_braking_warns_in_french_of_the_relay_or_the_plug(relay_class, french):
     braking = simulate("braking", duration=180.0, relay_class=relay_class)
-    warnings = [translate_message(text, "fr") for text in braking.warnings]
+    warnings = [render(text, "fr") for text in braking.warnings]
     assert any(text.startswith(french) for text in warnings), braking.warnings
+    assert [render(text, "en") for text in braking.warnings] == braking.warnings

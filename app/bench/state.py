@@ -28,12 +28,14 @@ import param
 from model import ModelInputError, Simulator
 from model.characteristic import CHOICES as CHARACTERISTICS
 from model.characteristic import PAPER
+from model.messages import joined
 from model.parameters import check_parameters, is_live, make_parameters
 from model.scenario import Event, InitialState, Scenario, load_scenario
 from model.steady import characteristic
 
+from ..i18n import LanguageSelector, message
 from ..inputs import BY_KEY, INPUTS, PARAMETER_INPUTS, is_number
-from ..texts import MANUAL
+from ..modes import MANUAL
 
 MANUAL_DURATION = 600.0
 """Longest manual session [s]."""
@@ -66,11 +68,11 @@ def scenario_for(mode):
 
 
 def check_input(field, value):
-    """A message if ``value`` is not a number inside the input's range, else None (a choice is checked by param)."""
+    """A Message if ``value`` is not a number inside the input's range, else None (a choice is checked by param)."""
     spec = BY_KEY[field]
     if spec.is_choice or spec.accepts(value):
         return None
-    return f"{spec.label['en']} = {value!r} is outside its valid range {spec.range_text()}"
+    return message("input.out_of_range", input=spec.label.message(), value=value, range=spec.range_message())
 
 
 def model_values(fields):
@@ -83,6 +85,9 @@ def model_values(fields):
 
 def _declaration(spec):
     # Numbers are unbounded on purpose: the model checks them and answers with a message.
+    if spec.key == "language":
+        # Checked against the catalogues as they are when it is set: a language can be added while serving.
+        return LanguageSelector(default=spec.initial, objects=list(spec.choices), doc=spec.label["en"])
     if spec.is_choice:
         return param.Selector(default=spec.initial, objects=list(spec.choices), doc=spec.label["en"])
     return param.Number(default=spec.initial, doc=spec.text())
@@ -98,8 +103,8 @@ class BenchSession(_Inputs):
     status = param.Selector(
         default="ready", objects=list(STATUSES), constant=True, doc="The browser's playback, as it last reported it."
     )
-    error = param.String(default="", doc="The last rejected input or request, as a message.")
-    warnings = param.List(default=[], doc="Warnings of the run on show.")
+    error = param.String(default="", doc="The last rejected input or request, as a Message; '' for none.")
+    warnings = param.List(default=[], doc="Warnings of the run on show, as Messages.")
     revision = param.Integer(default=0, doc="Increments whenever the run is published anew.")
     hold = param.Integer(default=0, doc="Increments to ask the browser to hold and report its playback time.")
     cue = param.Dict(default={"seq": 0}, doc="Asks the browser to play until a time: {seq, until, restart}.")
@@ -245,7 +250,7 @@ class BenchSession(_Inputs):
         try:
             self._simulator.apply(action, **values)
         except ModelInputError as error:
-            self.error = str(error)
+            self.error = error.message
         else:
             self._user_events.append(Event(time, action, dict(values)))
             self.error = ""
@@ -261,7 +266,7 @@ class BenchSession(_Inputs):
     def _playback_time(self, time):
         """A reported playback time, checked: a number inside the run computed so far."""
         if not is_number(time) or not 0.0 <= time <= self.computed_until + 1e-9:
-            raise ModelInputError(f"playback time {time!r} s is outside the run [0, {self.computed_until:g}] s")
+            raise ModelInputError(message("bench.playback_time_outside", time=time, computed_s=self.computed_until))
         return float(time)
 
     # --- what the browser reports -----------------------------------------
@@ -307,15 +312,15 @@ class BenchSession(_Inputs):
     def act(self, action, time):
         """A bench action (motor, clutch, brake) at playback time ``time``."""
         if action not in BENCH_ACTIONS:
-            self.error = f"unknown bench action {action!r}"
+            self.error = message("bench.unknown_action", action=action)
             return
         if self.status == "finished":
-            self.error = "the run has finished: press Play to run it again, or Reset"
+            self.error = message("bench.run_finished")
             return
         try:
             time = self._playback_time(time)
         except ModelInputError as error:
-            self.error = str(error)
+            self.error = error.message
             return
         self._continue_from(time, action)
 
@@ -331,7 +336,7 @@ class BenchSession(_Inputs):
     def held(self, status, time):
         """The browser stopped revealing at ``time`` (asked to by ``hold``): apply the changes that wait."""
         if status not in STATUSES:
-            self.error = f"unknown playback status {status!r}"
+            self.error = message("bench.unknown_status", status=status)
             return
         time = self._playback_time(time)
         names, self._pending = self._pending, set()
@@ -359,9 +364,9 @@ class BenchSession(_Inputs):
             try:
                 check_parameters(**self.model_parameters())
             except ModelInputError as error:
-                problems = [str(error)]
+                problems = [error.message]
         if problems:
-            self.error = "; ".join(problems)
+            self.error = joined(problems)
             self.param.update(**{field: self._good[field] for field in changed})
             return
         self._good.update(changed)
@@ -400,16 +405,16 @@ class BenchSession(_Inputs):
         values, problems = {}, []
         for field, text in texts.items():
             try:
-                values[field] = BY_KEY[field].from_link(text)
-            except ValueError as reason:
-                problems.append(f"{names.get(field, field)} = {text!r} is {reason}")
+                values[field] = BY_KEY[field].from_link(text, name=names.get(field, field))
+            except ModelInputError as error:
+                problems.append(error.message)
         inputs = {field: values.get(field, BY_KEY[field].initial) for field in PARAMETER_INPUTS}
         try:
             check_parameters(**model_values(inputs))
         except ModelInputError as error:
-            problems.append(str(error))
+            problems.append(error.message)
             values = {field: value for field, value in values.items() if field not in PARAMETER_INPUTS}
         session = cls(**values)
         if problems:
-            session.error = "The link holds values that could not be used: " + "; ".join(problems)
+            session.error = message("link.unusable", problems=problems)
         return session

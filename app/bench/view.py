@@ -18,6 +18,7 @@ from panel.custom import JSComponent
 from model import ModelInputError
 
 from .. import asset
+from ..i18n import message
 from ..inputs import BY_KEY
 from ..texts import BROWSER_WORDS
 from .plots import BENCH_STATE, PLOTTED, PRESENTED, PRESENTED_ELSE, SENT, event_data, figures_spec, run_data
@@ -196,7 +197,7 @@ class BenchView(pn.viewable.Viewer):
         elif kind == "held":
             s.held(request.get("status"), time)
         else:
-            raise ModelInputError(f"unknown request {kind!r} from the page")
+            raise ModelInputError(message("bench.unknown_request", kind=kind))
 
     def __panel__(self):
         return self.canvas

@@ -7,8 +7,9 @@ independent, so each is a ``workers.Job`` (``sweep_run``), ``workers.MAX_RUNNING
 at a time on the server's cores; ``poll``, called on the session's own thread
 while ``busy``, takes each in as it finishes.
 
-Run labels are written in the links' identifiers (``fill 60 %``, ``J2 0.8 kg·m²``),
-the same whatever the language shown, since they also name the runs in the CSV.
+A run's label is a Message: what sets the run apart, written in the links' identifiers (``fill 60 %``,
+``J2 0.8 kg·m²``) with the few words around them (``as default``, ``sweep:``) translated where shown; the
+CSV names the runs by its English.
 """
 
 import collections
@@ -19,11 +20,13 @@ import numpy as np
 import param
 
 from model import ModelInputError, simulate
+from model.messages import joined
 from model.parameters import check_parameters
 from model.schema import COLUMN_NAMES, CSV_FLOAT_FORMAT
 from model.summary import summarize
 
 from ..bench.state import SAMPLE_INTERVAL, BenchSession, check_input, model_values
+from ..i18n import message
 from ..inputs import BY_KEY, PARAMETER_INPUTS, is_number
 from ..serving import workers
 
@@ -49,8 +52,9 @@ SWEEP_STATUSES = ("idle", "running", "done", "cancelled")
 
 @dataclasses.dataclass
 class Run:
-    """One run of a family: ``columns`` in the schema, ``value`` the swept value (None for a pin), ``summary``
-    the figures of ``model.summary`` (a sweep's runs only), ``inputs`` ``{field: value}`` (a pin's only)."""
+    """One run of a family: ``label`` a Message, ``columns`` in the schema, ``value`` the swept value (None for
+    a pin), ``summary`` the figures of ``model.summary`` (a sweep's runs only), ``inputs`` ``{field: value}``
+    (a pin's only)."""
 
     label: str
     colour: str
@@ -83,7 +87,8 @@ def _same(a, b):
 
 
 def pin_labels(pins):
-    """Labels for pins of inputs ``[{"mode": ..., field: value}]``: what differs from the defaults or among them.
+    """Labels (Messages) for pins of inputs ``[{"mode": ..., field: value}]``: what differs from the defaults
+    or among them.
 
     The mode is named where the pins' modes differ; a pin that differs in nothing is "as default", or its mode
     if that is not the default one.  A label that repeats another gets a number.
@@ -99,9 +104,12 @@ def pin_labels(pins):
             for field in PARAMETER_INPUTS
             if field in varying or not _same(pin[field], defaults[field])
         ]
-        label = ", ".join(parts) or ("as default" if pin["mode"] == defaults["mode"] else pin["mode"])
+        if parts or pin["mode"] != defaults["mode"]:
+            label = message("families.settings", settings=", ".join(parts) or pin["mode"])
+        else:
+            label = message("families.as_default")
         repeats = labels.count(label) + sum(other.startswith(label + " (") for other in labels)
-        labels.append(f"{label} ({repeats + 1})" if repeats else label)
+        labels.append(message("families.numbered", label=label, number=repeats + 1) if repeats else label)
     return labels
 
 
@@ -114,7 +122,7 @@ class Families(param.Parameterized):
     """One session's pinned runs and its latest sweep."""
 
     bench = param.ClassSelector(class_=BenchSession)
-    error = param.String(default="", doc="The last refused request, as a message.")
+    error = param.String(default="", doc="The last refused request, as a Message; '' for none.")
     busy = param.Boolean(default=False, doc="A sweep's runs are being computed: poll() until it is False.")
     progress = param.Tuple(default=(0, 0), length=2, doc="(runs finished, runs in the sweep).")
     sweep_status = param.Selector(default="idle", objects=list(SWEEP_STATUSES))
@@ -146,15 +154,15 @@ class Families(param.Parameterized):
         """Keep the run on show, as far as it has been played, beside the others."""
         bench = self.bench
         if len(self.pins) >= MAX_PINS:
-            self.error = f"at most {MAX_PINS} runs can be pinned: remove one first"
+            self.error = message("families.too_many_pins", most=MAX_PINS)
             return
         if bench.status == "playing":
             # The page reports its playback time only when it stops or acts, so the server's is out of date.
-            self.error = "pause the run, or let it finish, before pinning it"
+            self.error = message("families.pin_while_playing")
             return
         run = bench.shown_run()
         if len(run) < 2:
-            self.error = "nothing has been played yet: press Play, then Pin"
+            self.error = message("families.nothing_played")
             return
         used = {pin.colour for pin in self.pins}
         colour = next(colour for colour in PALETTE if colour not in used)
@@ -178,7 +186,7 @@ class Families(param.Parameterized):
     def _pin_index(self, index):
         if isinstance(index, int) and not isinstance(index, bool) and 0 <= index < len(self.pins):
             return True
-        self.error = f"there is no pinned run {index!r}; pins are numbered from 0 to {len(self.pins) - 1}"
+        self.error = message("families.no_such_pin", index=index, last=len(self.pins) - 1)
         return False
 
     def _relabel(self):
@@ -212,7 +220,7 @@ class Families(param.Parameterized):
         except workers.BusyError as error:
             self._queue.clear()
             self.param.update(
-                error=str(error), sweep_status="idle", progress=(0, 0), busy=False, revision=self.revision + 1
+                error=error.message, sweep_status="idle", progress=(0, 0), busy=False, revision=self.revision + 1
             )
             return
         self.param.update(
@@ -222,36 +230,33 @@ class Families(param.Parameterized):
     def _sweep_values(self, field, low, high, steps):
         """The values of a sweep [the input's unit], or None with ``error`` saying why there are none."""
         if self.bench.is_manual:
-            self.error = (
-                "the manual bench has no script to run again: choose a mode to sweep "
-                f"(the sweep runs its scenario {STEPS[0]} to {STEPS[1]} times)"
-            )
+            self.error = message("families.manual_sweep", fewest=STEPS[0], most=STEPS[1])
             return None
         if field not in SWEEP_RANGES:
-            self.error = f"{field!r} cannot be swept; choose one of {', '.join(SWEEP_RANGES)}"
+            self.error = message("families.not_sweepable", field=field, fields=", ".join(SWEEP_RANGES))
             return None
         if isinstance(steps, bool) or not isinstance(steps, int) or not STEPS[0] <= steps <= STEPS[1]:
-            self.error = f"a sweep takes from {STEPS[0]} to {STEPS[1]} steps, not {steps!r}"
+            self.error = message("families.sweep_steps", fewest=STEPS[0], most=STEPS[1], steps=steps)
             return None
         spec = BY_KEY[field]
         if not (is_number(low) and is_number(high)):
-            self.error = f"sweep: give From and To as numbers in {spec.range_text()}, not {low!r} and {high!r}"
+            self.error = message("families.sweep_not_numbers", range=spec.range_message(), low=low, high=high)
             return None
         if _same(low, high):
-            self.error = f"sweep: From and To are both {describe(field, low)}: give two different values"
+            self.error = message("families.sweep_same_ends", value=describe(field, low))
             return None
         values = [float(value) for value in np.linspace(low, high, steps)]
         base = self.bench.model_parameters()
         # The ends first, so that a value out of range is named as typed.
         for value in sorted(values, key=lambda value: value not in (values[0], values[-1])):
-            message = check_input(field, value)
-            if message is None:
+            problem = check_input(field, value)
+            if problem is None:
                 try:
                     check_parameters(**{**base, **model_values({field: value})})
                 except ModelInputError as error:
-                    message = f"{describe(field, value)}: {error}"
-            if message is not None:
-                self.error = f"sweep: {message}"
+                    problem = message("families.at_run", run=describe(field, value), problem=error.message)
+            if problem is not None:
+                self.error = message("families.sweep_refused", problem=problem)
                 return None
         return values
 
@@ -285,14 +290,14 @@ class Families(param.Parameterized):
             if job.poll():
                 continue
             self._jobs.remove(entry)
-            label = "sweep: " + describe(self.sweep_field, value)
+            label = message("families.swept_run", settings=describe(self.sweep_field, value))
             if job.state == "done":
                 self.sweep.append(Run(label, colour, job.result["columns"], value=value, summary=job.result["summary"]))
                 taken = True
             elif job.state == "refused":
-                problems.append(f"{label}: {job.message}")
+                problems.append(message("families.at_run", run=label, problem=job.message))
             else:
-                problems.append(f"{label}: the run failed on the server; the failure has been logged")
+                problems.append(message("families.run_failed", run=label))
                 crashes.append(job.message)
         try:
             self._submit()
@@ -304,7 +309,7 @@ class Families(param.Parameterized):
         if not busy and self.sweep_status == "running":
             updates["sweep_status"] = "done"
         if problems:
-            updates["error"] = "; ".join(problems)
+            updates["error"] = joined(problems)
         if taken:
             updates["revision"] = self.revision + 1
         self.param.update(**updates)
@@ -352,7 +357,8 @@ class Families(param.Parameterized):
         import pandas as pd
 
         frames = [
-            pd.DataFrame({"run": run.label, **{name: run.columns[name] for name in COLUMN_NAMES}}) for run in self.runs
+            pd.DataFrame({"run": str(run.label), **{name: run.columns[name] for name in COLUMN_NAMES}})
+            for run in self.runs
         ]
         frame = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["run", *COLUMN_NAMES])
         return frame.to_csv(index=False, float_format=CSV_FLOAT_FORMAT)

@@ -2,7 +2,7 @@
 
 A thin view over ``families.Families``.  Its two Bokeh figures are built once
 and held by the server; each change of the family replaces their data
-sources' data, which Panel sends to the page.
+sources' data, which Panel sends to the page.  Its words are the catalogue's ``families.*``.
 """
 
 import html
@@ -17,83 +17,21 @@ from panel.io import unlocked
 
 from model.summary import BY_SUMMARY, SUMMARIES
 
+from ..i18n import render, word
 from ..inputs import BY_KEY
 from .state import SWEEP_RANGES, Families
 
-TEXT = {
-    "en": {
-        "title": "Families of runs",
-        "pin": "Pin this run",
-        "no_pins": "No pinned runs yet: Pin keeps the run on show beside the next ones.",
-        "shown": "shown",
-        "remove": "Remove",
-        "parameter": "Swept parameter",
-        "from": "From",
-        "to": "To",
-        "steps": "Steps",
-        "sweep": "Sweep",
-        "cancel": "Cancel sweep",
-        "progress": "{done} of {total} runs",
-        "cancelled": "sweep cancelled: {kept} of {total} runs kept",
-        "family": "Turbine speed and torque of each run",
-        "time": "time [s]",
-        "speed": "turbine speed [rpm]",
-        "torque": "turbine torque M_T [N·m]",
-        "figure": "Figure",
-        "summary": "One figure of each swept run",
-        "swept": "swept parameter",
-        "download": "Download runs (CSV)",
-    },
-    "fr": {
-        "title": "Familles d'essais",
-        "pin": "Épingler cet essai",
-        "no_pins": "Aucun essai épinglé : Épingler garde l'essai affiché à côté des suivants.",
-        "shown": "affiché",
-        "remove": "Retirer",
-        "parameter": "Paramètre balayé",
-        "from": "De",
-        "to": "À",
-        "steps": "Nombre de pas",
-        "sweep": "Balayer",
-        "cancel": "Annuler le balayage",
-        "progress": "{done} essais sur {total}",
-        "cancelled": "balayage annulé : {kept} essais sur {total} conservés",
-        "family": "Vitesse et couple de la turbine de chaque essai",
-        "time": "temps [s]",
-        "speed": "vitesse de la turbine [tr/min]",
-        "torque": "couple de la turbine M_T [N·m]",
-        "figure": "Grandeur",
-        "summary": "Une grandeur de chaque essai du balayage",
-        "swept": "paramètre balayé",
-        "download": "Télécharger les essais (CSV)",
-    },
-}
-"""Every word of the card, by language; ``{name}`` fields are filled in where they are shown."""
 FRAME_WIDTH = 520
 """The family plots' frame width [px], the same for both so that their time axes line up."""
 TOOLS = "pan,box_zoom,wheel_zoom,reset,save"
 SWATCH = '<span style="display:inline-block;width:14px;height:14px;background:{colour}"></span>'
 
 
-def _family_figures(source, text):
-    """Turbine speed over turbine torque against time, one line per run of ``source``; the legend on the first."""
-    speed = figure(
-        title=text["family"],
-        height=240,
-        frame_width=FRAME_WIDTH,
-        min_border_left=70,
-        y_axis_label=text["speed"],
-        tools=TOOLS,
-    )
-    torque = figure(
-        height=220,
-        frame_width=FRAME_WIDTH,
-        min_border_left=70,
-        x_range=speed.x_range,
-        x_axis_label=text["time"],
-        y_axis_label=text["torque"],
-        tools=TOOLS,
-    )
+def _family_figures(source):
+    """Turbine speed over turbine torque against time, one line per run of ``source``; the legend on the first.
+    Their words are set by ``FamilyPanel.relabel``."""
+    speed = figure(height=240, frame_width=FRAME_WIDTH, min_border_left=70, tools=TOOLS)
+    torque = figure(height=220, frame_width=FRAME_WIDTH, min_border_left=70, x_range=speed.x_range, tools=TOOLS)
     # Outside the frame, so that it hides no curve; the second plot's frame is as wide, with no legend.
     # Twelve rows fit the plot's height: a full family (six pins, ten swept runs) takes two columns.
     speed.add_layout(
@@ -114,8 +52,8 @@ def _family_figures(source, text):
     return column(speed, torque)
 
 
-def _summary_figure(source, text):
-    plot = figure(title=text["summary"], height=300, width=460, x_axis_label=text["swept"], tools=TOOLS)
+def _summary_figure(source):
+    plot = figure(height=300, width=460, tools=TOOLS)
     plot.line(x="value", y="figure", source=source, line_color="#777777")
     points = plot.scatter(x="value", y="figure", source=source, color="colour", size=9)
     plot.add_tools(HoverTool(renderers=[points], tooltips="@label: @figure{0.[0000]}"))
@@ -126,67 +64,112 @@ class FamilyPanel(pn.viewable.Viewer):
     """Pin, sweep and compare runs (``Families``) on this page."""
 
     families = param.ClassSelector(class_=Families)
-    language = param.Selector(default="en", objects=list(TEXT), doc="The language of the card's words.")
+    language = param.String(default="en", doc="The language of the card's words.")
 
     def __init__(self, **params):
         super().__init__(**params)
-        f, text = self.families, TEXT[self.language]
-        self.text = text
-        self.pin = pn.widgets.Button(label=text["pin"], color="primary")
+        f = self.families
+        self.pin = pn.widgets.Button(color="primary")
         self.pin.on_click(lambda _: f.pin())
         self.pin_rows = pn.Column(sizing_mode="stretch_width")
         self._pins_key = None
-        self.field = pn.widgets.Select(
-            label=text["parameter"],
-            value="fill_percent",
-            options={BY_KEY[field].text(self.language): field for field in SWEEP_RANGES},
-        )
-        low, high = SWEEP_RANGES["fill_percent"]
-        self.low = pn.widgets.FloatInput(value=low, width=110)
-        self.high = pn.widgets.FloatInput(value=high, width=110)
-        self.steps = pn.widgets.IntInput(label=text["steps"], value=5, width=80)
+        self.field = pn.widgets.Select(value="fill_percent", options=list(SWEEP_RANGES))
+        self.low = pn.widgets.FloatInput(width=110)
+        self.high = pn.widgets.FloatInput(width=110)
+        self.steps = pn.widgets.IntInput(value=5, width=80)
         self.field.param.watch(self._on_field, "value")
-        self._on_field()
-        self.sweep = pn.widgets.Button(label=text["sweep"], color="primary")
+        self.sweep = pn.widgets.Button(color="primary")
         self.sweep.on_click(
             lambda _: f.start_sweep(self.field.value, self.low.value, self.high.value, self.steps.value)
         )
-        self.cancel = pn.widgets.Button(label=text["cancel"], color="warning", disabled=True)
+        self.cancel = pn.widgets.Button(color="warning", disabled=True)
         self.cancel.on_click(lambda _: f.cancel_sweep())
         self.progress = pn.pane.Str("", sizing_mode="stretch_width")
         self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
-        self.runs_source = ColumnDataSource(self._runs_data(), name="family_runs")
+        self.runs_source = ColumnDataSource(name="family_runs")
         self.summary_source = ColumnDataSource(name="family_summary")
-        self.figure_choice = pn.widgets.Select(
-            label=text["figure"],
-            options={summary.label[self.language]: summary.key for summary in SUMMARIES},
-            width=260,
-        )
+        self.figure_choice = pn.widgets.Select(options=[summary.key for summary in SUMMARIES], width=260)
         self.figure_choice.param.watch(self._draw_summary, "value")
-        self.family_plot = _family_figures(self.runs_source, text)
-        self.summary_plot = _summary_figure(self.summary_source, text)
+        self.family_plot = _family_figures(self.runs_source)
+        self.summary_plot = _summary_figure(self.summary_source)
         self.download = pn.widgets.FileDownload(
-            callback=lambda: io.StringIO(f.csv()), filename=f.csv_filename(), label=text["download"], color="light"
+            callback=lambda: io.StringIO(f.csv()), filename=f.csv_filename(), color="light"
+        )
+        sweep = pn.Row(
+            self.field, self.low, self.high, self.steps, self.sweep, self.cancel, sizing_mode="stretch_width"
+        )
+        # Side by side where the page is wide enough, else one under the other.
+        plots = pn.FlexBox(
+            pn.pane.Bokeh(self.family_plot), pn.Column(self.figure_choice, pn.pane.Bokeh(self.summary_plot))
+        )
+        self.card = pn.Card(
+            self.error,
+            self.pin,
+            self.pin_rows,
+            sweep,
+            self.progress,
+            plots,
+            self.download,
+            collapsed=False,
+            sizing_mode="stretch_width",
         )
         f.param.watch(self._draw, "revision")
         f.param.watch(self._on_sweep, ["progress", "sweep_status", "busy"])
         f.param.watch(self._on_error, "error")
+        self.relabel()
+        self._on_field()
+
+    def say(self, key, **values):
+        return word(key, self.language, **values)
+
+    @param.depends("language", watch=True)
+    def relabel(self):
+        """Every word of the card in ``language``; the values stay."""
+        say = self.say
+        self.card.title = say("families.title")
+        self.pin.label = say("families.pin")
+        self.field.param.update(
+            label=say("families.parameter"),
+            options={BY_KEY[field].text(self.language): field for field in SWEEP_RANGES},
+        )
+        self.steps.label = say("families.steps")
+        self.sweep.label = say("families.sweep")
+        self.cancel.label = say("families.cancel")
+        self.figure_choice.param.update(
+            label=say("families.figure"),
+            options={render(summary.label, self.language): summary.key for summary in SUMMARIES},
+        )
+        self.download.label = say("families.download")
+        speed, torque = self.family_plot.children
+        # Panel hands a widget's event over without the document's lock, which a change of a Bokeh model needs.
+        with unlocked():
+            speed.title.text = say("families.family")
+            speed.yaxis.axis_label = say("families.speed")
+            torque.xaxis.axis_label = say("families.time")
+            torque.yaxis.axis_label = say("families.torque")
+            self.summary_plot.title.text = say("families.summary")
+        self._label_ends()
+        self._pins_key = None
         self._draw()
         self._on_sweep()
         self._on_error()
 
+    def _label_ends(self):
+        unit = BY_KEY[self.field.value].unit
+        self.low.label, self.high.label = (f"{self.say(end)} [{unit}]" for end in ("families.from", "families.to"))
+
     def _on_field(self, *_):
         """A new parameter to sweep: its unit in the From and To labels, its range to start from."""
-        spec = BY_KEY[self.field.value]
-        self.low.label, self.high.label = (f"{self.text[end]} [{spec.unit}]" for end in ("from", "to"))
-        self.low.value, self.high.value = SWEEP_RANGES[spec.key]
+        self._label_ends()
+        self.low.value, self.high.value = SWEEP_RANGES[self.field.value]
 
     def _runs_data(self):
         runs = [run for run in self.families.runs if run.visible]
         data = {
             name: [run.columns[name] for run in runs] for name in ("time_s", "turbine_speed_rpm", "turbine_torque_Nm")
         }
-        return {**data, "colour": [run.colour for run in runs], "label": [run.label for run in runs]}
+        labels = [render(run.label, self.language) for run in runs]
+        return {**data, "colour": [run.colour for run in runs], "label": labels}
 
     def _draw(self, *_):
         # One block, so that the page gets the change as one message.
@@ -198,12 +181,14 @@ class FamilyPanel(pn.viewable.Viewer):
 
     def _draw_summary(self, *_):
         f, summary = self.families, BY_SUMMARY[self.figure_choice.value]
+        points = f.summary_points(summary.key)
+        points["label"] = [render(label, self.language) for label in points["label"]]
         # Panel hands a widget's event over without the document's lock, which a change of a Bokeh model needs.
         with unlocked():
-            self.summary_source.data = f.summary_points(summary.key)
-            self.summary_plot.yaxis.axis_label = f"{summary.label[self.language]} [{summary.unit}]"
+            self.summary_source.data = points
+            self.summary_plot.yaxis.axis_label = f"{render(summary.label, self.language)} [{summary.unit}]"
             self.summary_plot.xaxis.axis_label = (
-                BY_KEY[f.sweep_field].text(self.language) if f.sweep_field else self.text["swept"]
+                BY_KEY[f.sweep_field].text(self.language) if f.sweep_field else self.say("families.swept")
             )
 
     def _draw_pins(self):
@@ -214,18 +199,18 @@ class FamilyPanel(pn.viewable.Viewer):
             return
         self._pins_key = key
         self.pin_rows.objects = [self._pin_row(index, pin) for index, pin in enumerate(pins)] or [
-            pn.pane.Str(self.text["no_pins"])
+            pn.pane.Str(self.say("families.no_pins"))
         ]
 
     def _pin_row(self, index, pin):
         f = self.families
-        shown = pn.widgets.Checkbox(label=self.text["shown"], value=pin.visible, width=90, align="center")
+        shown = pn.widgets.Checkbox(label=self.say("families.shown"), value=pin.visible, width=90, align="center")
         shown.param.watch(lambda event: f.set_visible(index, event.new), "value")
-        remove = pn.widgets.Button(label=self.text["remove"], color="light", width=90, align="center")
+        remove = pn.widgets.Button(label=self.say("families.remove"), color="light", width=90, align="center")
         remove.on_click(lambda _: f.remove(index))
         return pn.Row(
             pn.pane.HTML(SWATCH.format(colour=pin.colour), width=24, align="center"),
-            pn.pane.Str(pin.label, width=320, align="center"),
+            pn.pane.Str(render(pin.label, self.language), width=320, align="center"),
             shown,
             remove,
         )
@@ -235,33 +220,15 @@ class FamilyPanel(pn.viewable.Viewer):
         done, total = f.progress
         self.cancel.disabled = not f.busy
         if f.sweep_status == "cancelled":
-            self.progress.object = self.text["cancelled"].format(kept=len(f.sweep), total=total)
+            self.progress.object = self.say("families.cancelled", kept=len(f.sweep), total=total)
         elif f.sweep_status in ("running", "done"):
-            self.progress.object = self.text["progress"].format(done=done, total=total)
+            self.progress.object = self.say("families.progress", done=done, total=total)
         else:
             self.progress.object = ""
 
     def _on_error(self, *_):
-        self.error.object = html.escape(self.families.error)
+        self.error.object = html.escape(render(self.families.error, self.language))
         self.error.visible = bool(self.families.error)
 
     def __panel__(self):
-        sweep = pn.Row(
-            self.field, self.low, self.high, self.steps, self.sweep, self.cancel, sizing_mode="stretch_width"
-        )
-        # Side by side where the page is wide enough, else one under the other.
-        plots = pn.FlexBox(
-            pn.pane.Bokeh(self.family_plot), pn.Column(self.figure_choice, pn.pane.Bokeh(self.summary_plot))
-        )
-        return pn.Card(
-            self.error,
-            self.pin,
-            self.pin_rows,
-            sweep,
-            self.progress,
-            plots,
-            self.download,
-            title=self.text["title"],
-            collapsed=False,
-            sizing_mode="stretch_width",
-        )
+        return self.card

@@ -2,9 +2,9 @@
 
 A lesson is a TOML file in ``assets/lessons/`` (adding a lesson is adding a file)::
 
-    mode = "mode1"                          # the mode it plays (app.texts.MODE_LABELS)
+    mode = "mode1"                          # the mode it plays (app.modes.MODES)
     order = 1                               # its place in the picker
-    title = {en = "...", fr = "..."}
+    title = {en = "...", fr = "..."}        # English, and any other language (see below)
     intro = {en = "...", fr = "..."}        # Markdown; a $$...$$ block is rendered as LaTeX
     [settings]                              # optional: inputs set when the lesson starts
     fill_percent = 50.0
@@ -24,6 +24,10 @@ A lesson is a TOML file in ``assets/lessons/`` (adding a lesson is adding a file
 ``check`` is what makes the right answer right: the test suite runs each lesson's scenario and
 asserts that its run shows every step's check (``shows``).  ``LessonSession`` plays a lesson on a
 ``BenchSession``; it has no Panel import.
+
+A lesson is content, not the dashboard's words: its texts stay in its file, not in the catalogues.  Each
+text needs its English and takes any other language the file gives; in a language it lacks, it is shown in
+English (``Texts``), so that a new language's catalogue does not wait for every lesson to be translated.
 """
 
 import dataclasses
@@ -39,7 +43,8 @@ from markdown_it import MarkdownIt
 from model.schema import COLUMN_NAMES
 
 from .. import assets
-from ..texts import LANGUAGES, MODE_LABELS
+from ..i18n import ENGLISH, Word
+from ..modes import MODES
 
 TRENDS = ("rises", "falls", "holds", "peaks")
 CHANGE = 0.10
@@ -55,6 +60,13 @@ ARRIVED = 1e-6
 
 class LessonError(ValueError):
     """A lesson file that cannot be used; the message names the file and what is wrong."""
+
+
+class Texts(dict):
+    """A lesson's text by language, ``texts[language]``: its English where it has none in that language."""
+
+    def __missing__(self, language):
+        return self[ENGLISH]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -82,9 +94,12 @@ class Lesson:
 
 def _texts(table, key, where):
     texts = table.get(key)
-    if not isinstance(texts, dict) or any(not isinstance(texts.get(language), str) for language in LANGUAGES):
-        raise LessonError(f"{where}: {key} needs a text in each of {', '.join(LANGUAGES)}")
-    return texts
+    if not isinstance(texts, dict) or not isinstance(texts.get(ENGLISH), str):
+        raise LessonError(f"{where}: {key} needs a table of texts by language, English ({ENGLISH}) among them")
+    wrong = [language for language, text in texts.items() if not isinstance(text, str)]
+    if wrong:
+        raise LessonError(f"{where}: {key} in {', '.join(wrong)} must be text")
+    return Texts(texts)
 
 
 def _step(table, index, where):
@@ -99,8 +114,9 @@ def _step(table, index, where):
         raise LessonError(f"{where}: start {start:g} s is not before end {end:g} s")
     if len(choices) < 2 or not isinstance(answer, int) or not 0 <= answer < len(choices):
         raise LessonError(f"{where}: answer must index one of two or more choices")
-    for number, choice in enumerate(choices):
-        _texts({"choice": choice}, "choice", f"{where}, choice {number + 1}")
+    choices = tuple(
+        _texts({"choice": choice}, "choice", f"{where}, choice {number + 1}") for number, choice in enumerate(choices)
+    )
     if check.get("column") not in COLUMN_NAMES or check.get("trend") not in TRENDS:
         raise LessonError(f"{where}: check needs a schema column and a trend, one of {', '.join(TRENDS)}")
     return Step(
@@ -118,8 +134,8 @@ def _step(table, index, where):
 def parse_lesson(name, data):
     """A Lesson from the table of file ``name``; a LessonError names what is wrong."""
     where = f"lesson {name}"
-    if data.get("mode") not in MODE_LABELS:
-        raise LessonError(f"{where}: mode must be one of {', '.join(MODE_LABELS)}")
+    if data.get("mode") not in MODES:
+        raise LessonError(f"{where}: mode must be one of {', '.join(MODES)}")
     settings = data.get("settings", {})
     if not isinstance(settings, dict):
         raise LessonError(f"{where}: settings must be a table of inputs")
@@ -170,8 +186,11 @@ def lessons():
 
 
 def lesson_choices():
-    """``{identifier: {language: label}}`` for the picker, "no lesson" first."""
-    return {NO_LESSON: {"en": "No lesson", "fr": "Pas de leçon"}, **{lesson.name: lesson.title for lesson in lessons()}}
+    """``{identifier: its label in every language}`` for the picker, "no lesson" first."""
+    return {
+        NO_LESSON: Word(f"inputs.lesson.choices.{NO_LESSON}"),
+        **{lesson.name: lesson.title for lesson in lessons()},
+    }
 
 
 def by_name(name):

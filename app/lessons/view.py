@@ -3,7 +3,7 @@
 import panel as pn
 import param
 
-from ..texts import word
+from ..i18n import word
 from .state import NO_LESSON, LessonSession, to_html
 
 # KaTeX's script must be on the page before a lesson's text asks for it (Panel bundles it: it works offline).
@@ -45,13 +45,13 @@ class LessonPanel(pn.viewable.Viewer):
         self.header = pn.pane.Markdown("", margin=margin)
         self.text = rich_text("")
         self.choices = pn.widgets.RadioButtonGroup(
-            options=[], value=None, orientation="vertical", button_type="default", button_style="outline", margin=margin
+            options=[], value=None, orientation="vertical", color="default", variant="outline", margin=margin
         )
         self.choices.param.watch(self._on_choice, "value")
         self.note = pn.pane.Markdown("", margin=margin)
         self.verdict = pn.pane.Alert("", margin=margin)
         self.explanation = rich_text("")
-        self.action = pn.widgets.Button(name="", button_type="primary", margin=margin)
+        self.action = pn.widgets.Button(label="", color="primary", margin=margin)
         self.action.on_click(self._on_action)
         self.body.objects = [
             pn.Row(self.title, self.header),
@@ -91,20 +91,20 @@ class LessonPanel(pn.viewable.Viewer):
         self.title.object = lesson.title[language]
         if stage == "intro":
             self.text.object = to_html(lesson.intro[language])
-            self.action.name = say("lesson_begin")
+            self.action.label = say("lesson.begin")
             shown -= {"header"}
         elif stage == "done":
-            self.header.object = say("lesson_done", right=session.right, steps=steps)
-            self.action.name = say("lesson_close")
+            self.header.object = say("lesson.done", right=session.right, steps=steps)
+            self.action.label = say("lesson.close")
             shown -= {"text"}
         else:
             step = session.current
-            header = say("lesson_step", step=session.step + 1, steps=steps)
+            header = say("lesson.step", step=session.step + 1, steps=steps)
             if session.choice is not None:
-                header += " · " + say("lesson_phase", phase=step.phase[language])
+                header += " · " + say("lesson.phase", phase=step.phase[language])
             self.header.object = f"**{header}**"
             self.text.object = to_html(step.question[language])
-            self.action.name = say("lesson_continue")
+            self.action.label = say("lesson.continue")
             shown = {"header", "action"} | self._step(session, step, stage, say)
         for name in ("header", "text", "choices", "note", "verdict", "explanation", "action"):
             getattr(self, name).visible = name in shown
@@ -117,19 +117,19 @@ class LessonPanel(pn.viewable.Viewer):
         chosen = None if session.choice is None else labels[session.choice]
         self.choices.param.update(options=labels, value=chosen, disabled=stage != "question")
         if stage == "question":
-            self.note.object = say("lesson_predict")
+            self.note.object = say("lesson.predict")
             return {"text", "choices", "note"}
         if stage in ("answered", "playing"):
             if chosen is None:  # on the way to the question, which it does not tell yet
-                self.note.object = say("lesson_playing")
+                self.note.object = say("lesson.playing")
                 return {"note"}
-            self.note.object = say("lesson_your_choice", choice=chosen) + (
-                "  \n" + say("lesson_playing") if stage == "playing" else ""
+            self.note.object = say("lesson.your_choice", choice=chosen) + (
+                "  \n" + say("lesson.playing") if stage == "playing" else ""
             )
             return {"text", "choices", "note"}
         right = session.choice == step.answer
         self.verdict.param.update(
-            object=say("lesson_right" if right else "lesson_wrong", answer=labels[step.answer]),
+            object=say("lesson.right" if right else "lesson.wrong", answer=labels[step.answer]),
             alert_type="success" if right else "warning",
         )
         self.explanation.object = to_html(step.text[language])

@@ -14,9 +14,11 @@ from model import ModelInputError
 from model.compare import align, metrics
 from model.fit import fit
 from model.importer import MAX_BYTES, RecordingError, import_csv
+from model.messages import joined
 from model.schema import COLUMN_NAMES
 
 from ..bench.state import BenchSession
+from ..i18n import message
 from ..inputs import BY_PARAMETER, FIT_CHOICES
 from ..serving.workers import Job
 
@@ -29,13 +31,13 @@ def parse_mapping(text):
             continue
         source, sep, channel = line.rpartition("=")
         if not sep or not source.strip():
-            raise ModelInputError(f"mapping line {number}: write SOURCE_COLUMN=channel, not {line.strip()!r}")
+            raise ModelInputError(message("measured.mapping_line", number=number, line=line.strip()))
         mapping[source.strip()] = channel.strip()
     return mapping
 
 
 def _as_mapping_line(source, channel):
-    return f"write the line {source}={channel} under Column mapping and press Apply mapping"
+    return message("measured.map_line", source=source, channel=channel)
 
 
 def read_upload(data, mapping, name):
@@ -53,15 +55,15 @@ class MeasuredSession(param.Parameterized):
     filename = param.String(default="")
     mapping = param.String(default="", doc="Column mapping, one SOURCE_COLUMN=channel per line.")
     offset = param.Number(default=0.0, doc="Seconds added to the measured time.")
-    error = param.String(default="")
-    report = param.List(default=[])
+    error = param.String(default="", doc="The last refused upload or request, as a Message; '' for none.")
+    report = param.List(default=[], doc="What the recording's import did, as Messages.")
     table = param.Dict(default={}, doc="Metrics per channel against the run on show.")
     revision = param.Integer(default=0, doc="Increments when the overlay changes (recording or offset).")
     reading = param.String(default="", doc="The upload being read in a worker, if any.")
     fit_names = param.ListSelector(default=["L", "Phi", "J2"], objects=list(FIT_CHOICES))
     fit_status = param.Selector(default="idle", objects=["idle", "running", "done", "cancelled", "failed"])
     fit_evaluations = param.Integer(default=0)
-    fit_message = param.String(default="")
+    fit_message = param.String(default="", doc="How the fit ended, as a Message.")
     busy = param.Boolean(default=False, doc="A worker reads an upload or fits: poll() until it is False.")
 
     def __init__(self, **params):
@@ -73,14 +75,14 @@ class MeasuredSession(param.Parameterized):
         self._fitter = None
         self.bench.param.watch(self._rescore, "revision")
 
-    @property
-    def limit_text(self):
-        return f"CSV up to {MAX_BYTES // 2**20} MiB"
-
     def load(self, filename, data):
         """Read an uploaded file in a worker; a bad one gets a message and the previous overlay stays."""
         if len(data) > MAX_BYTES:
-            self.error = f"{filename}: the file is {len(data) / 2**20:.1f} MiB, over the {self.limit_text} limit"
+            self.error = message(
+                "measured.in_file",
+                file=filename,
+                problem=message("measured.too_large", size_MiB=len(data) / 2**20, limit_MiB=MAX_BYTES // 2**20),
+            )
             return
         self._upload = (filename, data)
         self._import(filename, data)
@@ -88,7 +90,7 @@ class MeasuredSession(param.Parameterized):
     def remap(self):
         """Read the last upload again (even one that failed) with the present mapping."""
         if self._upload is None:
-            self.error = "upload a recording first"
+            self.error = message("measured.upload_first")
             return
         self._import(*self._upload)
 
@@ -99,7 +101,7 @@ class MeasuredSession(param.Parameterized):
                 self._reader.cancel()
             self._reader = Job(read_upload, data, mapping, name=filename)
         except ModelInputError as error:
-            self.error = f"{filename}: {error}"
+            self.error = message("measured.in_file", file=filename, problem=error.message)
             return
         self.param.update(reading=filename, error="", busy=True)
 
@@ -108,9 +110,8 @@ class MeasuredSession(param.Parameterized):
         self._reader = None
         self.reading = ""
         if job.state != "done":
-            self.error = f"{filename}: " + (
-                job.message if job.state == "refused" else "the file could not be read; the failure has been logged"
-            )
+            problem = job.message if job.state == "refused" else message("measured.unreadable")
+            self.error = message("measured.in_file", file=filename, problem=problem)
             return job.message if job.state == "failed" else None
         self.recording = job.result
         self.param.update(filename=filename, report=self.recording.report(), error="")
@@ -122,7 +123,7 @@ class MeasuredSession(param.Parameterized):
 
     def auto_align(self):
         if self.recording is None:
-            self.error = "upload a recording first"
+            self.error = message("measured.upload_first")
             return
         self.offset = align(self.recording, self.bench.run)
 
@@ -151,12 +152,12 @@ class MeasuredSession(param.Parameterized):
     def start_fit(self):
         """Fit the chosen parameters in a worker; ``poll`` follows it."""
         if self.recording is None:
-            self.error = "upload a recording first"
+            self.error = message("measured.upload_first")
             return
         if self.fit_status == "running":
             return
         if not self.fit_names:
-            self.error = "choose at least one parameter to fit"
+            self.error = message("measured.choose_parameter")
             return
         names = list(self.fit_names)
         fixed = {k: v for k, v in self.bench.model_parameters().items() if k not in names}
@@ -171,7 +172,7 @@ class MeasuredSession(param.Parameterized):
                 **fixed,
             )
         except ModelInputError as error:
-            self.error = str(error)
+            self.error = error.message
             return
         self.fit_result = None
         self.param.update(fit_status="running", fit_evaluations=0, fit_message="", error="", busy=True)
@@ -206,21 +207,21 @@ class MeasuredSession(param.Parameterized):
         job, self._fitter = self._fitter, None
         if job.state == "done":
             self.fit_result = job.result
-            self.param.update(fit_status="done", fit_message="; ".join(self.fit_result.lines()))
+            self.param.update(fit_status="done", fit_message=joined(self.fit_result.lines()))
         elif job.state == "cancelled":
             self.param.update(
-                fit_status="cancelled", fit_message=f"fit cancelled after {self.fit_evaluations} simulations"
+                fit_status="cancelled", fit_message=message("fit.cancelled", evaluations=self.fit_evaluations)
             )
         else:
-            message = job.message if job.state == "refused" else "the fit failed on the server; it has been logged"
-            self.param.update(fit_status="failed", fit_message=message)
+            ending = job.message if job.state == "refused" else message("measured.fit_failed")
+            self.param.update(fit_status="failed", fit_message=ending)
             return job.message if job.state == "failed" else None
         return None
 
     def apply_fit(self):
         """Put the fitted values into the bench's controls (which recomputes the run)."""
         if self.fit_result is None:
-            self.error = "run a fit first"
+            self.error = message("measured.fit_first")
             return
         self.bench.param.update(
             **{

@@ -7,8 +7,7 @@ import param
 
 from model.importer import MAX_BYTES
 
-from ..inputs import LABELS
-from ..texts import translate_message, word
+from ..i18n import render, word
 from ..widgets import number_input
 from .state import MeasuredSession
 
@@ -34,21 +33,19 @@ class MeasuredPanel(pn.viewable.Viewer):
         self.dropper.param.watch(self._on_upload, "value")
         self.file = pn.pane.Str("", sizing_mode="stretch_width")
         self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
-        self.mapping = pn.widgets.TextAreaInput.from_param(
-            m.param.mapping, height=70, description="Drehzahl T [U/min]=turbine_speed_rpm", sizing_mode="stretch_width"
-        )
-        self.remap = pn.widgets.Button(button_type="default")
+        self.mapping = pn.widgets.TextAreaInput.from_param(m.param.mapping, height=70, sizing_mode="stretch_width")
+        self.remap = pn.widgets.Button(color="default")
         self.remap.on_click(lambda _: m.remap())
         self.offset = number_input(m.param.offset, "", 0.05, width=150)
-        self.align = pn.widgets.Button(button_type="default")
+        self.align = pn.widgets.Button(color="default")
         self.align.on_click(lambda _: m.auto_align())
         self.table = pn.pane.DataFrame(None, sizing_mode="stretch_width", index=True)
         self.fit_names = pn.widgets.MultiChoice.from_param(m.param.fit_names)
-        self.fit = pn.widgets.Button(button_type="primary")
+        self.fit = pn.widgets.Button(color="primary")
         self.fit.on_click(lambda _: m.start_fit())
-        self.cancel = pn.widgets.Button(button_type="warning")
+        self.cancel = pn.widgets.Button(color="warning")
         self.cancel.on_click(lambda _: m.cancel_fit())
-        self.apply = pn.widgets.Button(button_type="success", disabled=True)
+        self.apply = pn.widgets.Button(color="success", disabled=True)
         self.apply.on_click(lambda _: m.apply_fit())
         self.progress = pn.indicators.Progress(active=False, value=-1, width=200, visible=False)
         self.fit_text = pn.pane.Str("", sizing_mode="stretch_width")
@@ -73,19 +70,20 @@ class MeasuredPanel(pn.viewable.Viewer):
 
     @param.depends("language", watch=True)
     def relabel(self):
-        say = lambda key, **values: word(key, self.language, **values)  # noqa: E731
-        self.card.title = say("measured_title")
-        self.dropper.name = say("measured_recording")
-        self.mapping.name = say("measured_mapping")
-        self.remap.name = say("measured_apply_mapping")
-        self.offset.name = say("measured_offset")
-        self.align.name = say("measured_align")
-        self.fit_names.name = say("measured_fit_names")
-        self.fit.name = say("measured_fit")
-        self.cancel.name = say("measured_cancel")
-        self.apply.name = say("measured_apply")
+        say = lambda key: word(key, self.language)  # noqa: E731
+        self.card.title = say("measured.title")
+        self.dropper.label = say("measured.recording")
+        self.mapping.param.update(label=say("measured.mapping"), description=say("measured.mapping_example"))
+        self.remap.label = say("measured.apply_mapping")
+        self.offset.label = say("measured.offset")
+        self.align.label = say("measured.align")
+        self.fit_names.label = say("measured.fit_names")
+        self.fit.label = say("measured.fit")
+        self.cancel.label = say("measured.cancel")
+        self.apply.label = say("measured.apply")
         self._on_recording()
         self._on_error()
+        self._on_table()
         self._on_fit()
 
     def _on_upload(self, event):
@@ -95,23 +93,30 @@ class MeasuredPanel(pn.viewable.Viewer):
     def _on_recording(self, *_):
         m = self.measured
         if m.reading:
-            text = word("measured_reading", self.language, name=m.reading)
+            text = word("measured.reading", self.language, name=m.reading)
         elif m.filename:
-            text = f"{m.filename}\n" + "\n".join(m.report)
+            text = "\n".join([m.filename, *(render(line, self.language) for line in m.report)])
         else:
-            text = word("measured_none", self.language, megabytes=MAX_BYTES // 2**20)
+            text = word("measured.none", self.language, megabytes=MAX_BYTES // 2**20)
         # Panel's Str pane (1.9.6 and later) escapes its text: names from the upload are shown as typed.
         self.file.object = text
 
     def _on_error(self, *_):
-        self.error.object = html.escape(translate_message(self.measured.error, self.language, LABELS[self.language]))
+        self.error.object = html.escape(render(self.measured.error, self.language))
         self.error.visible = bool(self.measured.error)
 
     def _on_table(self, *_):
         import pandas as pd
 
+        say = lambda key: word(key, self.language)  # noqa: E731
+        columns = {
+            say("measured.column_rmse"): "rmse",
+            say("measured.column_max_error"): "max_error",
+            say("measured.column_r2"): "r2",
+            say("measured.column_samples"): "samples",
+        }
         rows = {
-            channel: {"RMSE": row["rmse"], "max error": row["max_error"], "R²": row["r2"], "samples": row["samples"]}
+            channel: {label: row[name] for label, name in columns.items()}
             for channel, row in self.measured.table.items()
         }
         self.table.object = pd.DataFrame.from_dict(rows, orient="index") if rows else None
@@ -121,20 +126,23 @@ class MeasuredPanel(pn.viewable.Viewer):
         running = m.fit_status == "running"
         self.progress.visible = self.progress.active = running
         self.apply.disabled = m.fit_status != "done"
+        say = lambda key, **values: word(key, self.language, **values)  # noqa: E731
         if running:
-            self.fit_text.object = word("measured_fitting", self.language, count=m.fit_evaluations)
+            self.fit_text.object = say("measured.fitting", count=m.fit_evaluations)
         elif m.fit_status == "done":
             result = m.fit_result
-            was = word("measured_was", self.language)
             lines = [
-                f"{line}   ({was} {result.initial[name]:.6g})"
+                say("measured.fitted", line=line, initial=result.initial[name])
                 for name, line in zip(result.values, result.lines(), strict=True)
             ]
-            lines += [word("measured_rmse", self.language)]
-            lines += [f"  {c}: {result.before[c]['rmse']:.4g} -> {row['rmse']:.4g}" for c, row in result.after.items()]
+            lines.append(say("measured.rmse"))
+            lines += [
+                say("measured.rmse_change", channel=channel, before=result.before[channel]["rmse"], after=row["rmse"])
+                for channel, row in result.after.items()
+            ]
             self.fit_text.object = "\n".join(lines)
         else:
-            self.fit_text.object = m.fit_message
+            self.fit_text.object = render(m.fit_message, self.language)
 
     def __panel__(self):
         return self.card

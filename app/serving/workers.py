@@ -16,6 +16,8 @@ import traceback
 
 from model import ModelInputError
 
+from ..i18n import message
+
 MAX_RUNNING = 2
 MAX_WAITING = 20
 PRELOAD = [
@@ -44,7 +46,7 @@ def _child(connection, function, args, kwargs, reports_progress):
             kwargs = {**kwargs, "progress": lambda *values: connection.send(("progress", values))}
         connection.send(("result", function(*args, **kwargs)))
     except ModelInputError as error:
-        connection.send(("refused", str(error)))
+        connection.send(("refused", error.message))
     except Exception:  # noqa: BLE001  (the parent logs it and tells the user; the server goes on)
         connection.send(("failed", traceback.format_exc()))
     finally:
@@ -55,16 +57,14 @@ class Job:
     """``function(*args, **kwargs)`` in a child process; ``poll`` tells how it goes.
 
     ``state`` is "waiting", "running", "done" (``result``), "refused" (a
-    ModelInputError, ``message``), "failed" (``message`` is the child's
+    ModelInputError, ``message`` its Message), "failed" (``message`` is the child's
     traceback) or "cancelled"; ``progress`` is the last values the function
     passed to its ``progress`` callback, when ``reports_progress``.
     """
 
     def __init__(self, function, *args, reports_progress=False, **kwargs):
         if _working() >= MAX_RUNNING and len(_waiting) >= MAX_WAITING:
-            raise BusyError(
-                f"the server is busy with {_working() + len(_waiting)} uploads and fits; try again in a minute"
-            )
+            raise BusyError(message("server.busy", jobs=_working() + len(_waiting)))
         self._call = (function, args, kwargs, reports_progress)
         self.state, self.result, self.message, self.progress = "waiting", None, "", None
         self._process = self._connection = None
