@@ -299,6 +299,7 @@ def test_a_language_added_by_one_file_is_offered_and_the_whole_dashboard_speaks_
     dashboard = Dashboard(state=BenchSession.from_link({"language": pseudo, "fill_percent": "abc"}, names=URL_FIELDS))
     bench, lesson = dashboard.state, dashboard.lesson
     assert bench.language == pseudo
+    assert "fill" in dashboard.error.object and not _unwrapped_words(dashboard.error.object, {"'abc'"}), "the link"
     dashboard.open_measured.clicks += 1
     dashboard.open_families.clicks += 1
     families = dashboard.families
@@ -315,11 +316,12 @@ def test_a_language_added_by_one_file_is_offered_and_the_whole_dashboard_speaks_
     _report_stop(bench)
     assert lesson.stage == "explained"
     header = SAMPLE.read_text(encoding="utf-8").splitlines()[0].split(";")
-    allowed = _lesson_texts() | {SAMPLE.name, "family-of-runs.csv", *(f"'{cell}'" for cell in header)}
+    # The file's own words: its name, its columns' headers, its units as pint names them.
+    units = {str(note.values["unit"]) for note in dashboard.measured.recording.conversions if "unit" in note.values}
+    allowed = _lesson_texts() | {SAMPLE.name, "family-of-runs.csv", *(f"'{cell}'" for cell in header), *units}
     texts = _texts_of(dashboard, [])
     assert len(texts) > 80
     assert [(where, text) for where, text in texts if _unwrapped_words(text, allowed)] == []
-    assert any("fill" in text and OPEN in text for where, text in texts if where == "Alert"), "the link's message"
 
 
 def test_a_language_added_by_one_file_words_every_message(pseudo):
@@ -355,4 +357,3 @@ def test_the_pseudo_language_is_gone_once_removed(pseudo):
     assert pseudo not in i18n.LANGUAGES
     with pytest.raises(ValueError, match="not a language of the catalogues"):
         BenchSession(language=pseudo)
-
