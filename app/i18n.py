@@ -7,7 +7,9 @@ dotted key, its tables' names then its own (``[lesson] begin = ...`` is ``lesson
 - the dashboard's own words, by feature: ``dashboard``, ``inputs`` (``inputs.KEY.label``, ``.unit`` where the
   unit differs by language, ``inputs.KEY.choices.CHOICE``), ``lesson``, ``measured``, ``families``, and its
   messages: ``input``, ``link``, ``bench``, ``server`` and those of its cards;
-- the model's messages and words by their ids (``model.messages``: ``run.relay_tripped``, ``summary.*``...).
+- the model's messages and words by their ids (``model.messages``: ``run.relay_tripped``, ``summary.*``,
+  ``event.*``...) and the built-in scenarios' titles (``scenario_titles.NAME``, in English their files');
+- the bench page's own words, which its script says by key: ``page``, ``figures``, ``schematic``.
 
 The model's English lives in the model, once: ``en.toml`` holds the dashboard's English only, and the English
 catalogue is it with ``model.messages.TEMPLATES``.  Every other catalogue has exactly the English keys, less
@@ -28,6 +30,7 @@ from pathlib import Path
 import param
 
 from model.messages import ENGLISH_ONLY, TEMPLATES, Message, fill
+from model.scenario import BUILTIN_NAMES, load_scenario
 
 FOLDER = Path(__file__).with_name("locales")
 ENGLISH = "en"
@@ -70,7 +73,9 @@ def _english():
     again = sorted(words.keys() & TEMPLATES.keys())
     if again:
         raise CatalogueError(f"{ENGLISH}.toml repeats the model's own English: {', '.join(again)}")
-    return {**words, **TEMPLATES}
+    # A built-in scenario's English title is its file's.
+    titles = {f"scenario_titles.{name}": load_scenario(name).title for name in BUILTIN_NAMES}
+    return {**words, **TEMPLATES, **titles}
 
 
 _CATALOGUES = {ENGLISH: _english()}

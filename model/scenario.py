@@ -76,13 +76,15 @@ class Event:
 
     @property
     def label(self):
-        """The event as the logs and plots name it: ``"clutch engage"``, ``"set brake_torque = 10"``."""
+        """The event as the logs and plots name it, a Message: ``"clutch engage"``, ``"set brake_torque = 10"``
+        (the settings keep their identifiers in every language)."""
         if self.action == "set":
-            return "set " + ", ".join(
+            changes = ", ".join(
                 f"{name} = {value:g}" if isinstance(value, float) else f"{name} = {value}"
                 for name, value in self.values.items()
             )
-        return self.action.replace("_", " ")
+            return message("event.set", changes=changes)
+        return message(f"event.{self.action}")
 
 
 @dataclasses.dataclass(frozen=True)

@@ -47,7 +47,10 @@ _STIFFNESS = {
 }
 """The state a stiff mode moves most -> the id of the part's name, the parameters that set its time constant,
 the id of what to change."""
-_EVENT_LABELS = {"clutch": ("clutch locked", "clutch slipping"), "brake": ("turbine held", "turbine turning")}
+_EVENT_LABELS = {
+    "clutch": ("event.clutch_locked", "event.clutch_slipping"),
+    "brake": ("event.turbine_held", "event.turbine_turning"),
+}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -278,29 +281,29 @@ class Simulator:
             if m[M.clutch_slip] != 0:
                 self._snap_clutch()
             self._settle()
-            self._log(name, _EVENT_LABELS[name][int(m[M.clutch_slip] != 0)], "bench")
+            self._log(name, message(_EVENT_LABELS[name][int(m[M.clutch_slip] != 0)]), "bench")
         elif event == EV.brake:
             if m[M.brake_slip] != 0:
                 self._snap_turbine()
             self._settle()
-            self._log(name, _EVENT_LABELS[name][int(m[M.brake_slip] != 0)], "bench")
+            self._log(name, message(_EVENT_LABELS[name][int(m[M.brake_slip] != 0)]), "bench")
         elif event == EV.plug:
             m[M.plug_melted] = 1
             self._settle()
-            self._log("plug_melted", "fusible plug melted", "bench")
+            self._log("plug_melted", message("event.plug_melted"), "bench")
             self.warnings.append(message("run.plug_melted", time_s=self.time, oil_C=self._y[S.oil_temperature]))
         elif event == EV.drain:
             self._y[S.energy_hydraulic_loss] += self._fluid_energy(self._y[S.fill])
             self._y[S.fill] = 0.0
             m[M.drained] = 1
             self._settle()
-            self._log("drained", "coupling drained", "bench")
+            self._log("drained", message("event.drained"), "bench")
         else:
             current = bench.motor_drive(self._y[S.motor_speed], self._p, m)[1]
             m[M.motor_on] = 0
             m[M.relay_tripped] = 1
             self._settle()
-            self._log("relay_tripped", "relay tripped", "bench")
+            self._log("relay_tripped", message("event.relay_tripped"), "bench")
             self.warnings.append(
                 message(
                     "run.relay_tripped",
@@ -377,7 +380,7 @@ class Simulator:
             if hot:
                 # The script presses "on" as a hand would; a tripped relay keeps the motor off.
                 self.warnings.append(message("run.scripted_start_refused", time_s=self.time, reason=hot))
-                self._log(action, "motor on refused: relay tripped", source)
+                self._log(action, message("event.motor_on_refused"), source)
                 return
             if action == "motor_on":
                 m[M.relay_tripped] = 0

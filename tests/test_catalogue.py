@@ -21,10 +21,12 @@ from app.dashboard import URL_FIELDS, Dashboard
 from app.i18n import CatalogueError, Word, add_catalogue, catalogue, fields, is_english_only, remove_catalogue, render
 from app.inputs import BY_KEY, INPUTS
 from app.lessons.state import lessons, to_html
+from app.modes import MODES
 from model import ModelInputError, simulate
 from model.characteristic import CHOICES as CHARACTERISTICS
 from model.messages import ENGLISH_ONLY, TEMPLATES, Message, message
 from model.parameters import parameter_names
+from model.scenario import ACTIONS
 from model.schema import COLUMN_NAMES
 from model.summary import SUMMARIES
 
@@ -74,7 +76,14 @@ def _derived_keys():
     keys = {"name"} | {spec.label.key for spec in INPUTS}
     keys |= {spec.unit.key for spec in INPUTS if isinstance(spec.unit, Word)}
     keys |= {label.key for spec in INPUTS for label in (spec.choices or {}).values() if isinstance(label, Word)}
+    keys |= {f"event.{action}" for action in ACTIONS} | {f"scenario_titles.{mode}" for mode in MODES}
     return keys
+
+
+def _page_keys():
+    """The keys of the sections the page's script says (``view.PAGE_SECTIONS``), which no Python names: that
+    the page shows none of them missing is tests/ui/test_language.py's to check, in a browser."""
+    return {key for key in catalogue("en") if key.split(".", 1)[0] in {"page", "figures", "schematic"}}
 
 
 APP_KEYS = _keys_named_in(_constants(ROOT / "app")) | _derived_keys()
@@ -118,7 +127,7 @@ def test_every_key_the_app_or_the_model_uses_is_in_every_catalogue():
 
 
 def test_no_catalogue_has_a_key_nobody_uses():
-    unused = set(catalogue("en")) - APP_KEYS - MODEL_KEYS
+    unused = set(catalogue("en")) - APP_KEYS - MODEL_KEYS - _page_keys()
     assert unused == set()
     for language in i18n.LANGUAGES:
         assert set(catalogue(language)) <= set(catalogue("en")), language

@@ -1,100 +1,66 @@
-"""Every word the page's script, figures and schematic show, the run's events and the scenarios' titles have
-their French (``texts.BROWSER_WORDS``); and the messages are told in French piece by piece, from their ids.
-The catalogues' own completeness is tests/test_catalogue.py's."""
+"""What the page's script, figures and schematic say is in the catalogues by key, in every language; and the
+messages are told in French piece by piece, from their ids.  The catalogues' own completeness is
+tests/test_catalogue.py's; that the page shows no word outside them, tests/ui/test_language.py's."""
 
 import json
-import re
-from pathlib import Path
+import string
+import xml.etree.ElementTree as ElementTree
 
 import pytest
 
 from app import asset
-from app.bench.plots import figures_spec
+from app.bench.plots import WORD_TAG, figures_spec
 from app.bench.state import BenchSession
-from app.bench.view import TABLES
+from app.bench.view import PAGE_SECTIONS, TABLES, page_words
 from app.dashboard import URL_FIELDS
-from app.i18n import render
+from app.i18n import LANGUAGES, render
 from app.modes import MODES
-from app.texts import BROWSER_WORDS
 from model import ModelInputError, Simulator, simulate
-from model.scenario import ACTIONS, BUILTIN_NAMES, load_scenario
-from model.simulator import _EVENT_LABELS
-
-SCRIPT = "\n".join(
-    path.read_text(encoding="utf-8")
-    for path in sorted((Path(__file__).resolve().parents[1] / "app" / "bench" / "js").glob("*.js"))
-)
-FRENCH = BROWSER_WORDS["fr"]
-STRING = r'"((?:[^"\\]|\\.)*)"'
+from model.scenario import BUILTIN_NAMES
 
 
-def _said_in_script():
-    """The English the page's script shows: what it passes to say() and its tables of labels."""
-    said = set()
-    for match in re.finditer(rf"say\(\s*({STRING}(?:\s*\+\s*{STRING})*)", SCRIPT):
-        said.add("".join(re.findall(STRING, match.group(1))))
-    # The tables the server sends, and the words of the axes that carry a unit.
-    said.update(TABLES.actions.values(), TABLES.statuses.values(), TABLES.units.values())
-    said.update({"speed", "torque"})
-    said.update(re.findall(rf"\[{STRING}, \"\w*\", on\.\w+\]", SCRIPT))  # the buttons of the bar
-    return said - {"rad/s", "N·m", "daN·m"}
+def _tags(node):
+    if isinstance(node, dict):
+        yield from (tag for tag in node.get("attributes", {}).get("tags", []) if isinstance(tag, str))
+        for value in node.values():
+            yield from _tags(value)
+    elif isinstance(node, list):
+        for value in node:
+            yield from _tags(value)
 
 
-def _figure_words():
-    """Every title, axis label and legend label of the figures, in English."""
-    words = set()
-
-    def walk(node):
-        if isinstance(node, dict):
-            attributes = node.get("attributes", {})
-            if node.get("name") == "Title" and attributes.get("text"):
-                words.add(attributes["text"])
-            if attributes.get("axis_label"):
-                words.add(attributes["axis_label"])
-            if node.get("name") == "LegendItem":
-                words.add(attributes["label"]["value"])
-            for value in node.values():
-                walk(value)
-        elif isinstance(node, list):
-            for value in node:
-                walk(value)
-
-    walk(json.loads(figures_spec()))
-    return words - {"c2 [m/s]", "speed [rpm]", "torque [N·m]", "speed", "torque"}
+def test_every_figure_word_and_schematic_label_is_a_key_of_every_language():
+    figure_keys = {tag.removeprefix(WORD_TAG) for tag in _tags(json.loads(figures_spec())) if tag.startswith(WORD_TAG)}
+    assert {"figures.speeds", "figures.time_axis", "figures.turbine_meter", "figures.energy_in"} <= figure_keys
+    svg = ElementTree.fromstring(asset("bench.svg").read_text(encoding="utf-8"))
+    schematic_keys = {node.get("data-word") for node in svg.iter() if node.get("data-word")}
+    assert {"schematic.motor", "schematic.brake", "schematic.turbine"} <= schematic_keys
+    for language in LANGUAGES:
+        assert (figure_keys | schematic_keys) - page_words(language).keys() == set(), language
 
 
-def test_the_page_script_says_nothing_without_its_french():
-    said = _said_in_script()
-    assert {
-        "Play",
-        "Energy plot",
-        "Power now: motor {motor} → clutch loss {clutch} → pump to oil {pump} → "
-        "hydraulic loss {loss} → turbine {turbine} → brake {brake}, flywheel {flywheel} · coupling efficiency "
-        "{efficiency}",
-        "Ready",
-        "Brake lock",
-        "rpm",
-    } <= said
-    assert said - FRENCH.keys() == set()
+def test_the_pages_words_are_what_its_script_can_fill_in_every_language():
+    """The script fills plain ``{name}`` fields only: no format spec, no conversion."""
+    for language in LANGUAGES:
+        words = page_words(language)
+        assert {key.split(".", 1)[0] for key in words} == {*PAGE_SECTIONS, "dashboard"}
+        for key, template in words.items():
+            for _, name, spec, conversion in string.Formatter().parse(template):
+                assert name is None or (name.isidentifier() and not spec and not conversion), (language, key)
+        assert {f"page.actions.{action}" for action in TABLES.actions} <= words.keys()
+        assert {f"scenario_titles.{mode}" for mode in MODES} <= words.keys()
 
 
-def test_every_figure_label_and_schematic_word_has_its_french():
-    figure = _figure_words()
-    assert {"Speeds", "time [s]", "M_T (meter 7)", "fusible plug", "brake work"} <= figure
-    assert figure - FRENCH.keys() == set()
-    schematic = asset("bench.svg").read_text(encoding="utf-8")
-    words = {text for text in re.findall(r"<text(?![^>]*class=\"number\")(?![^>]*id=)[^>]*>([^<]+)</text>", schematic)}
-    assert words - FRENCH.keys() <= {"n", "M_P", "M_T"}
-
-
-def test_every_event_the_model_logs_and_every_scenario_title_has_its_french():
-    labels = {action.replace("_", " ") for action in ACTIONS if action != "set"} | {"set"}
-    labels |= {label for pair in _EVENT_LABELS.values() for label in pair}
-    labels |= {"fusible plug melted", "coupling drained", "relay tripped", "motor on refused: relay tripped"}
-    labels |= {load_scenario(name).title for name in BUILTIN_NAMES} | {"Manual bench"}
-    assert labels - FRENCH.keys() == set()
-    logged = {event["label"] for name in BUILTIN_NAMES for event in simulate(name).events}
-    assert logged <= labels
+def test_every_event_the_model_logs_has_its_words_in_every_language():
+    logged = {event["label"].id for name in BUILTIN_NAMES for event in simulate(name).events}
+    assert {"event.motor_on", "event.clutch_locked", "event.turbine_held"} <= logged
+    for language in LANGUAGES:
+        assert logged - page_words(language).keys() == set()
+    simulator = Simulator("braking")
+    simulator.advance(0.5)
+    simulator.apply("set", brake_torque=10.0)
+    [label] = [event["label"] for event in simulator.events if event["action"] == "set"]
+    assert (label, render(label, "fr")) == ("set brake_torque = 10", "réglage brake_torque = 10")
 
 
 @pytest.fixture

@@ -36,9 +36,11 @@ import json
 import math
 from typing import NamedTuple
 
+from bokeh.core.properties import value
 from bokeh.document import Document
 from bokeh.embed.util import standalone_docs_json
 from bokeh.models import (
+    Axis,
     ColumnDataSource,
     CustomJSTransform,
     Div,
@@ -51,6 +53,8 @@ from bokeh.models import (
     LinearAxis,
     Range1d,
     Scatter,
+    Title,
+    Tool,
     VSpan,
     VStrip,
 )
@@ -58,6 +62,8 @@ from bokeh.plotting import figure
 from bokeh.transform import transform
 
 from model.schema import RPM
+
+from ..i18n import word
 
 PLOTTED = (
     "time_s",
@@ -73,12 +79,12 @@ PLOTTED = (
     "slip",
 )
 ENERGY_SPLIT = (
-    ("energy_brake_J", "brake work", "#8c564b"),
-    ("energy_hydraulic_loss_J", "hydraulic loss", "#9467bd"),
-    ("energy_clutch_loss_J", "clutch loss", "#bcbd22"),
-    ("energy_kinetic_J", "kinetic energy", "#aec7e8"),
+    ("energy_brake_J", "figures.brake_work", "#8c564b"),
+    ("energy_hydraulic_loss_J", "figures.hydraulic_loss", "#9467bd"),
+    ("energy_clutch_loss_J", "figures.clutch_loss", "#bcbd22"),
+    ("energy_kinetic_J", "figures.kinetic_energy", "#aec7e8"),
 )
-"""Where the energy goes, stacked: (column, legend, colour)."""
+"""Where the energy goes, stacked: (column, legend's catalogue key, colour)."""
 ENERGY_IN = "energy_in_J"
 """Motor work plus the kinetic energy at the start: what the stack adds up to while energy closes."""
 STACKED = tuple(column for column, _, _ in ENERGY_SPLIT)
@@ -87,7 +93,6 @@ SENT = (*PLOTTED, "fill", "fluid_torque_Nm", "hydraulic_loss_W", *STACKED, ENERG
 the operating point show."""
 UNITS = {"speed": {"rpm": 1.0, "rad/s": 1.0 / RPM}, "torque": {"N m": 1.0, "daN m": 0.1}}
 """Unit kind -> {unit: factor from the schema's unit}."""
-UNIT_LABELS = {"rpm": "rpm", "rad/s": "rad/s", "N m": "N·m", "daN m": "daN·m"}
 DEFAULT_UNITS = {"speed": "rpm", "torque": "N m"}
 PRESENTED = {"braking": ("speeds", "torques", "temperature"), "locked_start": ("speeds", "torques")}
 """The run plots a projector shows for a mode (``presentation mode``); the others show ``PRESENTED_ELSE``."""
@@ -105,7 +110,7 @@ class RunPlot(NamedTuple):
     unit_kind: str | None
     """Which unit toggle scales the left axis: "speed", "torque" or None."""
     lines: tuple
-    """(column, legend, colour) on the left axis."""
+    """(column, legend's catalogue key, colour) on the left axis."""
     right_label: str | None = None
     right_lines: tuple = ()
 
@@ -122,37 +127,43 @@ class RunPlot(NamedTuple):
 RUN_PLOTS = (
     RunPlot(
         "speeds",
-        "Speeds",
-        "speed",
+        "figures.speeds",
+        "page.speed",
         "speed",
         (
-            ("motor_speed_rpm", "motor", "#1f77b4"),
-            ("pump_speed_rpm", "pump", "#ff7f0e"),
-            ("turbine_speed_rpm", "turbine", "#2ca02c"),
+            ("motor_speed_rpm", "figures.motor", "#1f77b4"),
+            ("pump_speed_rpm", "figures.pump", "#ff7f0e"),
+            ("turbine_speed_rpm", "figures.turbine", "#2ca02c"),
         ),
     ),
     RunPlot(
         "fluid",
-        "Fluid velocity c2 and coupling slip",
-        "c2 [m/s]",
+        "figures.fluid",
+        "figures.c2_axis",
         None,
-        (("fluid_velocity_m_s", "c2 (left axis)", "#9467bd"),),
-        "slip [-]",
-        (("slip", "slip (right axis)", "#17becf"),),
+        (("fluid_velocity_m_s", "figures.c2_left", "#9467bd"),),
+        "figures.slip_axis",
+        (("slip", "figures.slip_right", "#17becf"),),
     ),
     RunPlot(
         "torques",
-        "Torques",
-        "torque",
+        "figures.torques",
+        "page.torque",
         "torque",
         (
-            ("pump_torque_Nm", "M_P (meter 4)", "#111111"),
-            ("turbine_torque_Nm", "M_T (meter 7)", "#d62728"),
-            ("motor_torque_Nm", "motor", "#1f77b4"),
-            ("brake_torque_Nm", "brake", "#8c564b"),
+            ("pump_torque_Nm", "figures.pump_meter", "#111111"),
+            ("turbine_torque_Nm", "figures.turbine_meter", "#d62728"),
+            ("motor_torque_Nm", "figures.motor", "#1f77b4"),
+            ("brake_torque_Nm", "figures.brake", "#8c564b"),
         ),
     ),
-    RunPlot("temperature", "Oil temperature", "temperature [°C]", None, (("oil_temperature_C", "oil", "#e377c2"),)),
+    RunPlot(
+        "temperature",
+        "figures.temperature",
+        "figures.temperature_axis",
+        None,
+        (("oil_temperature_C", "figures.oil", "#e377c2"),),
+    ),
 )
 
 
@@ -165,10 +176,12 @@ def run_data(result=None, columns=SENT):
 
 
 def event_data(events):
-    """A run's logged events: when, the mark's label, and the bench state after each (for the schematic)."""
+    """A run's logged events: when, the mark's label (its catalogue key, and a setting's changes, which keep
+    their identifiers in every language), and the bench state after each (for the schematic)."""
     return {
         "time_s": [event["time_s"] for event in events],
-        "label": [event["label"] for event in events],
+        "word": [event["label"].id for event in events],
+        "changes": [event["label"].values.get("changes", "") for event in events],
         **{name: [event["modes"][name] for event in events] for name in BENCH_STATE},
     }
 
@@ -227,7 +240,7 @@ class _Builder:
             y_range=Range1d(0.0, 1.0),
             tools="xpan,xwheel_zoom,reset",
             toolbar_location="right",
-            x_axis_label="time [s]",
+            x_axis_label="figures.time_axis",
             y_axis_label=plot.y_label,
             name=plot.key,
         )
@@ -279,7 +292,7 @@ class _Builder:
             LegendItem(label=legend, renderers=[renderer])
             for renderer, (_, legend, _) in zip(live, plot.every_line, strict=True)
         ]
-        items.append(LegendItem(label="measured", renderers=dots, visible=False, name=f"{plot.key}-measured"))
+        items.append(LegendItem(label="figures.measured", renderers=dots, visible=False, name=f"{plot.key}-measured"))
         # Shown as HTML above the plot (module docstring, "Legends").
         fig.add_layout(Legend(items=items, visible=False, name=f"{plot.key}-legend"))
         return fig
@@ -290,14 +303,14 @@ class _Builder:
         button shows it."""
         # Its own time axis and no event marks: a hidden figure with an input that changes is redrawn too.
         fig = figure(
-            title="Where the energy goes",
+            title="figures.energy",
             height=self.height,
             sizing_mode="stretch_width",
             x_range=Range1d(0.0, 6.0, name="energy_time_range"),
             y_range=Range1d(0.0, 1.0),
             tools="xpan,xwheel_zoom,reset",
-            x_axis_label="time [s]",
-            y_axis_label="energy [J]",
+            x_axis_label="figures.time_axis",
+            y_axis_label="figures.energy_axis",
             name="energy",
             tags=["from-zero"],
             visible=False,
@@ -318,17 +331,17 @@ class _Builder:
         items = [
             LegendItem(label=legend, renderers=[area]) for area, (_, legend, _) in zip(areas, ENERGY_SPLIT, strict=True)
         ]
-        items.append(LegendItem(label="motor work + kinetic energy at the start", renderers=[supplied]))
+        items.append(LegendItem(label="figures.energy_in", renderers=[supplied]))
         fig.add_layout(Legend(items=items, visible=False, name="energy-legend"))
         return fig
 
     def characteristic_figure(self):
         fig = figure(
-            title="Steady characteristic",
+            title="figures.characteristic",
             height=260,
             sizing_mode="stretch_width",
-            x_axis_label="slip [-]",
-            y_axis_label="torque [N·m]",
+            x_axis_label="figures.slip_axis",
+            y_axis_label="figures.torque_axis",
             x_range=(0, 1),
             tools="pan,wheel_zoom,reset",
             name="characteristic",
@@ -344,7 +357,7 @@ class _Builder:
                 source=curve,
                 line_width=2,
                 color="#333333",
-                legend_label="steady torque",
+                legend_label="figures.steady_torque",
             ),
             fig.line(
                 "slip",
@@ -353,7 +366,7 @@ class _Builder:
                 line_width=1.5,
                 color="#1f77b4",
                 line_dash="dashed",
-                legend_label="the other characteristic",
+                legend_label="figures.other_characteristic",
             ),
             fig.scatter(
                 "slip",
@@ -361,7 +374,7 @@ class _Builder:
                 source=point,
                 size=11,
                 color="#d62728",
-                legend_label="operating point now",
+                legend_label="figures.operating_point",
             ),
         ):
             renderer.tags = ["torque"]  # the unit toggle's mark; given to fig.line, tags would land on the glyph
@@ -403,7 +416,7 @@ class _Builder:
         limit = temperature.add_glyph(
             plug, Line(x="time_s", y="oil_temperature_C", line_color="#d62728", line_dash="dashed", line_width=2)
         )
-        temperature.legend.items.insert(-1, LegendItem(label="fusible plug", renderers=[limit]))
+        temperature.legend.items.insert(-1, LegendItem(label="figures.fusible_plug", renderers=[limit]))
         # Every transform is in the document, so that the browser can swap them.
         figures["speeds"].tags = [transform for units in self.transforms.values() for transform in units.values()]
         figures["energy"] = self.energy_figure()
@@ -425,11 +438,46 @@ class _Builder:
         return rows
 
 
+WORD_TAG = "word:"
+"""The prefix of the tag that holds a figure model's catalogue key."""
+WORDED = {Title: "text", Axis: "axis_label", LegendItem: "label"}
+"""The models whose words the builder writes as catalogue keys, and the attribute that holds them."""
+
+
+TOOL_WORDS = {
+    ("PanTool", "width"): "figures.tool_pan_x",
+    ("PanTool", "both"): "figures.tool_pan",
+    ("WheelZoomTool", "width"): "figures.tool_zoom_x",
+    ("WheelZoomTool", "both"): "figures.tool_zoom",
+    ("ResetTool", None): "figures.tool_reset",
+}
+"""The catalogue keys of the toolbar's tools, by kind and dimensions: Bokeh would name them in English."""
+
+
+def _word_key(model):
+    if isinstance(model, Tool):
+        return "description", TOOL_WORDS.get((type(model).__name__, getattr(model, "dimensions", None)))
+    attribute = next((name for kind, name in WORDED.items() if isinstance(model, kind)), None)
+    key = getattr(model, attribute, None) if attribute else None
+    return attribute, key.value if attribute == "label" and key is not None else key
+
+
+def _in_english(document):
+    """Each title, axis label and legend label, written as its catalogue key, and each tool, in English; the key
+    goes in the model's tags (``"word:KEY"``), by which the page says it again in its language (js/words.js)."""
+    for model in document.models:
+        attribute, key = _word_key(model)
+        if key:
+            setattr(model, attribute, value(word(key)) if attribute == "label" else word(key))
+            model.tags = [*model.tags, f"{WORD_TAG}{key}"]
+
+
 @functools.cache
 def figures_spec(height=210):
     """The figures as the JSON text of a Bokeh document, one root per row, for the browser to build."""
     document = Document()
     for row in _Builder(height).rows():
         document.add_root(row)
+    _in_english(document)
     [document_json] = standalone_docs_json([document]).values()
     return json.dumps(document_json)

@@ -145,6 +145,7 @@ class RunDirective:
     end: float
     manual: bool
     title: str
+    """The catalogue key of the run's title (``scenario_titles.MODE``), which the page says in its language."""
     user_actions: int
     plug_temperature: float
     brake_setting: float
@@ -157,13 +158,10 @@ class RunDirective:
 
 @dataclasses.dataclass(frozen=True)
 class Tables:
-    """What the page's identifiers are called, in English (``BenchCanvas.tables``); ``words`` translates them."""
+    """The page's fixed tables (``BenchCanvas.tables``); their words the page says by key (``words``)."""
 
-    actions: dict[Action, str]
-    """The bench buttons, in their order."""
-    statuses: dict[Status, str]
-    units: dict[str, str]
-    """A unit's identifier -> its written form (``N m`` -> ``N·m``)."""
+    actions: list[Action]
+    """The bench buttons, in their order (``page.actions.ACTION``)."""
     columns: list[str]
     """The columns ``pack_run`` packs, in its order."""
 

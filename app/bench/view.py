@@ -17,8 +17,8 @@ from panel.custom import JSComponent
 from model import ModelInputError
 
 from .. import asset
+from ..i18n import catalogue, template
 from ..inputs import BY_KEY
-from ..texts import BROWSER_WORDS
 from . import protocol
 from .plots import (
     BENCH_STATE,
@@ -26,7 +26,6 @@ from .plots import (
     PRESENTED,
     PRESENTED_ELSE,
     SENT,
-    UNIT_LABELS,
     event_data,
     figures_spec,
     run_data,
@@ -34,16 +33,20 @@ from .plots import (
 from .state import CHARACTERISTIC_SPEED_RPM, BenchSession
 
 HERE = Path(__file__).parent
-ACTION_WORDS = {
-    "motor_on": "Motor on",
-    "motor_off": "Motor off",
-    "clutch_engage": "Clutch engage",
-    "clutch_release": "Clutch release",
-    "brake_lock": "Brake lock",
-    "brake_release": "Brake release",
-}
-STATUS_WORDS = {"ready": "Ready", "playing": "Playing", "paused": "Paused", "finished": "Finished"}
-TABLES = protocol.Tables(actions=ACTION_WORDS, statuses=STATUS_WORDS, units=UNIT_LABELS, columns=list(SENT))
+TABLES = protocol.Tables(actions=list(protocol.BENCH_ACTIONS), columns=list(SENT))
+PAGE_SECTIONS = ("page", "figures", "schematic", "event", "scenario_titles")
+"""The catalogue's sections the page's script says by key (``BenchCanvas.words``)."""
+PAGE_KEYS = ("dashboard.title",)
+"""And the keys of other sections it says: the browser tab's title, which pn.serve sets once, in English."""
+
+
+def page_words(language):
+    """``{key: template}`` of what the page's script says, in ``language``; it fills the fields itself."""
+    return {
+        key: template(key, language)
+        for key in catalogue(language)
+        if key.split(".", 1)[0] in PAGE_SECTIONS or key in PAGE_KEYS
+    }
 
 
 class BenchCanvas(JSComponent):
@@ -61,7 +64,7 @@ class BenchCanvas(JSComponent):
     units = param.Dict(default={"speed": "rpm", "torque": "N m"})
     present = param.List(default=[], doc="The plots a projector shows: large fonts, thick lines; empty: off.")
     phases = param.Dict(default={"start_s": [], "end_s": [], "label": []}, doc="A lesson's phases, shaded.")
-    words = param.Dict(default={}, doc="The page's words in its language, keyed by their English (texts.py).")
+    words = param.Dict(default={}, doc="The page's words in its language, by catalogue key (page_words).")
 
     # The sources (js/), bundled by esbuild into one module that the page imports by URL (and caches) instead
     # of compiling it on every load; `npm run build` writes it, and a test keeps it equal to its sources.
@@ -136,7 +139,7 @@ class BenchView(pn.viewable.Viewer):
             ghost=s.ghost,
             end=s.end_time,
             manual=s.is_manual,
-            title=s.scenario.title,
+            title=f"scenario_titles.{s.mode}",
             user_actions=s.user_actions,
             plug_temperature=s.plug_temperature,
             brake_setting=params["brake_torque"],
@@ -159,7 +162,7 @@ class BenchView(pn.viewable.Viewer):
     def set_language(self):
         # The names first: the page redraws the characteristic's title when its words change.
         self.canvas.directive = {**self.canvas.directive, "characteristic_names": self._named_characteristics()}
-        self.canvas.words = BROWSER_WORDS.get(self.state.language, {})
+        self.canvas.words = page_words(self.state.language)
 
     def show_phases(self, phases):
         """Shade a lesson's ``phases`` ({start_s, end_s, label: {language: text}}) on the run's plots."""

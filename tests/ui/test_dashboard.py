@@ -227,8 +227,8 @@ def test_the_relay_trips_the_motor_on_the_plots_and_the_schematic(page, server):
     wait_for_data(page)
     page.get_by_role("button", name="Play", exact=True).click()
     expect(page.get_by_text("Motor off, relay tripped", exact=False)).to_be_visible(timeout=20_000)
-    labels = page.evaluate(f"() => Array.from({named('run_events')}.data.label)")
-    assert "relay tripped" in labels
+    logged = page.evaluate(f"() => Array.from({named('run_events')}.data.word)")
+    assert "event.relay_tripped" in logged
     assert page.locator("#motor-label").text_content() == "tripped"
     expect(page.get_by_text("overload relay (class 10, set at 7.8 A) tripped", exact=False)).to_be_visible()
 

@@ -28,9 +28,13 @@ def live_rows(page):
     return page.evaluate(f"() => {LIVE}.data.time_s.length")
 
 
-def event_time(page, label):
-    return page.evaluate(f"""() => {{ const events = {named("run_events")}.data;
-      return events.time_s[Array.from(events.label).indexOf('{label}')]; }}""")
+def event_time(page, key, changes=""):
+    """When the run's event ``key`` (its catalogue key, with a setting's ``changes``) happened [s]."""
+    return page.evaluate(
+        f"""() => {{ const events = {named("run_events")}.data;
+      return events.time_s[Array.from(events.word).findIndex((word, index) =>
+        word === '{key}' && events.changes[index] === '{changes}')]; }}"""
+    )
 
 
 def play_to_the_end(page, rows):
@@ -78,7 +82,7 @@ def test_a_bench_button_mid_run_acts_exactly_at_its_time(dashboard):
     dashboard.get_by_role("button", name="Brake lock").click()
     play_to_the_end(dashboard, 1001)
     shown = dashboard.evaluate("() => window.__shown")
-    acted = event_time(dashboard, "brake lock")
+    acted = event_time(dashboard, "event.brake_lock")
     assert shown["time_s"][-1] <= acted + 1e-9 and acted > 2.0, "nothing was shown past the action"
     assert_shown_equals(dashboard, simulate(with_events("runup", Event(acted, "brake_lock"))), shown)
     # The locked brake stops the turbine within 0.29 s of the lock.
@@ -100,7 +104,7 @@ def test_a_live_change_mid_run_acts_exactly_at_the_browsers_time(dashboard):
     brake.press("Enter")
     play_to_the_end(dashboard, 1001)
     shown = dashboard.evaluate("() => window.__shown")
-    acted = event_time(dashboard, "set brake_torque = 15")
+    acted = event_time(dashboard, "event.set", "brake_torque = 15")
     assert shown["time_s"][-1] <= acted + 1e-9, "nothing was shown past the change"
     expected = simulate(with_events("runup", Event(acted, "set", {"brake_torque": 15.0})))
     assert_shown_equals(dashboard, expected, shown)

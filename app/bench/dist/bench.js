@@ -96,8 +96,8 @@ function drawCharacteristic(plot, reference, directive, now, say) {
   plot.curve.data = curveAt(reference, now.pump, directive.characteristic_speed);
   plot.point.data = { slip: [Number.isNaN(now.slip) ? 1 : now.slip], torque_Nm: [now.torque] };
   const [chosen, compared] = directive.characteristic_names;
-  const names = chosen ? say(": {chosen} (dashed: {compared})", { chosen, compared }) : "";
-  const title = say("Steady characteristic at {speed} rpm pump speed", { speed: now.pump.toFixed(0) }) + names;
+  const names = chosen ? say("page.characteristic_names", { chosen, compared }) : "";
+  const title = say("page.characteristic_title", { speed: now.pump.toFixed(0) }) + names;
   if (plot.figure.title.text !== title) plot.figure.title.text = title;
 }
 
@@ -119,11 +119,11 @@ var STYLE = `
 function bar(buttons, say) {
   const row = document.createElement("div");
   row.className = "bench-bar";
-  for (const [label, kind, action] of buttons) {
+  for (const [key, kind, action] of buttons) {
     const button = document.createElement("button");
     button.type = "button";
-    button.dataset.english = label;
-    button.textContent = say(label);
+    button.dataset.word = key;
+    button.textContent = say(key);
     if (kind) button.className = kind;
     button.addEventListener("click", action);
     row.appendChild(button);
@@ -141,7 +141,7 @@ var Controls = class {
    * @param {HTMLElement} el
    * @param {{play: () => void, pause: () => void, reset: () => void, energy: () => void,
    *          act: (action: string) => void}} on  what the buttons do
-   * @param {Record<string, string>} actions  the bench buttons: identifier -> English label
+   * @param {string[]} actions  the bench buttons' actions, in their order
    * @param {string} schematic  the SVG of the bench
    * @param {Say} say
    */
@@ -149,17 +149,17 @@ var Controls = class {
     const style = document.createElement("style");
     style.textContent = STYLE;
     const playback = bar([
-      ["Play", "play", on.play],
-      ["Pause", "pause", on.pause],
-      ["Reset", "", on.reset],
-      ["Energy plot", "", on.energy]
+      ["page.play", "play", on.play],
+      ["page.pause", "pause", on.pause],
+      ["page.reset", "", on.reset],
+      ["page.energy_plot", "", on.energy]
     ], say);
     this.energyButton = /** @type {HTMLElement} */
     playback.lastChild;
     this.energyButton.setAttribute("aria-pressed", "false");
     this.clock = element("span", "bench-clock");
     playback.appendChild(this.clock);
-    const bench = bar(Object.entries(actions).map(([action, label]) => [label, "bench", () => on.act(action)]), say);
+    const bench = bar(actions.map((action) => [`page.actions.${action}`, "bench", () => on.act(action)]), say);
     bench.setAttribute("role", "group");
     this.benchGroup = bench;
     this.schematic = element("div", "bench-schematic");
@@ -177,7 +177,7 @@ var Controls = class {
    * @param {Say} say
    */
   relabel(say) {
-    this.benchGroup.setAttribute("aria-label", say("Bench"));
+    this.benchGroup.setAttribute("aria-label", say("page.bench"));
     this.shownClock = null;
   }
   get energyShown() {
@@ -250,9 +250,9 @@ function axisRanges(lines, fromZero) {
 // app/bench/js/figures.js
 var PRESENTED_FONTS = { title: ["20px", "13px"], label: ["18px", "13px"], ticks: ["16px", "11px"] };
 var AXIS_UNITS = {
-  "speeds-axis": ["speed", "speed"],
-  "torques-axis": ["torque", "torque"],
-  "characteristic-axis": ["torque", "torque"]
+  "speeds-axis": ["page.speed", "speed"],
+  "torques-axis": ["page.torque", "torque"],
+  "characteristic-axis": ["page.torque", "torque"]
 };
 var Figures = class {
   /** @param {string} spec  the figures as the JSON of a Bokeh document */
@@ -621,10 +621,7 @@ function powerLine(flow, say) {
   const { efficiency, ...powers } = flow;
   const values = { efficiency: efficiency === null ? "\u2013" : `${(100 * efficiency).toFixed(1)} %` };
   for (const [name, watts] of Object.entries(powers)) values[name] = powerText(watts);
-  return say(
-    "Power now: motor {motor} \u2192 clutch loss {clutch} \u2192 pump to oil {pump} \u2192 hydraulic loss {loss} \u2192 turbine {turbine} \u2192 brake {brake}, flywheel {flywheel} \xB7 coupling efficiency {efficiency}",
-    values
-  );
+  return say("page.power_line", values);
 }
 var Schematic = class {
   /**
@@ -644,7 +641,7 @@ var Schematic = class {
    */
   draw(bench, fill, brakeSetting, say) {
     const locked = bench.brake_locked === 1;
-    const brake = locked ? say("locked") : `${+brakeSetting.toFixed(6)} N\xB7m`;
+    const brake = locked ? say("page.brake_setting_locked") : `${+brakeSetting.toFixed(6)} N\xB7m`;
     const key = [
       bench.motor_on,
       bench.clutch_engaged,
@@ -675,13 +672,13 @@ var Schematic = class {
       const node = this.drawing.querySelector(selector);
       if (node) node.textContent = value;
     };
-    text("#motor-label", say(motor ? "on" : tripped ? "tripped" : "off"));
+    text("#motor-label", say(motor ? "page.motor_on" : tripped ? "page.motor_tripped" : "page.motor_off"));
     text("#brake-label", brake);
-    this.status.textContent = say("Motor {motor} \xB7 {clutch} \xB7 {brake} \xB7 plug {plug} \xB7 fill {fill} %", {
-      motor: say(motor ? "on" : tripped ? "off, relay tripped" : "off"),
-      clutch: say(clutch ? "clutch engaged" : "clutch released"),
-      brake: say(locked ? "brake locked" : "brake released"),
-      plug: say(melted ? "melted, oil drained" : "intact"),
+    this.status.textContent = say("page.status_line", {
+      motor: say(motor ? "page.motor_on" : tripped ? "page.motor_off_tripped" : "page.motor_off"),
+      clutch: say(clutch ? "page.clutch_engaged" : "page.clutch_released"),
+      brake: say(locked ? "page.brake_locked" : "page.brake_released"),
+      plug: say(melted ? "page.plug_melted" : "page.plug_intact"),
       fill: (100 * fill).toFixed(0)
     });
   }
@@ -719,52 +716,55 @@ var SourceFeed = class {
 };
 
 // app/bench/js/words.js
+var WORD_TAG = "word:";
 var Words = class {
   /** @param {{words: Record<string, string>}} model  the bench's component */
   constructor(model) {
     this.model = model;
-    this.english = /* @__PURE__ */ new Map();
+    this.keys = /* @__PURE__ */ new Map();
   }
   /**
-   * The words of `text` in the page's language, each `{name}` filled from `values`.
-   * @param {string} text
+   * The words of catalogue `key` in the page's language, each `{name}` filled from `values`; the key itself
+   * when the catalogue lacks it, which the pseudo-language's browser test sees.
+   * @param {string} key
    * @param {Record<string, string>} [values]
    */
-  say(text, values) {
-    const words = this.model.words[text] ?? text;
+  say(key, values) {
+    const words = this.model.words[key] ?? key;
     return values ? words.replace(/\{(\w+)\}/g, (_, name) => values[name]) : words;
   }
   /**
-   * Remember what the figures' titles, axes and legends and the schematic's labels say, to say it again in
-   * another language; the axes whose labels carry a unit are named by figures.js instead.
+   * Remember the keys of the figures' titles, axes and legends (their tags' "word:KEY", plots.py) and of the
+   * schematic's labels (data-word), to say them again in another language; the axes whose labels carry a unit
+   * are named by figures.js instead.
    * @param {Iterable<Model>} models
    * @param {string[]} unitAxes
    * @param {ParentNode} schematic
    */
   remember(models, unitAxes, schematic) {
     for (const model of models) {
-      if (model.type === "Title" && model.text) this.english.set(model, ["text", model.text]);
-      if (model.type?.endsWith("Axis") && model.axis_label && !unitAxes.includes(model.name)) {
-        this.english.set(model, ["axis_label", model.axis_label]);
-      }
-      if (model.type === "LegendItem") this.english.set(model, ["label", model.label.value]);
+      const tag = (model.tags ?? []).find((tag2) => typeof tag2 === "string" && tag2.startsWith(WORD_TAG));
+      if (tag === void 0 || unitAxes.includes(model.name)) continue;
+      const attribute = model.type === "LegendItem" ? "label" : model.type === "Title" ? "text" : model.type.endsWith("Tool") ? "description" : "axis_label";
+      this.keys.set(model, [attribute, tag.slice(WORD_TAG.length)]);
     }
-    for (const node of schematic.querySelectorAll("text:not(.number):not([id])")) {
-      this.english.set(node, ["textContent", node.textContent ?? ""]);
+    for (const node of schematic.querySelectorAll("[data-word]")) {
+      if (node instanceof SVGElement) this.keys.set(node, ["textContent", node.dataset.word ?? ""]);
     }
   }
   /**
-   * Say everything remembered, and every button under `root` marked with its English, in the page's language.
+   * Say everything remembered, and every button under `root` marked with its key, in the page's language.
    * @param {ParentNode} root
    */
   apply(root) {
-    for (const [model, [attribute, english]] of this.english) {
-      const text = this.say(english);
+    for (const [model, [attribute, key]] of this.keys) {
+      const text = this.say(key);
       if (attribute === "label") model.label = { value: text };
       else model[attribute] = text;
     }
-    for (const button of root.querySelectorAll("button[data-english]")) {
-      if (button instanceof HTMLElement) button.textContent = this.say(button.dataset.english ?? "");
+    document.title = this.say("dashboard.title");
+    for (const button of root.querySelectorAll("button[data-word]")) {
+      if (button instanceof HTMLElement) button.textContent = this.say(button.dataset.word ?? "");
     }
   }
 };
@@ -867,10 +867,10 @@ var BenchPage = class {
     const { player } = this;
     const { clock } = player;
     const title = player.directive?.title ?? "";
-    const total = player.manual ? "" : ` ${this.say("of")} ${+player.end.toFixed(6)} s`;
+    const total = player.manual ? "" : ` ${this.say("page.of")} ${+player.end.toFixed(6)} s`;
     this.controls.showClock(
-      this.say(this.tables.statuses[clock.status]),
-      `t = ${clock.t.toFixed(2)} s${total} \xB7 ${this.say(title)}`
+      this.say(`page.statuses.${clock.status}`),
+      `t = ${clock.t.toFixed(2)} s${total} \xB7 ${title ? this.say(title) : ""}`
     );
     this.revealEvents(force);
     if (player.run.length === 0) return;
@@ -926,8 +926,8 @@ var BenchPage = class {
     const events = this.model.run_events.data;
     const count = rowsUpTo(events.time_s, Math.max(run.shownTime(), clock.t));
     if (!force && count === this.figures.events.data.time_s.length) return;
-    const label = (text) => text.startsWith("set ") ? this.say("set") + text.slice(3) : this.say(text);
-    this.figures.markEvents(Array.from(events.time_s).slice(0, count), Array.from(events.label).slice(0, count).map(label));
+    const labels = Array.from(events.word).slice(0, count).map((key, index) => this.say(key, { changes: events.changes[index] }));
+    this.figures.markEvents(Array.from(events.time_s).slice(0, count), labels);
   }
   drawCharacteristic() {
     const { run, directive } = this.player;
@@ -945,7 +945,7 @@ var BenchPage = class {
     drawLegends(this.figures.legends, this.figures.named, this.model.present.length > 0 ? 18 : 12);
   }
   setUnits() {
-    this.figures.setUnits(this.model.units, (quantity, unit) => `${this.say(quantity)} [${this.say(this.tables.units[unit])}]`);
+    this.figures.setUnits(this.model.units, (quantity, unit) => `${this.say(quantity)} [${this.say(`page.units.${unit}`)}]`);
     this.fitRanges();
   }
   setPresentation() {

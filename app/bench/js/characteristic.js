@@ -35,7 +35,7 @@ export function drawCharacteristic(plot, reference, directive, now, say) {
   // A turbine and pump both at rest have no slip (0/0): drawn at stall.
   plot.point.data = {slip: [Number.isNaN(now.slip) ? 1 : now.slip], torque_Nm: [now.torque]};
   const [chosen, compared] = directive.characteristic_names;
-  const names = chosen ? say(": {chosen} (dashed: {compared})", {chosen, compared}) : "";
-  const title = say("Steady characteristic at {speed} rpm pump speed", {speed: now.pump.toFixed(0)}) + names;
+  const names = chosen ? say("page.characteristic_names", {chosen, compared}) : "";
+  const title = say("page.characteristic_title", {speed: now.pump.toFixed(0)}) + names;
   if (plot.figure.title.text !== title) plot.figure.title.text = title;
 }

@@ -18,21 +18,21 @@ const STYLE = `
 `;
 
 /** @typedef {(key: string, values?: Record<string, string>) => string} Say */
-/** @typedef {[string, string, () => void]} ButtonSpec  its English words, its class, what a click does */
+/** @typedef {[string, string, () => void]} ButtonSpec  its words' catalogue key, its class, what a click does */
 
 /**
- * A row of buttons, each marked with its English words (words.js says them again in another language).
+ * A row of buttons, each marked with its words' key (words.js says them again in another language).
  * @param {ButtonSpec[]} buttons
  * @param {Say} say
  */
 function bar(buttons, say) {
   const row = document.createElement("div");
   row.className = "bench-bar";
-  for (const [label, kind, action] of buttons) {
+  for (const [key, kind, action] of buttons) {
     const button = document.createElement("button");
     button.type = "button";
-    button.dataset.english = label;
-    button.textContent = say(label);
+    button.dataset.word = key;
+    button.textContent = say(key);
     if (kind) button.className = kind;
     button.addEventListener("click", action);
     row.appendChild(button);
@@ -56,20 +56,20 @@ export class Controls {
    * @param {HTMLElement} el
    * @param {{play: () => void, pause: () => void, reset: () => void, energy: () => void,
    *          act: (action: string) => void}} on  what the buttons do
-   * @param {Record<string, string>} actions  the bench buttons: identifier -> English label
+   * @param {string[]} actions  the bench buttons' actions, in their order
    * @param {string} schematic  the SVG of the bench
    * @param {Say} say
    */
   constructor(el, on, actions, schematic, say) {
     const style = document.createElement("style");
     style.textContent = STYLE;
-    const playback = bar([["Play", "play", on.play], ["Pause", "pause", on.pause], ["Reset", "", on.reset],
-      ["Energy plot", "", on.energy]], say);
+    const playback = bar([["page.play", "play", on.play], ["page.pause", "pause", on.pause],
+      ["page.reset", "", on.reset], ["page.energy_plot", "", on.energy]], say);
     this.energyButton = /** @type {HTMLElement} */ (playback.lastChild);
     this.energyButton.setAttribute("aria-pressed", "false");
     this.clock = element("span", "bench-clock");
     playback.appendChild(this.clock);
-    const bench = bar(Object.entries(actions).map(([action, label]) => [label, "bench", () => on.act(action)]), say);
+    const bench = bar(actions.map((action) => [`page.actions.${action}`, "bench", () => on.act(action)]), say);
     bench.setAttribute("role", "group");
     this.benchGroup = bench;
     this.schematic = element("div", "bench-schematic");
@@ -89,7 +89,7 @@ export class Controls {
    * @param {Say} say
    */
   relabel(say) {
-    this.benchGroup.setAttribute("aria-label", say("Bench"));
+    this.benchGroup.setAttribute("aria-label", say("page.bench"));
     this.shownClock = null;
   }
 

@@ -10,9 +10,9 @@ import {axisRanges} from "./ranges.js";
 /** @typedef {import("./buffers.js").Shown} Shown */
 
 const PRESENTED_FONTS = {title: ["20px", "13px"], label: ["18px", "13px"], ticks: ["16px", "11px"]};
-/** The axes whose labels carry a unit: [word of the quantity, unit kind]. */
-export const AXIS_UNITS = {"speeds-axis": ["speed", "speed"], "torques-axis": ["torque", "torque"],
-  "characteristic-axis": ["torque", "torque"]};
+/** The axes whose labels carry a unit: [catalogue key of the quantity, unit kind]. */
+export const AXIS_UNITS = {"speeds-axis": ["page.speed", "speed"], "torques-axis": ["page.torque", "torque"],
+  "characteristic-axis": ["page.torque", "torque"]};
 
 export class Figures {
   /** @param {string} spec  the figures as the JSON of a Bokeh document */

@@ -85,11 +85,9 @@ export interface RunDirective {
   initial: Record<string, number>;
 }
 
-/** What the page's identifiers are called, in English (``BenchCanvas.tables``); ``words`` translates them. */
+/** The page's fixed tables (``BenchCanvas.tables``); their words the page says by key (``words``). */
 export interface Tables {
-  actions: Record<Action, string>;
-  statuses: Record<Status, string>;
-  units: Record<string, string>;
+  actions: Action[];
   columns: string[];
 }
 

@@ -109,9 +109,9 @@ export class BenchPage {
     const {player} = this;
     const {clock} = player;
     const title = player.directive?.title ?? "";
-    const total = player.manual ? "" : ` ${this.say("of")} ${+player.end.toFixed(6)} s`;
-    this.controls.showClock(this.say(this.tables.statuses[clock.status]),
-      `t = ${clock.t.toFixed(2)} s${total} · ${this.say(title)}`);
+    const total = player.manual ? "" : ` ${this.say("page.of")} ${+player.end.toFixed(6)} s`;
+    this.controls.showClock(this.say(`page.statuses.${clock.status}`),
+      `t = ${clock.t.toFixed(2)} s${total} · ${title ? this.say(title) : ""}`);
     this.revealEvents(force);
     if (player.run.length === 0) return;
     const run = player.run;
@@ -174,10 +174,9 @@ export class BenchPage {
     const events = this.model.run_events.data;
     const count = rowsUpTo(events.time_s, Math.max(run.shownTime(), clock.t));
     if (!force && count === this.figures.events.data.time_s.length) return;
-    // A setting's label, "set brake_torque = 10", keeps its identifier in every language.
-    const label = (/** @type {string} */ text) => (text.startsWith("set ") ? this.say("set") + text.slice(3) :
-      this.say(text));
-    this.figures.markEvents(Array.from(events.time_s).slice(0, count), Array.from(events.label).slice(0, count).map(label));
+    const labels = Array.from(events.word).slice(0, count).map((/** @type {string} */ key, index) =>
+      this.say(key, {changes: events.changes[index]}));
+    this.figures.markEvents(Array.from(events.time_s).slice(0, count), labels);
   }
 
   drawCharacteristic() {
@@ -194,7 +193,7 @@ export class BenchPage {
   }
 
   setUnits() {
-    this.figures.setUnits(this.model.units, (quantity, unit) => `${this.say(quantity)} [${this.say(this.tables.units[unit])}]`);
+    this.figures.setUnits(this.model.units, (quantity, unit) => `${this.say(quantity)} [${this.say(`page.units.${unit}`)}]`);
     this.fitRanges();
   }
 

@@ -62,11 +62,7 @@ export function powerLine(flow, say) {
   /** @type {Record<string, string>} */
   const values = {efficiency: efficiency === null ? "–" : `${(100 * efficiency).toFixed(1)} %`};
   for (const [name, watts] of Object.entries(powers)) values[name] = powerText(watts);
-  return say(
-    "Power now: motor {motor} → clutch loss {clutch} → pump to oil {pump} → hydraulic loss {loss} → turbine " +
-      "{turbine} → brake {brake}, flywheel {flywheel} · coupling efficiency {efficiency}",
-    values,
-  );
+  return say("page.power_line", values);
 }
 
 export class Schematic {
@@ -89,7 +85,7 @@ export class Schematic {
    */
   draw(bench, fill, brakeSetting, say) {
     const locked = bench.brake_locked === 1;
-    const brake = locked ? say("locked") : `${+brakeSetting.toFixed(6)} N·m`;
+    const brake = locked ? say("page.brake_setting_locked") : `${+brakeSetting.toFixed(6)} N·m`;
     const key = [bench.motor_on, bench.clutch_engaged, locked, bench.plug_melted, bench.relay_tripped,
       (100 * fill).toFixed(0), brake].join("|");
     if (key === this.drawn) return;
@@ -115,13 +111,13 @@ export class Schematic {
       const node = this.drawing.querySelector(selector);
       if (node) node.textContent = value;
     };
-    text("#motor-label", say(motor ? "on" : tripped ? "tripped" : "off"));
+    text("#motor-label", say(motor ? "page.motor_on" : tripped ? "page.motor_tripped" : "page.motor_off"));
     text("#brake-label", brake);
-    this.status.textContent = say("Motor {motor} · {clutch} · {brake} · plug {plug} · fill {fill} %", {
-      motor: say(motor ? "on" : tripped ? "off, relay tripped" : "off"),
-      clutch: say(clutch ? "clutch engaged" : "clutch released"),
-      brake: say(locked ? "brake locked" : "brake released"),
-      plug: say(melted ? "melted, oil drained" : "intact"),
+    this.status.textContent = say("page.status_line", {
+      motor: say(motor ? "page.motor_on" : tripped ? "page.motor_off_tripped" : "page.motor_off"),
+      clutch: say(clutch ? "page.clutch_engaged" : "page.clutch_released"),
+      brake: say(locked ? "page.brake_locked" : "page.brake_released"),
+      plug: say(melted ? "page.plug_melted" : "page.plug_intact"),
       fill: (100 * fill).toFixed(0),
     });
   }

@@ -1,59 +1,66 @@
 // @ts-check
-// The page's words in its language (BenchCanvas.words, keyed by their English), and what the figures and the
-// schematic say, set in it.
+// The page's words in its language (BenchCanvas.words: the catalogue's page, figures, schematic, event and
+// scenario_titles sections, by key), and what the figures and the schematic say, set in it.
 
 /** @typedef {any} Model  a BokehJS model */
+
+/** The prefix of the tag that holds a figure model's catalogue key (plots.WORD_TAG). */
+const WORD_TAG = "word:";
 
 export class Words {
   /** @param {{words: Record<string, string>}} model  the bench's component */
   constructor(model) {
     this.model = model;
-    /** @type {Map<Model | Node, [string, string]>} what each figure model and schematic text says in English */
-    this.english = new Map();
+    /** @type {Map<Model | Node, [string, string]>} each figure model's and schematic text's attribute and key */
+    this.keys = new Map();
   }
 
   /**
-   * The words of `text` in the page's language, each `{name}` filled from `values`.
-   * @param {string} text
+   * The words of catalogue `key` in the page's language, each `{name}` filled from `values`; the key itself
+   * when the catalogue lacks it, which the pseudo-language's browser test sees.
+   * @param {string} key
    * @param {Record<string, string>} [values]
    */
-  say(text, values) {
-    const words = this.model.words[text] ?? text;
+  say(key, values) {
+    const words = this.model.words[key] ?? key;
     return values ? words.replace(/\{(\w+)\}/g, (_, name) => values[name]) : words;
   }
 
   /**
-   * Remember what the figures' titles, axes and legends and the schematic's labels say, to say it again in
-   * another language; the axes whose labels carry a unit are named by figures.js instead.
+   * Remember the keys of the figures' titles, axes and legends (their tags' "word:KEY", plots.py) and of the
+   * schematic's labels (data-word), to say them again in another language; the axes whose labels carry a unit
+   * are named by figures.js instead.
    * @param {Iterable<Model>} models
    * @param {string[]} unitAxes
    * @param {ParentNode} schematic
    */
   remember(models, unitAxes, schematic) {
     for (const model of models) {
-      if (model.type === "Title" && model.text) this.english.set(model, ["text", model.text]);
-      if (model.type?.endsWith("Axis") && model.axis_label && !unitAxes.includes(model.name)) {
-        this.english.set(model, ["axis_label", model.axis_label]);
-      }
-      if (model.type === "LegendItem") this.english.set(model, ["label", model.label.value]);
+      const tag = (model.tags ?? []).find((/** @type {unknown} */ tag) => typeof tag === "string" &&
+        tag.startsWith(WORD_TAG));
+      if (tag === undefined || unitAxes.includes(model.name)) continue;
+      const attribute = model.type === "LegendItem" ? "label" : model.type === "Title" ? "text" :
+        model.type.endsWith("Tool") ? "description" : "axis_label";
+      this.keys.set(model, [attribute, tag.slice(WORD_TAG.length)]);
     }
-    for (const node of schematic.querySelectorAll("text:not(.number):not([id])")) {
-      this.english.set(node, ["textContent", node.textContent ?? ""]);
+    for (const node of schematic.querySelectorAll("[data-word]")) {
+      if (node instanceof SVGElement) this.keys.set(node, ["textContent", node.dataset.word ?? ""]);
     }
   }
 
   /**
-   * Say everything remembered, and every button under `root` marked with its English, in the page's language.
+   * Say everything remembered, and every button under `root` marked with its key, in the page's language.
    * @param {ParentNode} root
    */
   apply(root) {
-    for (const [model, [attribute, english]] of this.english) {
-      const text = this.say(english);
+    for (const [model, [attribute, key]] of this.keys) {
+      const text = this.say(key);
       if (attribute === "label") model.label = {value: text};
       else /** @type {any} */ (model)[attribute] = text;
     }
-    for (const button of root.querySelectorAll("button[data-english]")) {
-      if (button instanceof HTMLElement) button.textContent = this.say(button.dataset.english ?? "");
+    document.title = this.say("dashboard.title");
+    for (const button of root.querySelectorAll("button[data-word]")) {
+      if (button instanceof HTMLElement) button.textContent = this.say(button.dataset.word ?? "");
     }
   }
 }
