@@ -13,6 +13,7 @@ even when the request was refused and no new run came.
 """
 
 import dataclasses
+import functools
 import types
 import typing
 from typing import Literal
@@ -20,6 +21,8 @@ from typing import Literal
 import numpy as np
 
 from model import ModelInputError
+
+from ..i18n import message
 
 Status = Literal["ready", "playing", "paused", "finished"]
 Action = Literal["motor_on", "motor_off", "clutch_engage", "clutch_release", "brake_lock", "brake_release"]
@@ -142,6 +145,7 @@ class RunDirective:
     end: float
     manual: bool
     title: str
+    """The catalogue key of the run's title (``scenario_titles.MODE``), which the page says in its language."""
     user_actions: int
     plug_temperature: float
     brake_setting: float
@@ -154,13 +158,10 @@ class RunDirective:
 
 @dataclasses.dataclass(frozen=True)
 class Tables:
-    """What the page's identifiers are called, in English (``BenchCanvas.tables``); ``words`` translates them."""
+    """The page's fixed tables (``BenchCanvas.tables``); their words the page says by key (``words``)."""
 
-    actions: dict[Action, str]
-    """The bench buttons, in their order."""
-    statuses: dict[Status, str]
-    units: dict[str, str]
-    """A unit's identifier -> its written form (``N m`` -> ``N·m``)."""
+    actions: list[Action]
+    """The bench buttons, in their order (``page.actions.ACTION``)."""
     columns: list[str]
     """The columns ``pack_run`` packs, in its order."""
 
@@ -195,32 +196,35 @@ def _checked(field, value):
         elif kind is int:
             if isinstance(value, int) and not isinstance(value, bool):
                 return value
-    raise ModelInputError(f"the page's request has {field.name} = {value!r}, not {_expected(hint)}")
+    raise ModelInputError(message("bench.request_bad_value", field=field.name, value=value, expected=_expected(hint)))
 
 
 def _expected(hint):
-    """What a field of type ``hint`` takes, in words."""
-    words = {float: "a number", int: "an integer", type(None): "null"}
+    """What a field of type ``hint`` takes, as a Message."""
+    words = {float: "bench.expected_number", int: "bench.expected_integer", type(None): "bench.expected_null"}
     allowed = typing.get_args(hint) if isinstance(hint, types.UnionType) else (hint,)
-    return " or ".join(
-        "one of " + ", ".join(typing.get_args(kind)) if typing.get_origin(kind) is Literal else words[kind]
+    each = [
+        message("bench.expected_choice", choices=", ".join(typing.get_args(kind)))
+        if typing.get_origin(kind) is Literal
+        else message(words[kind])
         for kind in allowed
-    )
+    ]
+    return functools.reduce(lambda first, second: message("bench.expected_either", first=first, second=second), each)
 
 
 def parse_request(data):
     """The page's request ``data`` (a dict) as a Request; a ModelInputError names what is wrong with it."""
     if not isinstance(data, dict) or data.get("kind") not in REQUESTS:
         kind = data.get("kind") if isinstance(data, dict) else data
-        raise ModelInputError(f"unknown request {kind!r} from the page")
+        raise ModelInputError(message("bench.unknown_request", kind=kind))
     cls = REQUESTS[data["kind"]]
     fields = {field.name: field for field in dataclasses.fields(cls)}
     unknown = sorted(set(data) - set(fields))
     if unknown:
-        raise ModelInputError(f"the page's {data['kind']!r} request has unknown fields {', '.join(unknown)}")
+        raise ModelInputError(message("bench.request_unknown_fields", kind=data["kind"], fields=", ".join(unknown)))
     missing = [name for name, field in fields.items() if name not in data and field.default is dataclasses.MISSING]
     if missing:
-        raise ModelInputError(f"the page's {data['kind']!r} request lacks {', '.join(missing)}")
+        raise ModelInputError(message("bench.request_missing_fields", kind=data["kind"], fields=", ".join(missing)))
     return cls(**{name: _checked(fields[name], value) for name, value in data.items()})
 
 

@@ -1,5 +1,6 @@
 // The steady characteristic (app/bench/js/characteristic.js): the server's curve, computed at one pump speed,
 // scaled to the pump's speed now.  At a given slip the torque scales with the pump speed squared.
+import {Words} from "../../app/bench/js/words.js";
 import assert from "node:assert/strict";
 import {describe, it} from "node:test";
 
@@ -30,7 +31,9 @@ describe("curveAt", () => {
 });
 
 describe("drawCharacteristic", () => {
-  const say = (text, values) => (values ? text.replace(/\{(\w+)\}/g, (_, name) => values[name]) : text);
+  const words = new Words({words: {"page.characteristic_title": "Steady characteristic at {speed} rpm pump speed",
+    "page.characteristic_names": ": {chosen} (dashed: {compared})"}});
+  const say = (key, values) => words.say(key, values);
   const directive = {characteristic_speed: 1500, characteristic_names: ["A", "B"]};
 
   it("draws a row with the turbine and pump at rest (slip 0/0) at stall, and names the curves in the title", () => {

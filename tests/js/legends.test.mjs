@@ -66,4 +66,10 @@ describe("legendHtml", () => {
     assert.match(legendHtml(items, 18), /font: 18px sans-serif/);
     assert.equal(buttons(legendHtml([null], 12)).length, 0);
   });
+
+  it("writes a label as text, not as HTML", () => {
+    const html = legendHtml([{label: "<b>M_T</b> & \"x\"", colour: "#000", dot: false, dashed: false, shown: true}], 12);
+    assert.ok(html.includes("&#60;b&#62;M_T&#60;/b&#62; &#38; &#34;x&#34;</button>"), html);
+    assert.ok(!html.includes("<b>"));
+  });
 });

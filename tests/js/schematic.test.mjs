@@ -1,5 +1,6 @@
 // The schematic's pure parts (app/bench/js/schematic.js): the bench's state at a time, the power along the
 // line of Fig. 4, and how a power is written.
+import {Words} from "../../app/bench/js/words.js";
 import assert from "node:assert/strict";
 import {describe, it} from "node:test";
 
@@ -98,7 +99,10 @@ describe("powerText", () => {
 });
 
 describe("powerLine", () => {
-  const say = (text, values) => text.replace(/\{(\w+)\}/g, (_, name) => values[name]);
+  const words = new Words({words: {"page.power_line": "Power now: motor {motor} → clutch loss {clutch} → " +
+    "pump to oil {pump} → hydraulic loss {loss} → turbine {turbine} → brake {brake}, flywheel {flywheel} · " +
+    "coupling efficiency {efficiency}"}});
+  const say = (key, values) => words.say(key, values);
 
   it("writes the efficiency as a percentage, and a dash when there is none", () => {
     const flow = {motor: 2000, clutch: 0, pump: 1000, loss: 200, turbine: 800, brake: 800, flywheel: 0, efficiency: 0.8};

@@ -6,6 +6,14 @@
 /** @typedef {any} Model  a BokehJS model */
 
 /**
+ * `text` as HTML text: a label comes from a catalogue file, which anyone may write.
+ * @param {string} text
+ */
+function escaped(text) {
+  return text.replace(/[&<>"]/g, (character) => `&#${character.charCodeAt(0)};`);
+}
+
+/**
  * @typedef {object} Item  what a legend shows of one of its items
  * @property {string} label
  * @property {string} colour
@@ -45,7 +53,7 @@ export function legendHtml(items, size) {
     if (item === null) return "";
     const swatch = item.dot ? `<span class="dot" style="background:${item.colour}"></span>` :
       `<span class="swatch" style="border-top-color:${item.colour};border-top-style:${item.dashed ? "dashed" : "solid"}"></span>`;
-    return `<button type="button" data-item="${index}" aria-pressed="${item.shown}">${swatch}${item.label}</button>`;
+    return `<button type="button" data-item="${index}" aria-pressed="${item.shown}">${swatch}${escaped(item.label)}</button>`;
   }).join("");
   return `<style>
   .legend { display: flex; flex-wrap: wrap; gap: 2px 12px; font: ${size}px sans-serif; }
