@@ -14,7 +14,7 @@ VISUALLY_HIDDEN = (
     ":host .bk-slider-title {position: absolute; width: 1px; height: 1px; overflow: hidden; "
     "clip-path: inset(50%); white-space: nowrap;}"
 )
-"""A slider's title is its box's label again: kept for screen readers (bench_view.js names the handle by it),
+"""A slider's title is its box's label again: kept for screen readers (js/controls.js names the handle by it),
 not shown."""
 
 

@@ -3,7 +3,7 @@
 The server never holds these figures.  ``figures_spec`` serialises them once,
 as a Bokeh document whose roots are the page's rows in their order (each
 figure under the Div of its legend); each page builds its own copy in the
-browser (``bench_view.js``), fills it from the data the server sends, and
+browser (``js/figures.js``), fills it from the data the server sends, and
 plays the run into it.  As separate roots, the rows in view are built and
 painted first, and the others once they come near the view.  Every data
 source carries the model's column names
@@ -22,7 +22,7 @@ Sources: each run plot has its own, ``live-<plot>`` and ``ghost-<plot>``, with
 the time and its own columns.  Bokeh copies and indexes every column a source
 holds for each renderer drawing from it whenever its data change, so the
 browser fills a plot's sources only while the plot is in view
-(``bench_view.js``, ``syncInView``): a change of the run costs the plots
+(``js/rows.js``): a change of the run costs the plots
 on screen, not all of them.
 
 Names are the browser's handles: sources ``live-<plot>``, ``ghost-<plot>``, ``energy_live``, ``measured``,
@@ -60,44 +60,8 @@ from bokeh.models import (
 from bokeh.plotting import figure
 from bokeh.transform import transform
 
-from model.schema import RPM
-
 from ..i18n import word
-
-PLOTTED = (
-    "time_s",
-    "motor_speed_rpm",
-    "pump_speed_rpm",
-    "turbine_speed_rpm",
-    "fluid_velocity_m_s",
-    "motor_torque_Nm",
-    "pump_torque_Nm",
-    "turbine_torque_Nm",
-    "brake_torque_Nm",
-    "oil_temperature_C",
-    "slip",
-)
-ENERGY_SPLIT = (
-    ("energy_brake_J", "figures.brake_work", "#8c564b"),
-    ("energy_hydraulic_loss_J", "figures.hydraulic_loss", "#9467bd"),
-    ("energy_clutch_loss_J", "figures.clutch_loss", "#bcbd22"),
-    ("energy_kinetic_J", "figures.kinetic_energy", "#aec7e8"),
-)
-"""Where the energy goes, stacked: (column, legend's catalogue key, colour)."""
-ENERGY_IN = "energy_in_J"
-"""Motor work plus the kinetic energy at the start: what the stack adds up to while energy closes."""
-STACKED = tuple(column for column, _, _ in ENERGY_SPLIT)
-SENT = (*PLOTTED, "fill", "fluid_torque_Nm", "hydraulic_loss_W", *STACKED, ENERGY_IN)
-"""The columns a page receives: the plotted ones, and what the energy plot, the power flow, the schematic and
-the operating point show."""
-UNITS = {"speed": {"rpm": 1.0, "rad/s": 1.0 / RPM}, "torque": {"N m": 1.0, "daN m": 0.1}}
-"""Unit kind -> {unit: factor from the schema's unit}."""
-DEFAULT_UNITS = {"speed": "rpm", "torque": "N m"}
-PRESENTED = {"braking": ("speeds", "torques", "temperature"), "locked_start": ("speeds", "torques")}
-"""The run plots a projector shows for a mode (``presentation mode``); the others show ``PRESENTED_ELSE``."""
-PRESENTED_ELSE = ("speeds", "torques")
-BENCH_STATE = ("motor_on", "clutch_engaged", "brake_locked", "plug_melted", "relay_tripped")
-"""What the schematic shows of the bench's discrete state."""
+from .columns import DEFAULT_UNITS, ENERGY_IN, ENERGY_SPLIT, PLOTTED, STACKED, UNITS
 
 
 class RunPlot(NamedTuple):
@@ -166,25 +130,6 @@ RUN_PLOTS = (
 )
 
 
-def run_data(result=None, columns=SENT):
-    """``columns`` of a model Result or a dict of columns (empty without one), ``ENERGY_IN`` computed."""
-    if result is None:
-        return {name: [] for name in columns}
-    derived = {ENERGY_IN: lambda: result["energy_motor_J"] + result["energy_kinetic_J"][0]}
-    return {name: derived[name]() if name in derived else result[name] for name in columns}
-
-
-def event_data(events):
-    """A run's logged events: when, the mark's label (its catalogue key, and a setting's changes, which keep
-    their identifiers in every language), and the bench state after each (for the schematic)."""
-    return {
-        "time_s": [event["time_s"] for event in events],
-        "word": [event["label"].id for event in events],
-        "changes": [event["label"].values.get("changes", "") for event in events],
-        **{name: [event["modes"][name] for event in events] for name in BENCH_STATE},
-    }
-
-
 def _scale(kind, unit):
     factor = UNITS[kind][unit]
     return CustomJSTransform(
@@ -229,7 +174,7 @@ class _Builder:
         return renderers
 
     def run_figure(self, plot):
-        # Fixed y ranges, which the browser sets from each whole run (bench_view.js, fitRanges): the curves grow
+        # Fixed y ranges, which the browser sets from each whole run (js/figures.js, fitRanges): the curves grow
         # into a still frame, and no frame of the playback pays for auto-ranging and new tick labels.
         fig = figure(
             title=plot.title,
@@ -266,7 +211,7 @@ class _Builder:
             ),
         )
         # Off the figure, in the document by their legend item, till a recording comes: the page puts them on
-        # it then (bench_view.js, copyMeasured): ten renderers fewer to build with every page (about 30 ms).
+        # it then (js/figures.js, showMeasured): ten renderers fewer to build with every page (about 30 ms).
         dots = self._lines(
             fig,
             plot,

@@ -153,7 +153,7 @@ class RunDirective:
     """The pump speed of the characteristic's curve [rpm], which the page scales to the pump's speed now."""
     characteristic_names: list[str]
     initial: dict[str, float]
-    """The bench's discrete state at t = 0 (``plots.BENCH_STATE``: 1 on, 0 off)."""
+    """The bench's discrete state at t = 0 (``columns.BENCH_STATE``: 1 on, 0 off)."""
 
 
 @dataclasses.dataclass(frozen=True)

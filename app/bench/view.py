@@ -21,16 +21,8 @@ from ..compat import send_to_page, sent_together
 from ..i18n import catalogue, template
 from ..inputs import BY_KEY
 from . import protocol
-from .plots import (
-    BENCH_STATE,
-    PLOTTED,
-    PRESENTED,
-    PRESENTED_ELSE,
-    SENT,
-    event_data,
-    figures_spec,
-    run_data,
-)
+from .columns import BENCH_STATE, PLOTTED, PRESENTED, PRESENTED_ELSE, SENT, event_data, run_data
+from .plots import figures_spec
 from .state import CHARACTERISTIC_SPEED_RPM, BenchSession
 
 HERE = Path(__file__).parent

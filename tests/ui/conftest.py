@@ -42,7 +42,7 @@ def home(tmp_path_factory):
 
 VIEWPORT = {"width": 1280, "height": 2400}
 """Every plot of the page in view: a plot below the view is built once scrolled near it, and filled and
-painted only once in view (bench_view.js); the tests of that open pages of their own size."""
+painted only once in view (app/bench/js/rows.js); the tests of that open pages of their own size."""
 
 
 @pytest.fixture(scope="session")

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from playwright.sync_api import expect
 
-from app.bench.plots import STACKED
+from app.bench.columns import STACKED
 from model import simulate
 from tests.ui.conftest import LIVE, column, named, wait_for_data
 

@@ -1,4 +1,4 @@
-"""What the page spares Bokeh (app/bench/bench_view.js), checked against Bokeh's own painting and styles."""
+"""What the page spares Bokeh (app/bench/js/), checked against Bokeh's own painting and styles."""
 
 import numpy as np
 import pytest

@@ -3,7 +3,7 @@
 
 import {rowsUpTo} from "./buffers.js";
 
-/** @typedef {Record<string, number>} Bench  the bench's discrete state (plots.BENCH_STATE: 1 on, 0 off) */
+/** @typedef {Record<string, number>} Bench  the bench's discrete state (columns.BENCH_STATE: 1 on, 0 off) */
 /** @typedef {(key: string, values?: Record<string, string>) => string} Say */
 
 /**
