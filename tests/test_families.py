@@ -277,12 +277,18 @@ def test_the_card_draws_the_family_and_passes_bokehs_checks(families):
     finish(families)
     issues = check_integrity(list(doc.models))
     assert [issue.code for issue in issues.error + issues.warning] == []
-    assert panel.runs_source.data["label"] == ["as default", "sweep: fill 50 %", "sweep: fill 70 %", "sweep: fill 90 %"]
+    # The words around the settings in the panel's language, the settings' identifiers in every language.
+    assert panel.runs_source.data["label"] == [
+        "par défaut",
+        "balayage : fill 50 %",
+        "balayage : fill 70 %",
+        "balayage : fill 90 %",
+    ]
     assert panel.summary_source.data["value"] == [50.0, 70.0, 90.0]
     assert panel.progress.object == "3 essais sur 3"
     assert panel.summary_plot.xaxis[0].axis_label == "Remplissage d'huile [%]"
     families.set_visible(0, False)
-    assert panel.runs_source.data["label"][0] == "sweep: fill 50 %", "a hidden pin leaves the plot"
+    assert panel.runs_source.data["label"][0] == "balayage : fill 50 %", "a hidden pin leaves the plot"
 
 
 def test_the_dashboard_builds_the_card_on_demand_and_stops_the_sweep_on_close():

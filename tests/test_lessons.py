@@ -5,6 +5,7 @@ import pytest
 
 from app.bench.state import BenchSession, model_values, scenario_for
 from app.dashboard import Dashboard
+from app.i18n import LANGUAGES
 from app.inputs import BY_KEY
 from app.lessons.state import LessonError, LessonSession, lessons, parse_lesson, shows, to_html
 from model import simulate
@@ -75,7 +76,8 @@ def _lesson(**step):
     [
         ({"start": 2.0}, "start 2 s is not before end 2 s"),
         ({"answer": 2}, "answer must index"),
-        ({"question": {"en": "only English"}}, "question needs a text in each of en, fr"),
+        ({"question": {"fr": "en français seulement"}}, "question needs a table of texts by language, English (en)"),
+        ({"question": {"en": "x", "fr": 3}}, "question in fr must be text"),
         ({"check": {"column": "turbine_torque_Nm", "trend": "wobbles"}}, "a trend, one of"),
         ({"check": {"column": "no_such_column", "trend": "rises"}}, "a schema column"),
         ({"end": "soon"}, "needs numbers start and end"),
@@ -85,6 +87,17 @@ def test_a_bad_lesson_is_refused_naming_the_file_step_and_fault(change, message)
     with pytest.raises(LessonError, match="lesson broken, step 1") as error:
         parse_lesson("broken", _lesson(**change))
     assert message in str(error.value)
+
+
+def test_every_shipped_lesson_speaks_every_language_of_the_catalogues():
+    """A lesson without a language's texts shows its English there (tests/test_catalogue.py); the shipped
+    ones have them all."""
+    for lesson in lessons():
+        texts = [lesson.title, lesson.intro]
+        for step in lesson.steps:
+            texts += [step.phase, step.question, step.text, *step.choices]
+        for language in LANGUAGES:
+            assert all(language in text for text in texts), (lesson.name, language)
 
 
 def test_overlapping_steps_and_an_unknown_mode_are_refused():
