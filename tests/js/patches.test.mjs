@@ -7,18 +7,9 @@ import {PATCHES, WRITTEN_FOR, applyPatches} from "../../app/bench/js/patches.js"
 
 /** Bokeh's modules as far as the patches reach into them, each with its own unpatched target. */
 function fakeModules() {
-  class PlotView {
-    get base_font_size() {
-      this.fontReads = (this.fontReads ?? 0) + 1;
-      return 13;
-    }
-  }
   return {
     "core/dom": {InlineStyleSheet: class { _update() {} }},
     "models/renderers/glyph_renderer": {GlyphRendererView: class { update_position() { this.positioned = true; } }},
-    "core/visuals/visual": {VisualProperties: class { _get_css_value() { return "red"; } }},
-    "models/plots/plot_canvas": {PlotView},
-    "models/sources/cds_view": {CDSViewView: class { compute_indices() { this.computed = (this.computed ?? 0) + 1; } }},
   };
 }
 
@@ -45,8 +36,9 @@ describe("applyPatches", () => {
       assert.deepEqual(applyPatches(bokeh, log), [], version);
       assert.equal(log.warnings.length, 1);
       assert.match(log.warnings[0], new RegExp(`Bokeh ${version.replaceAll(".", "\\.")} is not one of`));
-      const view = new bokeh.modules["core/visuals/visual"].VisualProperties();
-      assert.equal(view._get_css_value(), "red", "Bokeh's own kept");
+      const glyph = new bokeh.modules["models/renderers/glyph_renderer"].GlyphRendererView();
+      glyph.update_position();
+      assert.equal(glyph.positioned, true, "Bokeh's own kept");
     }
   });
 
@@ -76,46 +68,15 @@ describe("applyPatches", () => {
     const glyph = new modules["models/renderers/glyph_renderer"].GlyphRendererView();
     glyph.update_position();
     assert.equal(glyph.positioned, undefined);
-
-    assert.equal(new modules["core/visuals/visual"].VisualProperties()._get_css_value(), "");
-
-    // The font size is read once per plot view, and is still Bokeh's value.
-    const plot = new modules["models/plots/plot_canvas"].PlotView();
-    assert.equal(plot.base_font_size, 13);
-    assert.equal(plot.base_font_size, 13);
-    assert.equal(plot.fontReads, 1);
-  });
-
-  it("keeps a renderer's row indices only while all its rows are drawn and their number holds", () => {
-    const bokeh = fakeBokeh("3.9.0");
-    applyPatches(bokeh, fakeLog());
-    const view = new bokeh.modules["models/sources/cds_view"].CDSViewView();
-    let length = 3;
-    const indices = {size: 3, count: 3};
-    view.model = {properties: {indices: {is_unset: false}}, indices, filter: {type: "AllIndices"}};
-    view.parent = {data_source: {get_value: () => ({get_length: () => length})}};
-    view.compute_indices();
-    assert.equal(view.computed, undefined, "all 3 rows drawn: kept");
-    length = 4;
-    view.compute_indices();
-    assert.equal(view.computed, 1, "a row more: computed");
-    length = 3;
-    view.model.indices = {size: 3, count: 2};
-    view.compute_indices();
-    assert.equal(view.computed, 2, "a row of the 3 not drawn: computed");
-    view.model.indices = indices;
-    view.model.filter = {type: "BooleanFilter"};
-    view.compute_indices();
-    assert.equal(view.computed, 3, "a filter: computed");
   });
 
   it("reports a patch whose target is missing and applies the others", () => {
     const modules = fakeModules();
-    delete modules["models/plots/plot_canvas"]; // require throws for it
+    delete modules["models/renderers/glyph_renderer"]; // require throws for it
     modules["core/dom"] = {InlineStyleSheet: class {}}; // the module is there, its method is not
     const log = fakeLog();
     const applied = applyPatches(fakeBokeh("3.10.1", modules), log);
-    const missing = ["a <style> is written only when its text changes", "a plot's font size is read once"];
+    const missing = ["a <style> is written only when its text changes", "glyph renderers' empty elements are not positioned"];
     assert.deepEqual(applied, PATCHES.map((patch) => patch.name).filter((name) => !missing.includes(name)));
     assert.equal(log.warnings.length, 2);
     for (const [index, name] of missing.entries()) {

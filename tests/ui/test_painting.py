@@ -5,7 +5,7 @@ import pytest
 from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
 
 from model import simulate
-from tests.ui.conftest import VIEWPORT, column, live, named, wait_for_data
+from tests.ui.conftest import column, live, named, wait_for_data
 
 VIEW = """(name) => window.Bokeh.index.find_one(
     window.Bokeh.documents.map((d) => d.get_model_by_name(name)).find((m) => m))"""
@@ -13,23 +13,7 @@ PAUSED = f"(name) => ({VIEW})(name)?.is_paused === true"
 BUILT = f"(name) => ({VIEW})(name) != null"
 SCROLL_HEIGHT = "() => document.documentElement.scrollHeight"
 FIGURES = "window.Bokeh.documents.flatMap((d) => [...d.all_models]).filter((m) => m.type === 'Figure')"
-CSS_VARIABLES_SET = """() => {
-  const set = [];
-  for (const view of window.Bokeh.index.query((v) => v.visuals != null)) {
-    const style = getComputedStyle(view.el);
-    for (const visual of view.visuals) {
-      for (const attr of visual.attrs) {
-        const name = visual.css_prefix + attr.replaceAll("_", "-");
-        if (style.getPropertyValue(name) !== "") set.push(name);
-      }
-    }
-  }
-  return set;
-}"""
-"""Every CSS variable Bokeh would read a visual property from, that some stylesheet of the page sets."""
 BOX = "(el) => { const box = el.getBoundingClientRect(); return [box.width, box.height]; }"
-FONT_SIZES = """() => [...window.Bokeh.index.query((v) => v.model.type === "Figure")].map(
-  (view) => [parseFloat(getComputedStyle(view.el).fontSize), view.base_font_size])"""
 
 
 def _frames(page, count=3):
@@ -122,22 +106,4 @@ def test_a_plot_out_of_view_waits_and_paints_the_present_run_once_scrolled_in(br
     assert torques.screenshot() == shown
     page.evaluate(f"() => ({VIEW})('temperature').el.scrollIntoView({{block: 'start'}})")
     page.wait_for_function(f"() => ({PAUSED})('speeds')")
-    page.close()
-
-
-@pytest.mark.smoke
-@pytest.mark.parametrize("query", ["", "?present=1"])
-def test_no_stylesheet_sets_what_bokeh_would_draw_with_and_a_plots_font_size_holds(browser, server, query):
-    """The page has Bokeh skip its CSS variables and read a plot's font size once: both must be what
-    Bokeh would have read, in the normal and the presentation layout."""
-    page = browser.new_page(viewport=VIEWPORT)  # every plot in view: all built, once the energy plot is shown
-    page.set_default_timeout(20_000)
-    page.goto(server + query)
-    wait_for_data(page)
-    page.get_by_role("button", name="Energy plot", exact=True).click()
-    shown = page.evaluate(f"() => {FIGURES}.filter((figure) => figure.visible).map((figure) => figure.name)")
-    page.wait_for_function(f"(names) => names.every((name) => ({VIEW})(name)?.has_finished())", arg=shown)
-    assert page.evaluate(CSS_VARIABLES_SET) == []
-    sizes = page.evaluate(FONT_SIZES)
-    assert len(sizes) >= len(shown) >= 3 and all(css == cached for css, cached in sizes), sizes
     page.close()

@@ -1,7 +1,8 @@
 // @ts-check
 // Every change this page makes to BokehJS itself, in one place.  Each patch names the Bokeh versions it was
-// written and tested for, and what it saves as measured; on another version, or where its target is not
-// found, Bokeh's own behaviour stays and the console says so.  The patches act on every Bokeh view of the page,
+// written and tested for, and what it saves as measured (benchmarks/ab_browser.py against the page without it,
+// docs/performance.md); a patch whose saving does not show there is dropped.  On another version, or where its
+// target is not found, Bokeh's own behaviour stays and the console says so.  The patches act on every Bokeh view of the page,
 // Panel's widgets included, so each keeps Bokeh's result and spares only work.
 
 /** The Bokeh minor versions the patches were written and tested for (Panel 1.9 ships 3.9, 1.10-1.11 3.10). */
@@ -19,7 +20,8 @@ export const PATCHES = [
   {
     name: "a <style> is written only when its text changes",
     saves: "Bokeh's paint rewrote each renderer's <style>, mostly with the text it held; each rewrite made the " +
-      "next style read recompute the page's styles (with the next two patches: 30 ms of a change's 150)",
+      "next style read recompute the page's styles: a change redrawn 12 ms sooner (55 ms against 67, " +
+      "2026-12-21)",
     apply(load) {
       const sheet = load("core/dom")?.InlineStyleSheet?.prototype;
       if (!sheet?._update) return false;
@@ -32,56 +34,11 @@ export const PATCHES = [
   {
     name: "glyph renderers' empty elements are not positioned",
     saves: "each paint set the position of every glyph renderer's element, which draws nothing itself, " +
-      "invalidating the page's styles",
+      "invalidating the page's styles: a change redrawn 4 ms sooner (47 ms against 51, 2026-12-21)",
     apply(load) {
       const glyph = load("models/renderers/glyph_renderer")?.GlyphRendererView?.prototype;
       if (!glyph?.update_position) return false;
       glyph.update_position = () => {};
-      return true;
-    },
-  },
-  {
-    name: "no --bk- CSS variable is read",
-    saves: "every visual property was read from a CSS variable first (2,700 getComputedStyle reads a change); " +
-      "no stylesheet of this page sets one (a browser test reads them all), so the models' own values are drawn",
-    apply(load) {
-      const visual = load("core/visuals/visual")?.VisualProperties?.prototype;
-      if (!visual?._get_css_value) return false;
-      visual._get_css_value = () => "";
-      return true;
-    },
-  },
-  {
-    name: "a plot's font size is read once",
-    saves: "each paint read the plot's font size through getComputedStyle: its :host's fixed 13px",
-    apply(load) {
-      const plot = load("models/plots/plot_canvas")?.PlotView?.prototype;
-      const fontSize = plot && Object.getOwnPropertyDescriptor(plot, "base_font_size")?.get;
-      if (!fontSize) return false;
-      Object.defineProperty(plot, "base_font_size", {
-        configurable: true,
-        get() {
-          return (this.spareFontSize ??= fontSize.call(this));
-        },
-      });
-      return true;
-    },
-  },
-  {
-    name: "a renderer's row indices are kept while its rows are all drawn and their number holds",
-    saves: "Bokeh computed them again on each of the two signals that new data send: 0.3 ms a renderer, ten " +
-      "renderers a change",
-    apply(load) {
-      const view = load("models/sources/cds_view")?.CDSViewView?.prototype;
-      const compute = view?.compute_indices;
-      if (!compute) return false;
-      view.compute_indices = function () {
-        const {model} = this;
-        const rows = this.parent.data_source.get_value().get_length() ?? 1;
-        const indices = model.properties.indices.is_unset ? null : model.indices;
-        if (model.filter.type === "AllIndices" && indices?.size === rows && indices.count === rows) return;
-        compute.call(this);
-      };
       return true;
     },
   },
