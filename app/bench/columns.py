@@ -2,21 +2,11 @@
 plots a projector shows, and the run's events; the same for the figures (``plots.py``), the page and the
 tests."""
 
+from model.compare import COMPARED
 from model.schema import RPM
 
-PLOTTED = (
-    "time_s",
-    "motor_speed_rpm",
-    "pump_speed_rpm",
-    "turbine_speed_rpm",
-    "fluid_velocity_m_s",
-    "motor_torque_Nm",
-    "pump_torque_Nm",
-    "turbine_torque_Nm",
-    "brake_torque_Nm",
-    "oil_temperature_C",
-    "slip",
-)
+PLOTTED = ("time_s", *COMPARED, "slip")
+"""The columns the run plots draw: every channel a recording is compared on, and the slip."""
 ENERGY_SPLIT = (
     ("energy_brake_J", "figures.brake_work", "#8c564b"),
     ("energy_hydraulic_loss_J", "figures.hydraulic_loss", "#9467bd"),
