@@ -45,6 +45,18 @@ def send_to_page(component, message):
     component._send_msg(message)
 
 
+def page_urls(urls):
+    """Panel's bundled ``urls`` of an extension's files (a model's ``__javascript__`` or ``__css__``) as its page
+    links them: relative to the page, with the path prefix of the session's request (behind a proxy).
+
+    ``Resources.adjust_paths``: what Panel's page template applies to the same lists, public by its name but
+    not documented.
+    """
+    from panel.io.resources import Resources
+
+    return Resources(mode="server").adjust_paths(urls)
+
+
 def client_stream(session):
     """The Tornado ``IOStream`` under a ``bokeh.client`` session's websocket, e.g. to ``set_nodelay(True)``.
 

@@ -20,6 +20,7 @@ from .lessons.state import LessonSession
 from .lessons.view import LessonPanel
 from .measured.state import MeasuredSession
 from .measured.view import MeasuredPanel
+from .on_demand import session_extensions
 from .serving.collector import COLLECTOR
 from .widgets import Controls
 
@@ -48,7 +49,7 @@ class Dashboard(pn.viewable.Viewer):
         self.lesson = LessonSession(s)
         self.controls = Controls(state=s)
         self.bench = BenchView(state=s)
-        self.lesson_panel = LessonPanel(lesson=self.lesson, language=s.language)
+        self.lesson_panel = LessonPanel(lesson=self.lesson, language=s.language, need=self.bench.need)
         self.lesson.param.watch(self._on_phases, "phases")
         self.measured = MeasuredSession(bench=s)
         # Built on demand: most sessions never upload, and the card's widgets cost page time and memory.
@@ -135,8 +136,12 @@ class Dashboard(pn.viewable.Viewer):
             self.bench.show_phases(self.lesson.phases)
 
     def _show_measured_panel(self, *_):
-        self.measured_panel = MeasuredPanel(measured=self.measured, language=self.state.language)
-        self.measured_slot.objects = [self.measured_panel]
+        self.bench.need("filedropper", self._build_measured_panel)
+
+    def _build_measured_panel(self):
+        if self.measured_panel is None:  # a second click while the page loaded the upload's scripts
+            self.measured_panel = MeasuredPanel(measured=self.measured, language=self.state.language)
+            self.measured_slot.objects = [self.measured_panel]
 
     def _show_family_panel(self, *_):
         self.family_panel = FamilyPanel(families=self.families, language=self.state.language)
@@ -245,6 +250,7 @@ def create_app(max_sessions):
     Past ``max_sessions`` open sessions a page is told that the bench is full.
     """
     pn.config.exception_handler = report_failure
+    session_extensions()
     if len(_DASHBOARDS) >= max_sessions:
         language = (pn.state.session_args or {}).get("lang", [b"en"])[-1].decode("utf-8", "replace")
         return pn.pane.Markdown(

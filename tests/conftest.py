@@ -1,5 +1,6 @@
 import json
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -22,3 +23,11 @@ def reference_parameters():
 def read_reference(name):
     """A reference run of tests/data as a structured array."""
     return np.genfromtxt(DATA / f"reference_{name}.csv", delimiter=",", names=True)
+
+
+def page_loaded(dashboard):
+    """Answer what a Dashboard asked its page to load, as the page's loader does (``app/bench/js/loader.js``).
+
+    Without a page nothing answers, and the parts that need KaTeX or FilePond wait for them."""
+    for name in dashboard.bench.canvas.extensions:
+        dashboard.bench._on_request(SimpleNamespace(data={"kind": "loaded", "name": name}))

@@ -9,6 +9,7 @@ from bokeh.document import Document
 from bokeh.plotting import figure
 
 from app.dashboard import Dashboard
+from tests.conftest import page_loaded
 
 ASSETS = Path(__file__).resolve().parents[1] / "assets"
 
@@ -30,6 +31,7 @@ def test_dashboard_document_passes_bokehs_checks():
     dashboard = Dashboard()
     assert issues_of(dashboard) == []
     dashboard.open_measured.clicks += 1
+    page_loaded(dashboard)
     dashboard.measured.load("synthetic-braking.csv", (ASSETS / "synthetic-braking.csv").read_bytes())
     assert dashboard.measured.error == ""
     assert issues_of(dashboard) == []

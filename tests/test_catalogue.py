@@ -29,6 +29,7 @@ from model.parameters import parameter_names
 from model.scenario import ACTIONS
 from model.schema import COLUMN_NAMES
 from model.summary import SUMMARIES
+from tests.conftest import page_loaded
 
 ROOT = Path(__file__).resolve().parents[1]
 SAMPLE = ROOT / "assets" / "synthetic-braking.csv"
@@ -311,6 +312,7 @@ def test_a_language_added_by_one_file_is_offered_and_the_whole_dashboard_speaks_
     assert "fill" in dashboard.error.object and not _unwrapped_words(dashboard.error.object, {"'abc'"}), "the link"
     dashboard.open_measured.clicks += 1
     dashboard.open_families.clicks += 1
+    page_loaded(dashboard)
     families = dashboard.families
     families.pin()
     families.start_sweep("fill_percent", 50.0, 90.0, 2)
@@ -318,6 +320,7 @@ def test_a_language_added_by_one_file_is_offered_and_the_whole_dashboard_speaks_
     dashboard.measured.load(SAMPLE.name, SAMPLE.read_bytes())
     _finish(dashboard.measured)
     bench.lesson = "mode1"
+    page_loaded(dashboard)
     lesson.begin()
     _report_stop(bench)
     lesson.answer(0)
@@ -347,6 +350,7 @@ def test_a_language_added_by_one_file_words_every_message(pseudo):
     ]
     assert {warning.id for warning in warnings} >= {"run.relay_tripped", "run.plug_melted"}
     dashboard.open_measured.clicks += 1
+    page_loaded(dashboard)
     dashboard.measured.load("photo.png", b"\x89PNG\r\n\x1a\n\x00\x00")
     _finish(dashboard.measured)
     shown = [render(warning, pseudo) for warning in warnings] + [dashboard.measured_panel.error.object]

@@ -26,6 +26,8 @@ from ..i18n import message
 
 Status = Literal["ready", "playing", "paused", "finished"]
 Action = Literal["motor_on", "motor_off", "clutch_engage", "clutch_release", "brake_lock", "brake_release"]
+Extension = Literal["katex", "filedropper"]
+"""The Panel extensions a page loads only once a part of it needs them (``app/on_demand.py``)."""
 STATUSES = typing.get_args(Status)
 BENCH_ACTIONS = typing.get_args(Action)
 
@@ -93,7 +95,16 @@ class Held:
     id: int | None = None
 
 
-Request = Play | Pause | Reset | Finished | Act | Extend | Held
+@dataclasses.dataclass(frozen=True)
+class Loaded:
+    """The page loaded extension ``name``'s files, or ``failed`` at that URL (``BenchCanvas.extensions``)."""
+
+    kind: Literal["loaded"]
+    name: Extension
+    failed: str | None = None
+
+
+Request = Play | Pause | Reset | Finished | Act | Extend | Held | Loaded
 REQUESTS = {typing.get_args(cls.__annotations__["kind"])[0]: cls for cls in typing.get_args(Request)}
 
 
@@ -157,6 +168,14 @@ class RunDirective:
 
 
 @dataclasses.dataclass(frozen=True)
+class ExtensionFiles:
+    """What the page loads for an extension (``BenchCanvas.extensions``), in order: URLs as Panel writes them."""
+
+    scripts: list[str]
+    styles: list[str]
+
+
+@dataclasses.dataclass(frozen=True)
 class Tables:
     """The page's fixed tables (``BenchCanvas.tables``); their words the page says by key (``words``)."""
 
@@ -196,12 +215,20 @@ def _checked(field, value):
         elif kind is int:
             if isinstance(value, int) and not isinstance(value, bool):
                 return value
+        elif kind is str:
+            if isinstance(value, str):
+                return value
     raise ModelInputError(message("bench.request_bad_value", field=field.name, value=value, expected=_expected(hint)))
 
 
 def _expected(hint):
     """What a field of type ``hint`` takes, as a Message."""
-    words = {float: "bench.expected_number", int: "bench.expected_integer", type(None): "bench.expected_null"}
+    words = {
+        float: "bench.expected_number",
+        int: "bench.expected_integer",
+        str: "bench.expected_text",
+        type(None): "bench.expected_null",
+    }
     allowed = typing.get_args(hint) if isinstance(hint, types.UnionType) else (hint,)
     each = [
         message("bench.expected_choice", choices=", ".join(typing.get_args(kind)))
@@ -230,7 +257,7 @@ def parse_request(data):
 
 # --- the same, for TypeScript --------------------------------------------------------------------------
 
-_ALIASES = {Status: "Status", Action: "Action"}
+_ALIASES = {Status: "Status", Action: "Action", Extension: "Extension"}
 
 
 def _typescript(hint):
@@ -263,7 +290,7 @@ def typescript():
     for hint, name in _ALIASES.items():
         lines.append(f"export type {name} = " + " | ".join(f'"{arg}"' for arg in typing.get_args(hint)) + ";")
     lines.append("")
-    for cls in (*typing.get_args(Request), *typing.get_args(Command), RunDirective, Tables):
+    for cls in (*typing.get_args(Request), *typing.get_args(Command), RunDirective, ExtensionFiles, Tables):
         lines += [*_interface(cls), ""]
     lines.append("export type Request = " + " | ".join(cls.__name__ for cls in typing.get_args(Request)) + ";")
     lines.append("export type Command = " + " | ".join(cls.__name__ for cls in typing.get_args(Command)) + ";")

@@ -20,6 +20,7 @@ from .. import asset
 from ..compat import send_to_page, sent_together
 from ..i18n import catalogue, template
 from ..inputs import BY_KEY
+from ..on_demand import OnDemand
 from . import protocol
 from .columns import BENCH_STATE, PLOTTED, PRESENTED, PRESENTED_ELSE, SENT, event_data, run_data
 from .plots import figures_spec
@@ -58,6 +59,7 @@ class BenchCanvas(JSComponent):
     present = param.List(default=[], doc="The plots a projector shows: large fonts, thick lines; empty: off.")
     phases = param.Dict(default={"start_s": [], "end_s": [], "label": []}, doc="A lesson's phases, shaded.")
     words = param.Dict(default={}, doc="The page's words in its language, by catalogue key (page_words).")
+    extensions = param.Dict(default={}, doc="What the page is to load, by extension (protocol.ExtensionFiles).")
 
     # The sources (js/), bundled by esbuild into one module that the page imports by URL (and caches) instead
     # of compiling it on every load; `npm run build` writes it, and a test keeps it equal to its sources.
@@ -93,6 +95,7 @@ class BenchView(pn.viewable.Viewer):
             ),
             sizing_mode="stretch_width",
         )
+        self.on_demand = OnDemand(publish=self._publish_extensions, fail=self._fail)
         self._characteristic_key = None
         self._characteristic_names = ()
         self.canvas.on_msg(self._on_request)
@@ -176,6 +179,16 @@ class BenchView(pn.viewable.Viewer):
         """Overlay a measured recording (schema columns, aligned), or clear it with None."""
         self.canvas.measured.data = run_data(columns, columns=PLOTTED)
 
+    def need(self, extension, then):
+        """Run ``then()`` once the page has loaded ``extension`` (``protocol.Extension``), now if it has."""
+        self.on_demand.need(extension, then)
+
+    def _publish_extensions(self, extensions):
+        self.canvas.extensions = extensions
+
+    def _fail(self, error):
+        self.state.error = error
+
     def _on_request(self, event):
         data = event.data
         with sent_together():
@@ -205,6 +218,8 @@ class BenchView(pn.viewable.Viewer):
                 s.extend(time)
             case protocol.Held(status=status, time=time):
                 s.held(status, time)
+            case protocol.Loaded(name=name, failed=failed):
+                self.on_demand.loaded(name, failed)
 
     def __panel__(self):
         return self.canvas

@@ -6,9 +6,6 @@ import param
 from ..i18n import word
 from .state import NO_LESSON, LessonSession, to_html
 
-# KaTeX's script must be on the page before a lesson's text asks for it (Panel bundles it: it works offline).
-pn.extension("katex")
-
 
 def rich_text(text):
     """A lesson's Markdown with its LaTeX, rendered by KaTeX in the browser."""
@@ -22,6 +19,10 @@ class LessonPanel(pn.viewable.Viewer):
 
     lesson = param.ClassSelector(class_=LessonSession)
     language = param.String(default="en")
+    need = param.Callable(
+        default=lambda extension, then: then(),
+        doc="need(extension, then): then() once the page has loaded the extension (BenchView.need).",
+    )
 
     def __init__(self, **params):
         super().__init__(**params)
@@ -37,6 +38,11 @@ class LessonPanel(pn.viewable.Viewer):
         self.action = None
         self.lesson.param.watch(self.render, ["stage", "step", "choice"])
         self.param.watch(self.render, "language")
+        self.render()
+
+    def _build_then_render(self):
+        if self.action is None:  # a change of the lesson while the page loaded KaTeX asked again
+            self._build()
         self.render()
 
     def _build(self):
@@ -84,7 +90,9 @@ class LessonPanel(pn.viewable.Viewer):
         if not self.body.visible:
             return
         if self.action is None:
-            self._build()
+            # KaTeX's script is loaded on a page when its first lesson starts (app/on_demand.py).
+            self.need("katex", self._build_then_render)
+            return
         say = lambda key, **values: word(key, language, **values)  # noqa: E731
         steps = len(lesson.steps)
         shown = {"header", "text", "action"}

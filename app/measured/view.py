@@ -11,9 +11,6 @@ from ..i18n import render, word
 from ..widgets import number_input
 from .state import MeasuredSession
 
-# The upload widget is built only when a user opens the measured-data card, so its script must be on every page.
-pn.extension("filedropper")
-
 
 class MeasuredPanel(pn.viewable.Viewer):
     """Upload a recording, map its columns, align it, read the metrics, fit the model to it."""

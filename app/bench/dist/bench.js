@@ -1,3 +1,62 @@
+// app/bench/js/loader.js
+var Loader = class {
+  /**
+   * @param {Document} doc  where the scripts and styles go (its head)
+   * @param {(request: Loaded) => void} send  tells the server
+   */
+  constructor(doc, send) {
+    this.doc = doc;
+    this.send = send;
+    this.started = /* @__PURE__ */ new Set();
+  }
+  /**
+   * Load each extension of `extensions` not loaded or loading yet.  One that fails may be asked for again.
+   * @param {Record<string, ExtensionFiles>} extensions
+   */
+  want(extensions) {
+    for (const [name, files] of Object.entries(extensions)) {
+      if (this.started.has(name)) continue;
+      this.started.add(name);
+      this.load(files).then(
+        () => this.send({ kind: "loaded", name: (
+          /** @type {Loaded["name"]} */
+          name
+        ), failed: null }),
+        (url) => {
+          this.started.delete(name);
+          this.send({ kind: "loaded", name: (
+            /** @type {Loaded["name"]} */
+            name
+          ), failed: url });
+        }
+      );
+    }
+  }
+  /**
+   * Resolves once every file is in; rejects with the URL of the first that is not.
+   * @param {ExtensionFiles} files
+   */
+  async load({ scripts, styles }) {
+    await Promise.all(styles.map((url) => this.add("link", { rel: "stylesheet", href: url }, url)));
+    for (const url of scripts) await this.add("script", { src: url }, url);
+  }
+  /**
+   * @param {"link" | "script"} tag
+   * @param {Record<string, string>} attributes
+   * @param {string} url
+   * @returns {Promise<void>}
+   */
+  add(tag, attributes, url) {
+    return new Promise((resolve, reject) => {
+      const element2 = this.doc.createElement(tag);
+      for (const [name, value] of Object.entries(attributes)) element2.setAttribute(name, value);
+      element2.addEventListener("load", () => resolve());
+      element2.addEventListener("error", () => reject(url));
+      this.doc.head.append(element2);
+    });
+  }
+};
+
 // app/bench/js/buffers.js
 var EPS = 1e-9;
 var NO_ROWS = new Float64Array(0);
@@ -1298,6 +1357,9 @@ applyPatches(window.Bokeh);
 async function render({ model, el }) {
   const player = new Player(model, model.speed);
   const page = new BenchPage(model, el, player);
+  const loader = new Loader(document, (request) => model.send_msg(request));
+  loader.want(model.extensions);
+  model.on("extensions", () => loader.want(model.extensions));
   model.on("msg:custom", (command) => player.onCommand(command));
   model.on("directive", () => queueMicrotask(() => page.takeRun()));
   model.on("speed", () => player.setSpeed(model.speed));

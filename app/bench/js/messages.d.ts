@@ -2,6 +2,7 @@
 
 export type Status = "ready" | "playing" | "paused" | "finished";
 export type Action = "motor_on" | "motor_off" | "clutch_engage" | "clutch_release" | "brake_lock" | "brake_release";
+export type Extension = "katex" | "filedropper";
 
 /** The page plays from ``time`` [s]. */
 export interface Play {
@@ -49,6 +50,13 @@ export interface Held {
   id?: number | null;
 }
 
+/** The page loaded extension ``name``'s files, or ``failed`` at that URL (``BenchCanvas.extensions``). */
+export interface Loaded {
+  kind: "loaded";
+  name: Extension;
+  failed?: string | null;
+}
+
 /** Hold the reveal where it is and tell the time (``Held``): changes wait to act there. */
 export interface Hold {
   kind: "hold";
@@ -85,11 +93,17 @@ export interface RunDirective {
   initial: Record<string, number>;
 }
 
+/** What the page loads for an extension (``BenchCanvas.extensions``), in order: URLs as Panel writes them. */
+export interface ExtensionFiles {
+  scripts: string[];
+  styles: string[];
+}
+
 /** The page's fixed tables (``BenchCanvas.tables``); their words the page says by key (``words``). */
 export interface Tables {
   actions: Action[];
   columns: string[];
 }
 
-export type Request = Play | Pause | Reset | Finished | Act | Extend | Held;
+export type Request = Play | Pause | Reset | Finished | Act | Extend | Held | Loaded;
 export type Command = Hold | Cue | Answered;
