@@ -57,6 +57,15 @@ def page_urls(urls):
     return Resources(mode="server").adjust_paths(urls)
 
 
+def loads_its_own_files(model):
+    """Whether the Bokeh ``model`` of a Panel extension loads its scripts and styles itself when it renders.
+
+    Panel 1.11 gives such models an ``external_resources`` property, which its page script resolves as the
+    component renders; Panel 1.9 has neither the property nor the loading.
+    """
+    return "external_resources" in model.properties()
+
+
 def client_stream(session):
     """The Tornado ``IOStream`` under a ``bokeh.client`` session's websocket, e.g. to ``set_nodelay(True)``.
 

@@ -12,7 +12,7 @@ from panel.models.file_dropper import FileDropper
 from panel.models.katex import KaTeX
 
 from .bench import protocol
-from .compat import page_urls
+from .compat import loads_its_own_files, page_urls
 from .i18n import message
 
 MODELS = {"katex": KaTeX, "filedropper": FileDropper}
@@ -28,8 +28,11 @@ def session_extensions():
 
 
 def extension_files(name):
-    """The scripts and styles of extension ``name`` as Panel links them into a page (``protocol.ExtensionFiles``)."""
+    """The scripts and styles of extension ``name`` as Panel links them into a page (``protocol.ExtensionFiles``);
+    None where its model loads them itself as it renders (Panel 1.11)."""
     model = MODELS[name]
+    if loads_its_own_files(model):
+        return None
     return protocol.ExtensionFiles(scripts=page_urls(model.__javascript__), styles=page_urls(model.__css__))
 
 
@@ -47,6 +50,8 @@ class OnDemand:
 
     def need(self, name, then):
         """Run ``then()`` once extension ``name`` is loaded in the page: now, if it is."""
+        if name not in self._loaded and extension_files(name) is None:
+            self._declare(name)
         if name in self._loaded:
             then()
             return
@@ -61,14 +66,16 @@ class OnDemand:
             self._publish_wanted()
             self._fail(message("bench.extension_failed", url=failed))
             return
-        self._loaded.add(name)
-        # The session's own record: else Panel warns, as its models join the page, that it was not declared.
-        pn.extension(name)
+        self._declare(name)
         self._publish_wanted()
         for then in waiting:
             then()
 
+    def _declare(self, name):
+        self._loaded.add(name)
+        # The session's own record: else Panel warns, as its models join the page, that it was not declared.
+        pn.extension(name)
+
     def _publish_wanted(self):
-        self._publish(
-            {name: protocol.as_message(extension_files(name)) for name in sorted({*self._loaded, *self._waiting})}
-        )
+        wanted = {name: extension_files(name) for name in sorted({*self._loaded, *self._waiting})}
+        self._publish({name: protocol.as_message(files) for name, files in wanted.items() if files is not None})

@@ -2,6 +2,7 @@
 and the public replacements of the names given up still do the same."""
 
 import asyncio
+import importlib
 import inspect
 import shutil
 import socket
@@ -24,6 +25,7 @@ from app.compat import (
     answer_after,
     certificates_unchecked,
     client_stream,
+    loads_its_own_files,
     run_until_closed,
     send_to_page,
     sent_together,
@@ -168,3 +170,15 @@ def test_client_stream_and_run_until_closed_drive_a_session(tls_url):
     assert time.monotonic() - start >= 0.5, "it ran until the session closed"
     assert not session.connected
     assert int(count.text) > first, "the server's changes were handled meanwhile"
+
+
+EXTENSION_MODELS = [("panel.models.katex", "KaTeX"), ("panel.models.file_dropper", "FileDropper")]
+
+
+@pytest.mark.parametrize("module, name", EXTENSION_MODELS)
+def test_an_extension_model_loads_its_own_files_or_declares_them_for_the_page(module, name):
+    model = getattr(importlib.import_module(module), name)
+    if loads_its_own_files(model):
+        assert model().external_resources, "a model that loads its own files says which"
+    else:
+        assert model.__javascript__ and not hasattr(model(), "external_resources")

@@ -9,8 +9,9 @@ import typing
 import pytest
 
 from app.bench import protocol
+from app.compat import loads_its_own_files
 from app.i18n import render
-from app.on_demand import OnDemand, extension_files
+from app.on_demand import MODELS, OnDemand, extension_files
 from model import ModelInputError
 
 PAGE_FILES = """
@@ -38,6 +39,9 @@ def page_files(*extensions):
 @pytest.mark.smoke
 @pytest.mark.parametrize("name", typing.get_args(protocol.Extension))
 def test_an_extension_loaded_on_demand_is_the_files_panel_links_into_a_page_declaring_it(name):
+    if loads_its_own_files(MODELS[name]):
+        assert extension_files(name) is None
+        pytest.skip(f"this Panel's {name} loads its files itself as it renders")
     without, declared = page_files(), page_files(name)
     files = extension_files(name)
     assert files.scripts, "an extension with no script would load nothing"
