@@ -34,23 +34,28 @@ _DASHBOARDS = weakref.WeakKeyDictionary()
 ALIVE = weakref.WeakSet()
 """Every Dashboard not yet freed, closed or not: /status counts them, so that a leak shows."""
 URL_FIELDS = {spec.key: spec.link_key for spec in INPUTS}
+SEED_KEY = "seed"
+"""The link's key that fixes the order of the lessons' choices (a class shares one; a test fixes it)."""
 
 
 class Dashboard(pn.viewable.Viewer):
     """The whole page: the server computes each run once, the browser plays it."""
 
     state = param.ClassSelector(class_=BenchSession)
+    lesson_seed = param.Integer(default=None, allow_None=True, doc="Shuffles the lessons' choices (None: at random).")
 
     def __init__(self, **params):
         params.setdefault("state", BenchSession())
         super().__init__(**params)
         s = self.state
         # Before the bench's view: a lesson in the link sets its mode, and the view then publishes one run.
-        self.lesson = LessonSession(s)
+        self.lesson = LessonSession(s, seed=self.lesson_seed)
         self.controls = Controls(state=s)
         self.bench = BenchView(state=s)
         self.lesson_panel = LessonPanel(lesson=self.lesson, language=s.language, need=self.bench.need)
         self.lesson.param.watch(self._on_phases, "phases")
+        self.lesson.param.watch(self._on_limit, "limit")
+        self.bench.set_limit(self.lesson.limit)
         self.measured = MeasuredSession(bench=s)
         # Built on demand: most sessions never upload, and the card's widgets cost page time and memory.
         self.open_measured = pn.widgets.Button(label=word("dashboard.open_measured", s.language), color="light")
@@ -130,6 +135,10 @@ class Dashboard(pn.viewable.Viewer):
         for panel in (self.measured_panel, self.family_panel):
             if panel is not None:
                 panel.language = language
+
+    def _on_limit(self, *_):
+        with sent_together():
+            self.bench.set_limit(self.lesson.limit)
 
     def _on_phases(self, *_):
         with sent_together():
@@ -263,7 +272,13 @@ def create_app(max_sessions):
         for key, values in (pn.state.session_args or {}).items()
         if key in fields and values
     }
-    dashboard = Dashboard(state=BenchSession.from_link(link, names=URL_FIELDS))
+    seed = (pn.state.session_args or {}).get(SEED_KEY, [b""])[-1].decode("utf-8", "replace")
+    dashboard = Dashboard(
+        state=BenchSession.from_link(link, names=URL_FIELDS),
+        lesson_seed=int(seed) if seed.isdigit() and len(seed) <= 9 else None,
+    )
+    if seed and dashboard.lesson_seed is None:
+        dashboard.state.error = message("dashboard.bad_seed", value=seed)
     document = pn.state.curdoc
     _DASHBOARDS[document] = dashboard
     ALIVE.add(dashboard)

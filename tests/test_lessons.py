@@ -174,3 +174,77 @@ def test_the_shaded_phases_follow_the_language():
     assert dashboard.bench.canvas.phases["label"] == ["Linear increase"]
     bench.language = "fr"
     assert dashboard.bench.canvas.phases["label"] == ["Croissance linéaire"]
+
+
+def test_a_lesson_never_lets_the_page_reveal_past_its_open_question():
+    bench = BenchSession()
+    session = LessonSession(bench, seed=1)
+    bench.lesson = "mode2"
+    lesson = session.lesson
+    # The intro shows the bench at t = 0: the finished run would answer the questions.
+    assert (bench.status, bench.time, session.limit) == ("ready", 0.0, 0.0)
+    limits = [session.limit]
+    session.begin()
+    for number, step in enumerate(lesson.steps):
+        limits.append(session.limit)
+        _report_stop(bench)
+        assert session.stage == "question" and session.limit == step.start == bench.time
+        session.skip() if number == 1 else session.answer(step.answer)
+        assert session.limit == step.start, "answered, the phase waits for Continue"
+        session.go_on()
+        limits.append(session.limit)
+        _report_stop(bench)
+        assert session.stage == "explained" and session.limit == step.end
+        session.go_on()
+    limits.append(session.limit)
+    _report_stop(bench)
+    assert session.stage == "done" and session.limit is None
+    first, second = lesson.steps[:2]
+    assert limits[:4] == [0.0, first.start, first.end, second.start], "playing, to the next stop and no further"
+    assert (session.right, session.skipped) == (len(lesson.steps) - 1, 1)
+
+
+def test_a_skipped_question_is_counted_and_its_phase_still_shown():
+    bench = BenchSession()
+    session = LessonSession(bench)
+    bench.lesson = "mode2"
+    session.begin()
+    _report_stop(bench)
+    session.skip()
+    assert (session.stage, session.choice, session.passed, session.skipped, session.right) == (
+        "answered",
+        None,
+        True,
+        1,
+        0,
+    )
+    session.go_on()
+    _report_stop(bench)
+    assert session.stage == "explained" and session.phases[-1]["end_s"] == session.current.end
+    session.go_on()
+    assert not session.passed, "the next question is not skipped"
+    session.skip()
+    session.skip()
+    assert session.skipped == 2
+
+
+def test_each_steps_choices_are_shuffled_by_the_seed_alike_in_every_language():
+    bench = BenchSession()
+    orders = {}
+    for seed in range(40):
+        session = LessonSession(bench, seed=seed)
+        bench.lesson = "mode2"
+        orders[seed] = [tuple(session.choice_order(step)) for step in range(len(session.lesson.steps))]
+        assert orders[seed] == [tuple(LessonSession(bench, seed=seed).choice_order(s)) for s in range(3)]
+        for step, order in enumerate(orders[seed]):
+            assert sorted(order) == list(range(len(session.lesson.steps[step].choices)))
+        bench.lesson = "none"
+    firsts = [order[0] for seeded in orders.values() for order in seeded]
+    # Each choice comes first in about a third of the 120 steps offered (three choices each).
+    assert all(25 <= firsts.count(index) <= 55 for index in range(3)), firsts
+    assert len({tuple(seeded) for seeded in orders.values()}) > 30
+
+
+def test_the_lesson_files_do_not_put_the_right_answer_first_in_most_steps():
+    answers = [step.answer for lesson in lessons() for step in lesson.steps]
+    assert answers.count(0) <= len(answers) / 2, answers

@@ -308,6 +308,12 @@ class BenchSession(_Inputs):
         else:
             self._set_status("ready")
 
+    def show_from_start(self):
+        """The run not played yet: the page shows the bench at t = 0 (a lesson's intro)."""
+        self._user_events = []
+        self.time = 0.0
+        self._recompute(keep_ghost=False, status="ready", time=0.0)
+
     def act(self, action, time):
         """A bench action (motor, clutch, brake) at playback time ``time``."""
         if action not in BENCH_ACTIONS:

@@ -59,6 +59,7 @@ class BenchCanvas(JSComponent):
     present = param.List(default=[], doc="The plots a projector shows: large fonts, thick lines; empty: off.")
     phases = param.Dict(default={"start_s": [], "end_s": [], "label": []}, doc="A lesson's phases, shaded.")
     words = param.Dict(default={}, doc="The page's words in its language, by catalogue key (page_words).")
+    limit = param.Number(default=None, allow_None=True, doc="A lesson's: the run is not revealed past it [s].")
     extensions = param.Dict(default={}, doc="What the page is to load, by extension (protocol.ExtensionFiles).")
 
     # The sources (js/), bundled by esbuild into one module that the page imports by URL (and caches) instead
@@ -155,6 +156,10 @@ class BenchView(pn.viewable.Viewer):
         # The names first: the page redraws the characteristic's title when its words change.
         self.canvas.directive = {**self.canvas.directive, "characteristic_names": self._named_characteristics()}
         self.canvas.words = page_words(self.state.language)
+
+    def set_limit(self, limit):
+        """Reveal the run no further than ``limit`` [s] (a lesson's open question; None: to the end)."""
+        self.canvas.limit = limit
 
     def show_phases(self, phases):
         """Shade a lesson's ``phases`` ({start_s, end_s, label: {language: text}}) on the run's plots."""

@@ -34,6 +34,7 @@ import dataclasses
 import functools
 import html
 import re
+import secrets
 import tomllib
 
 import numpy as np
@@ -225,15 +226,29 @@ class LessonSession(param.Parameterized):
     step = param.Integer(default=0, doc="The step on show.")
     choice = param.Integer(default=None, allow_None=True, doc="The student's prediction for the step on show.")
     right = param.Integer(default=0, doc="How many predictions were right so far.")
+    skipped = param.Integer(default=0, doc="How many questions were skipped so far.")
+    passed = param.Boolean(default=False, doc="The question on show was skipped, not answered.")
+    limit = param.Number(
+        default=None,
+        allow_None=True,
+        doc="How far [s] the page may reveal the run now: not past the question open or next (None: to the end).",
+    )
     phases = param.List(default=[], doc="The phases explained so far: {start_s, end_s, label: {language: text}}.")
+
+    seed = param.Integer(
+        default=None, allow_None=True, doc="Shuffles each step's choices (None: an order of its own per session)."
+    )
 
     def __init__(self, bench, **params):
         super().__init__(**params)
+        if self.seed is None:
+            self.seed = secrets.randbits(32)
         self.bench = bench
         self._target = None
         bench.param.watch(self._on_lesson, "lesson")
         bench.param.watch(self._on_mode, "mode")
         bench.param.watch(self._on_status, "status")
+        self.param.watch(self._set_limit, ["stage", "step"])
         self._on_lesson()
 
     @property
@@ -247,12 +262,28 @@ class LessonSession(param.Parameterized):
     def _on_lesson(self, *_):
         lesson = self.lesson
         self._target = None
-        self.param.update(stage="off" if lesson is None else "intro", step=0, choice=None, right=0, phases=[])
+        self.param.update(
+            stage="off" if lesson is None else "intro", step=0, choice=None, right=0, skipped=0, passed=False, phases=[]
+        )
         if lesson is None:
             return
         self.bench.set_up(lesson.mode, **lesson.settings)
-        if self.bench.user_actions:
-            self.bench.reset()
+        # The intro shows the bench at t = 0, not the finished run: that would answer the questions.
+        self.bench.show_from_start()
+
+    def _set_limit(self, *_):
+        stage = self.stage
+        if stage in ("off", "done"):
+            limit = None
+        elif stage == "intro":
+            limit = 0.0
+        elif stage in ("question", "answered"):
+            limit = self.current.start
+        elif stage == "explained":
+            limit = self.current.end
+        else:
+            limit = self._target
+        self.limit = limit
 
     def _on_mode(self, *_):
         # Choosing another mode leaves the lesson.
@@ -267,6 +298,18 @@ class LessonSession(param.Parameterized):
     def begin(self):
         if self.stage == "intro":
             self._play_to(self.current.start, from_start=True)
+
+    def choice_order(self, step=None):
+        """The order the choices of ``step`` (the one on show) are offered in: indices into its ``choices``,
+        shuffled by ``seed``, the same in every language."""
+        step = self.step if step is None else step
+        count = len(self.lesson.steps[step].choices)
+        return [int(index) for index in np.random.default_rng([self.seed, step]).permutation(count)]
+
+    def skip(self):
+        """Go on without a prediction: counted as skipped, the phase then shown as if answered."""
+        if self.stage == "question":
+            self.param.update(stage="answered", choice=None, passed=True, skipped=self.skipped + 1)
 
     def answer(self, index):
         if self.stage != "question" or not 0 <= index < len(self.current.choices):
@@ -285,7 +328,7 @@ class LessonSession(param.Parameterized):
             there = self.bench.time >= start - ARRIVED
             # One update, so that no view sees the next step with the last one's stage.
             self._target = None if there else start
-            self.param.update(step=self.step + 1, choice=None, stage="question" if there else "playing")
+            self.param.update(step=self.step + 1, choice=None, passed=False, stage="question" if there else "playing")
             if not there:
                 self.bench.play_until(start)
 

@@ -54,6 +54,8 @@ class LessonPanel(pn.viewable.Viewer):
             options=[], value=None, orientation="vertical", color="default", variant="outline", margin=margin
         )
         self.choices.param.watch(self._on_choice, "value")
+        self.skip = pn.widgets.Button(label="", color="light", margin=margin)
+        self.skip.on_click(lambda _: self.lesson.skip())
         self.note = pn.pane.Markdown("", margin=margin)
         self.verdict = pn.pane.Alert("", margin=margin)
         self.explanation = rich_text("")
@@ -63,6 +65,7 @@ class LessonPanel(pn.viewable.Viewer):
             pn.Row(self.title, self.header),
             self.text,
             self.choices,
+            self.skip,
             self.note,
             self.verdict,
             self.explanation,
@@ -72,7 +75,7 @@ class LessonPanel(pn.viewable.Viewer):
     def _on_choice(self, event):
         session = self.lesson
         if session.stage == "question" and event.new is not None:
-            session.answer(list(self.choices.options).index(event.new))
+            session.answer(session.choice_order()[list(self.choices.options).index(event.new)])
 
     def _on_action(self, _):
         session = self.lesson
@@ -102,7 +105,8 @@ class LessonPanel(pn.viewable.Viewer):
             self.action.label = say("lesson.begin")
             shown -= {"header"}
         elif stage == "done":
-            self.header.object = say("lesson.done", right=session.right, steps=steps)
+            done = "lesson.done_skipped" if session.skipped else "lesson.done"
+            self.header.object = say(done, right=session.right, steps=steps, skipped=session.skipped)
             self.action.label = say("lesson.close")
             shown -= {"text"}
         else:
@@ -114,7 +118,8 @@ class LessonPanel(pn.viewable.Viewer):
             self.text.object = to_html(step.question[language])
             self.action.label = say("lesson.continue")
             shown = {"header", "action"} | self._step(session, step, stage, say)
-        for name in ("header", "text", "choices", "note", "verdict", "explanation", "action"):
+        self.skip.label = say("lesson.skip")
+        for name in ("header", "text", "choices", "skip", "note", "verdict", "explanation", "action"):
             getattr(self, name).visible = name in shown
         self.action.disabled = stage in ("playing", "question")
 
@@ -123,11 +128,17 @@ class LessonPanel(pn.viewable.Viewer):
         language = self.language
         labels = [choice[language] for choice in step.choices]
         chosen = None if session.choice is None else labels[session.choice]
-        self.choices.param.update(options=labels, value=chosen, disabled=stage != "question")
+        offered = [labels[index] for index in session.choice_order()]
+        self.choices.param.update(options=offered, value=chosen, disabled=stage != "question")
         if stage == "question":
             self.note.object = say("lesson.predict")
-            return {"text", "choices", "note"}
+            return {"text", "choices", "skip", "note"}
         if stage in ("answered", "playing"):
+            if session.passed:
+                self.note.object = say("lesson.skipped_note") + (
+                    "  \n" + say("lesson.playing") if stage == "playing" else ""
+                )
+                return {"text", "choices", "note"}
             if chosen is None:  # on the way to the question, which it does not tell yet
                 self.note.object = say("lesson.playing")
                 return {"note"}
@@ -136,9 +147,10 @@ class LessonPanel(pn.viewable.Viewer):
             )
             return {"text", "choices", "note"}
         right = session.choice == step.answer
+        verdict = "lesson.skipped" if session.passed else "lesson.right" if right else "lesson.wrong"
         self.verdict.param.update(
-            object=say("lesson.right" if right else "lesson.wrong", answer=labels[step.answer]),
-            alert_type="success" if right else "warning",
+            object=say(verdict, answer=labels[step.answer]),
+            alert_type="info" if session.passed else "success" if right else "warning",
         )
         self.explanation.object = to_html(step.text[language])
         return {"text", "choices", "verdict", "explanation"}

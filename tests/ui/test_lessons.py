@@ -4,7 +4,8 @@ import re
 
 from playwright.sync_api import expect
 
-from app.lessons.state import by_name
+from app.bench.state import BenchSession
+from app.lessons.state import LessonSession, by_name
 from tests.ui.conftest import column, named, wait_for_data
 
 LESSON = "mode2"
@@ -69,3 +70,37 @@ def test_space_plays_and_pauses_unless_a_control_has_the_focus(dashboard):
     box.press(" ")
     dashboard.wait_for_timeout(300)
     assert clock.inner_text().startswith("Paused")
+
+
+def test_a_lesson_shows_nothing_past_its_open_question_whatever_the_page_is_asked(page, server):
+    page.set_default_timeout(20_000)
+    page.goto(f"{server}?lesson=mode2&speed=4&seed=7")
+    wait_for_data(page)
+    lesson, panel = by_name("mode2"), page.locator(".bench-lesson")
+    panel.get_by_text(lesson.title["en"]).wait_for()
+    assert column(page, "time_s")[-1] <= 1e-9, "the intro shows the bench at t = 0, not the finished run"
+    notice = page.locator(".bench-notice")
+    page.get_by_role("button", name="Play", exact=True).click()
+    expect(notice).to_contain_text("The lesson waits for your prediction")
+    panel.get_by_role("button", name="Begin").click()
+    panel.get_by_text("Predict, then press Continue").wait_for()
+    start = lesson.steps[0].start
+    page.locator(".bench-clock").click()  # the page, not a control, has the focus: Space is the page's
+    page.keyboard.press("Space")
+    page.get_by_role("button", name="Play", exact=True).click()
+    expect(page.get_by_role("button", name="Brake lock")).to_be_disabled()
+    page.wait_for_timeout(1000)  # at 4× real time, 4 s of the run had the page played
+    assert column(page, "time_s")[-1] <= start + 1e-9
+    assert f"t = {start:.2f} s" in page.locator(".bench-clock").inner_text()
+    # The choices in the order the seed gives, kept when the language changes.
+    order = LessonSession(BenchSession(lesson="mode2"), seed=7).choice_order(0)
+    buttons = panel.locator(".bk-btn-group").first.locator("button")  # the choices, above Skip and Continue
+    assert buttons.all_inner_texts() == [lesson.steps[0].choices[index]["en"] for index in order]
+    page.get_by_role("button", name="Français").click()
+    expect(buttons.first).to_have_text(lesson.steps[0].choices[order[0]]["fr"])
+    assert buttons.all_inner_texts() == [lesson.steps[0].choices[index]["fr"] for index in order]
+    panel.get_by_role("button", name="Passer cette question").click()
+    panel.get_by_role("button", name="Continuer").click()
+    answer = lesson.steps[0].choices[lesson.steps[0].answer]["fr"]
+    expect(panel.get_by_text(f"Question passée. Le banc montre : {answer}")).to_be_visible()
+    assert column(page, "time_s")[-1] >= lesson.steps[0].end - 0.011

@@ -170,6 +170,9 @@ var STYLE = `
   .bench-bar button.bench { background: #1565c0; color: #fff; border-color: #1565c0; }
   .bench-bar button[aria-pressed="true"] { background: #555; color: #fff; }
   .bench-clock { margin-left: 8px; }
+  .bench-notice { margin: 2px 0; color: #8a4b00; font-weight: bold; }
+  .bench-notice:empty { display: none; }
+  .bench-bar button:disabled { opacity: 0.5; cursor: not-allowed; }
   .bench-status { margin: 2px 0 6px 0; color: #333; }
   .presenting .bench-status, .presenting .bench-clock { font-size: 20px; color: #000; }
   .presenting .bench-bar button { font-size: 18px; padding: 6px 12px; }
@@ -223,11 +226,13 @@ var Controls = class {
     this.benchGroup = bench;
     this.schematic = element("div", "bench-schematic");
     this.schematic.innerHTML = schematic;
+    this.notice = element("p", "bench-notice");
+    this.notice.setAttribute("role", "status");
     this.statusLine = element("p", "bench-status");
     this.statusLine.setAttribute("aria-live", "polite");
     this.powerLine = element("p", "bench-status bench-power");
     this.plots = element("div", "bench-plots");
-    el.append(style, playback, bench, this.schematic, this.statusLine, this.powerLine, this.plots);
+    el.append(style, playback, bench, this.notice, this.schematic, this.statusLine, this.powerLine, this.plots);
     this.shownClock = null;
     this.relabel(say);
   }
@@ -238,6 +243,17 @@ var Controls = class {
   relabel(say) {
     this.benchGroup.setAttribute("aria-label", say("page.bench"));
     this.shownClock = null;
+  }
+  /**
+   * A lesson's question is open: the bench buttons wait for it; or it is answered (false).
+   * @param {boolean} waiting
+   */
+  lessonWaits(waiting) {
+    for (const button of this.benchGroup.querySelectorAll("button")) button.disabled = waiting;
+  }
+  /** @param {string} text  what the page says of what it refused ("": nothing) */
+  showNotice(text) {
+    this.notice.textContent = text;
   }
   get energyShown() {
     return this.energyButton.getAttribute("aria-pressed") === "true";
@@ -891,6 +907,7 @@ var BenchPage = class {
     this.showPhases();
     this.player.stage = this;
     this.takeRun();
+    this.setLimit(this.model.limit);
     this.setUnits();
     this.setPresentation();
     await this.rows.build(this.controls.plots);
@@ -1006,6 +1023,18 @@ var BenchPage = class {
   }
   drawLegends() {
     drawLegends(this.figures.legends, this.figures.named, this.model.present.length > 0 ? 18 : 12);
+  }
+  /**
+   * A lesson's limit (app/lessons/state.py's ``limit``): the run is not revealed past its open question.
+   * @param {number | null} limit  [s]
+   */
+  setLimit(limit) {
+    this.player.setLimit(limit);
+    this.controls.lessonWaits(limit !== null);
+    this.controls.showNotice("");
+  }
+  refused() {
+    this.controls.showNotice(this.say("page.lesson_first"));
   }
   setUnits() {
     this.figures.setUnits(this.model.units, (quantity, unit) => `${this.say(quantity)} [${this.say(`page.units.${unit}`)}]`);
@@ -1183,6 +1212,7 @@ var Player = class {
     this.requests = 0;
     this.extending = false;
     this.stopAt = null;
+    this.limit = null;
     this.frame = null;
   }
   get end() {
@@ -1257,6 +1287,7 @@ var Player = class {
    */
   onCue(until, restart) {
     this.stopAt = until;
+    if (this.limit !== null) this.limit = until;
     if (restart) this.reset();
     this.play();
   }
@@ -1280,10 +1311,10 @@ var Player = class {
     if (!clock.playing) return;
     const last = this.run.lastTime();
     const time = clock.tick(now, last, this.end);
-    if (this.stopAt !== null && time >= this.stopAt) {
-      const stop = Math.max(this.stopAt, clock.t);
+    const stopAt = this.nextStop();
+    if (stopAt !== null && time >= stopAt) {
       this.stopAt = null;
-      this.pause(stop);
+      this.pause(Math.max(stopAt, clock.t));
       return;
     }
     clock.t = time;
@@ -1300,9 +1331,29 @@ var Player = class {
     this.stage?.draw(now);
     this.loop();
   }
+  /** Where playing pauses next [s]: a cued stop or the lesson's limit, the earlier; null: nowhere. */
+  nextStop() {
+    const stops = [this.stopAt, this.limit].filter((stop) => stop !== null);
+    return stops.length > 0 ? Math.min(...stops) : null;
+  }
+  /**
+   * Set how far a lesson lets the run be revealed (null: to the end); playing past it pauses there.
+   * @param {number | null} limit  [s]
+   */
+  setLimit(limit) {
+    this.limit = limit;
+  }
+  /** Whether the lesson's limit forbids going on from time `t` [s] (an open question is there). */
+  atLimit(t = this.clock.t) {
+    return this.limit !== null && t >= this.limit - EPS;
+  }
   play() {
     const clock = this.clock;
     if (clock.playing) return;
+    if (this.atLimit(clock.status === "finished" ? 0 : clock.t)) {
+      this.stage?.refused();
+      return;
+    }
     if (clock.status === "finished") {
       clock.t = 0;
       this.setShown(1);
@@ -1333,6 +1384,10 @@ var Player = class {
   }
   /** @param {import("./messages").Action} action */
   act(action) {
+    if (this.limit !== null) {
+      this.stage?.refused();
+      return;
+    }
     const time = this.now();
     if (this.clock.playing) this.holdAt(time);
     this.send({ kind: "act", action, time, id: null });
@@ -1362,6 +1417,7 @@ async function render({ model, el }) {
   model.on("extensions", () => loader.want(model.extensions));
   model.on("msg:custom", (command) => player.onCommand(command));
   model.on("directive", () => queueMicrotask(() => page.takeRun()));
+  model.on("limit", () => page.setLimit(model.limit));
   model.on("speed", () => player.setSpeed(model.speed));
   model.on("units", () => page.setUnits());
   model.on("present", () => page.setPresentation());

@@ -11,6 +11,9 @@ const STYLE = `
   .bench-bar button.bench { background: #1565c0; color: #fff; border-color: #1565c0; }
   .bench-bar button[aria-pressed="true"] { background: #555; color: #fff; }
   .bench-clock { margin-left: 8px; }
+  .bench-notice { margin: 2px 0; color: #8a4b00; font-weight: bold; }
+  .bench-notice:empty { display: none; }
+  .bench-bar button:disabled { opacity: 0.5; cursor: not-allowed; }
   .bench-status { margin: 2px 0 6px 0; color: #333; }
   .presenting .bench-status, .presenting .bench-clock { font-size: 20px; color: #000; }
   .presenting .bench-bar button { font-size: 18px; padding: 6px 12px; }
@@ -74,11 +77,13 @@ export class Controls {
     this.benchGroup = bench;
     this.schematic = element("div", "bench-schematic");
     this.schematic.innerHTML = schematic;
+    this.notice = element("p", "bench-notice");
+    this.notice.setAttribute("role", "status");
     this.statusLine = element("p", "bench-status");
     this.statusLine.setAttribute("aria-live", "polite");
     this.powerLine = element("p", "bench-status bench-power");
     this.plots = element("div", "bench-plots");
-    el.append(style, playback, bench, this.schematic, this.statusLine, this.powerLine, this.plots);
+    el.append(style, playback, bench, this.notice, this.schematic, this.statusLine, this.powerLine, this.plots);
     /** @type {string | null} */
     this.shownClock = null;
     this.relabel(say);
@@ -91,6 +96,19 @@ export class Controls {
   relabel(say) {
     this.benchGroup.setAttribute("aria-label", say("page.bench"));
     this.shownClock = null;
+  }
+
+  /**
+   * A lesson's question is open: the bench buttons wait for it; or it is answered (false).
+   * @param {boolean} waiting
+   */
+  lessonWaits(waiting) {
+    for (const button of this.benchGroup.querySelectorAll("button")) button.disabled = waiting;
+  }
+
+  /** @param {string} text  what the page says of what it refused ("": nothing) */
+  showNotice(text) {
+    this.notice.textContent = text;
   }
 
   get energyShown() {

@@ -67,6 +67,7 @@ export class BenchPage {
     this.showPhases();
     this.player.stage = this;
     this.takeRun();
+    this.setLimit(this.model.limit);
     this.setUnits();
     this.setPresentation();
     await this.rows.build(this.controls.plots);
@@ -190,6 +191,20 @@ export class BenchPage {
 
   drawLegends() {
     drawLegends(this.figures.legends, this.figures.named, this.model.present.length > 0 ? 18 : 12);
+  }
+
+  /**
+   * A lesson's limit (app/lessons/state.py's ``limit``): the run is not revealed past its open question.
+   * @param {number | null} limit  [s]
+   */
+  setLimit(limit) {
+    this.player.setLimit(limit);
+    this.controls.lessonWaits(limit !== null);
+    this.controls.showNotice("");
+  }
+
+  refused() {
+    this.controls.showNotice(this.say("page.lesson_first"));
   }
 
   setUnits() {

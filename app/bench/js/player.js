@@ -24,6 +24,7 @@ const EXTEND_LEAD_S = 10;
  * @property {() => void} runArrived  a new run (or a continuation) has been taken
  * @property {(now: number, force?: boolean) => void} draw  a frame at wall-clock `now` [ms]
  * @property {(time: number) => void} follow  a manual run's playback is at `time` [s]
+ * @property {() => void} refused  the page was asked to play or act past a lesson's open question
  */
 
 export class Player {
@@ -48,6 +49,9 @@ export class Player {
     this.extending = false;
     /** @type {number | null} */
     this.stopAt = null;
+    /** How far [s] a lesson lets the run be revealed now (its open question's time); null: to the end. */
+    /** @type {number | null} */
+    this.limit = null;
     /** @type {number | null} */
     this.frame = null;
   }
@@ -134,6 +138,8 @@ export class Player {
    */
   onCue(until, restart) {
     this.stopAt = until;
+    // The lesson goes on to its next stop: its new limit may arrive after this.
+    if (this.limit !== null) this.limit = until;
     if (restart) this.reset();
     this.play();
   }
@@ -161,10 +167,10 @@ export class Player {
     if (!clock.playing) return;
     const last = this.run.lastTime();
     const time = clock.tick(now, last, this.end);
-    if (this.stopAt !== null && time >= this.stopAt) {
-      const stop = Math.max(this.stopAt, clock.t);
+    const stopAt = this.nextStop();
+    if (stopAt !== null && time >= stopAt) {
       this.stopAt = null;
-      this.pause(stop);
+      this.pause(Math.max(stopAt, clock.t));
       return;
     }
     clock.t = time;
@@ -182,9 +188,32 @@ export class Player {
     this.loop();
   }
 
+  /** Where playing pauses next [s]: a cued stop or the lesson's limit, the earlier; null: nowhere. */
+  nextStop() {
+    const stops = [this.stopAt, this.limit].filter((stop) => stop !== null);
+    return stops.length > 0 ? Math.min(...stops) : null;
+  }
+
+  /**
+   * Set how far a lesson lets the run be revealed (null: to the end); playing past it pauses there.
+   * @param {number | null} limit  [s]
+   */
+  setLimit(limit) {
+    this.limit = limit;
+  }
+
+  /** Whether the lesson's limit forbids going on from time `t` [s] (an open question is there). */
+  atLimit(t = this.clock.t) {
+    return this.limit !== null && t >= this.limit - EPS;
+  }
+
   play() {
     const clock = this.clock;
     if (clock.playing) return;
+    if (this.atLimit(clock.status === "finished" ? 0 : clock.t)) {
+      this.stage?.refused();
+      return;
+    }
     if (clock.status === "finished") {
       // From the start again, without the bench actions: the server sends that run if it differs.
       clock.t = 0;
@@ -219,6 +248,11 @@ export class Player {
 
   /** @param {import("./messages").Action} action */
   act(action) {
+    if (this.limit !== null) {
+      // A lesson's run is scripted: an action would change what its questions ask about.
+      this.stage?.refused();
+      return;
+    }
     const time = this.now();
     if (this.clock.playing) this.holdAt(time);
     this.send({kind: "act", action, time, id: null});
