@@ -14,10 +14,11 @@ from bokeh.document import Document
 
 from app.bench.state import SAMPLE_INTERVAL, BenchSession
 from app.dashboard import Dashboard
-from app.families.state import MAX_PINS, PALETTE, Families, pin_labels
+from app.families.state import MAX_PINS, PALETTE, SWEEP_RANGES, Families, pin_labels
 from app.families.view import FamilyPanel
 from app.serving import workers
 from model import simulate
+from model.parameters import MAX_RECOMMENDED_FILL
 from model.schema import COLUMN_NAMES
 from model.summary import (
     SUMMARIES,
@@ -304,3 +305,10 @@ def test_the_dashboard_builds_the_card_on_demand_and_stops_the_sweep_on_close():
     dashboard.close()
     assert not dashboard.families.busy and dashboard._poll_callback is None
     assert not any(job._process.is_alive() for job in workers._running)
+
+
+def test_the_default_fill_sweep_stays_within_the_recommended_fill():
+    low, high = SWEEP_RANGES["fill_percent"]
+    assert high <= 100 * MAX_RECOMMENDED_FILL
+    for fill in (low, high):
+        assert BenchSession(fill_percent=fill).run.warnings == [], fill

@@ -1,5 +1,7 @@
 """Lessons: every file loads, its right answers are what its run shows, and a lesson plays to its end."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -7,8 +9,9 @@ from app.bench.state import BenchSession, model_values, scenario_for
 from app.dashboard import Dashboard
 from app.i18n import LANGUAGES
 from app.inputs import BY_KEY
-from app.lessons.state import LessonError, LessonSession, lessons, parse_lesson, shows, to_html
+from app.lessons.state import LessonError, LessonSession, by_name, lessons, parse_lesson, shows, to_html
 from model import simulate
+from model.summary import time_to_stop
 
 EXPECTED = {"mode1", "mode2", "mode3", "mode4", "braking", "runup", "fill"}
 
@@ -248,3 +251,32 @@ def test_each_steps_choices_are_shuffled_by_the_seed_alike_in_every_language():
 def test_the_lesson_files_do_not_put_the_right_answer_first_in_most_steps():
     answers = [step.answer for lesson in lessons() for step in lesson.steps]
     assert answers.count(0) <= len(answers) / 2, answers
+
+
+def _at(run, column, time):
+    return float(np.interp(time, run["time_s"], run[column]))
+
+
+def test_the_figures_the_braking_and_fill_lessons_quote_are_their_runs():
+    service, half = simulate("braking"), simulate("braking", fill=0.5)
+    parameters = service.parameters
+    before, after = _at(service, "motor_speed_rpm", 0.99), service["motor_speed_rpm"][-1]
+    braking, fill = by_name("braking"), by_name("fill")
+    comma = lambda text: text.replace(".", ",")  # noqa: E731
+    quoted = [
+        (fill.intro, f"{_at(service, 'turbine_speed_rpm', 0.9):.0f} rpm", "tr/min"),
+        (fill.intro, f"held {_at(service, 'turbine_torque_Nm', 5.9):.0f} N·m", "tenait"),
+        (fill.intro, f"{100 * parameters['fill']:.0f} %", None),
+        (fill.steps[0].text, f"about {100 * _at(half, 'slip', 0.9):.0f} %", "environ"),
+        (fill.steps[0].text, f"near {round(_at(half, 'turbine_speed_rpm', 0.9), -2):.0f} rpm", "vers"),
+        (fill.steps[1].text, f"about {_at(half, 'turbine_torque_Nm', 5.9):.0f} N·m", "environ"),
+        (braking.steps[0].text, f"{parameters['J2'] - parameters['J_flywheel']:.1f} kg·m²", None),
+        (braking.steps[0].text, f"about {time_to_stop(service, service.events):.1f} s", None),
+        (braking.steps[1].text, f"from {before:.0f} to {after:.0f} rpm, by {100 * (1 - after / before):.0f} %", "de"),
+    ]
+    for texts, english, french_lead in quoted:
+        assert english in texts["en"], english
+        # The French says the same figures, with decimal commas and its own units and words around them.
+        figures = [comma(figure) for figure in re.findall(r"\d+(?:\.\d+)?", english)]
+        assert all(figure in texts["fr"] for figure in figures), (english, texts["fr"])
+        assert french_lead is None or french_lead in texts["fr"]

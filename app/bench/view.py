@@ -58,6 +58,7 @@ class BenchCanvas(JSComponent):
     units = param.Dict(default={"speed": "rpm", "torque": "N m"})
     present = param.List(default=[], doc="The plots a projector shows: large fonts, thick lines; empty: off.")
     phases = param.Dict(default={"start_s": [], "end_s": [], "label": []}, doc="A lesson's phases, shaded.")
+    language = param.String(default="en", doc="The page's language, its catalogue's name: the page's lang.")
     words = param.Dict(default={}, doc="The page's words in its language, by catalogue key (page_words).")
     limit = param.Number(default=None, allow_None=True, doc="A lesson's: the run is not revealed past it [s].")
     extensions = param.Dict(default={}, doc="What the page is to load, by extension (protocol.ExtensionFiles).")
@@ -155,6 +156,8 @@ class BenchView(pn.viewable.Viewer):
     def set_language(self):
         # The names first: the page redraws the characteristic's title when its words change.
         self.canvas.directive = {**self.canvas.directive, "characteristic_names": self._named_characteristics()}
+        # The language before its words: the page sets its lang as it says them.
+        self.canvas.language = self.state.language
         self.canvas.words = page_words(self.state.language)
 
     def set_limit(self, limit):

@@ -34,7 +34,7 @@ PALETTE = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b")
 """The pinned runs' colours, one each."""
 MAX_PINS = len(PALETTE)
 SWEEP_RANGES = {
-    "fill_percent": (50.0, 90.0),
+    "fill_percent": (40.0, 80.0),
     "J1": (0.03, 0.12),
     "J2": (0.3, 1.0),
     "L": (1.0, 4.0),

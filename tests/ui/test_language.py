@@ -21,6 +21,7 @@ def test_a_french_link_shows_the_bench_in_french_and_the_switch_brings_english_b
     wait_for_data(page)
     expect(page.get_by_role("heading", name="Banc d'essai du coupleur hydraulique")).to_be_visible()
     page.wait_for_function('() => document.title === "Banc d\'essai du coupleur hydraulique"')
+    assert page.evaluate("() => document.documentElement.lang") == "fr"
     expect(page.get_by_role("button", name="Lecture", exact=True)).to_be_visible()
     expect(page.get_by_role("button", name="Bloquer le frein")).to_be_visible()
     expect(page.locator(".bench-status").first).to_contain_text("Moteur marche")
@@ -41,6 +42,7 @@ def test_a_french_link_shows_the_bench_in_french_and_the_switch_brings_english_b
     expect(page.get_by_text(re.compile("Oil fill = 150(\\.0)? is outside its valid range"))).to_be_visible()
     page.wait_for_function(f"() => {named('speeds')}.title.text === 'Speeds'")
     page.wait_for_function("() => new URLSearchParams(location.search).get('lang') === 'en'")
+    assert page.evaluate("() => [document.documentElement.lang, document.title]") == ["en", "Fluid-coupling test bench"]
 
 
 def test_every_control_has_a_name_a_screen_reader_can_say(dashboard):

@@ -797,7 +797,7 @@ var SourceFeed = class {
 // app/bench/js/words.js
 var WORD_TAG = "word:";
 var Words = class {
-  /** @param {{words: Record<string, string>}} model  the bench's component */
+  /** @param {{words: Record<string, string>, language: string}} model  the bench's component */
   constructor(model) {
     this.model = model;
     this.keys = /* @__PURE__ */ new Map();
@@ -842,6 +842,7 @@ var Words = class {
       else model[attribute] = text;
     }
     document.title = this.say("dashboard.title");
+    document.documentElement.lang = this.model.language;
     for (const button of root.querySelectorAll("button[data-word]")) {
       if (button instanceof HTMLElement) button.textContent = this.say(button.dataset.word ?? "");
     }

@@ -8,7 +8,7 @@
 const WORD_TAG = "word:";
 
 export class Words {
-  /** @param {{words: Record<string, string>}} model  the bench's component */
+  /** @param {{words: Record<string, string>, language: string}} model  the bench's component */
   constructor(model) {
     this.model = model;
     /** @type {Map<Model | Node, [string, string]>} each figure model's and schematic text's attribute and key */
@@ -59,6 +59,8 @@ export class Words {
       else /** @type {any} */ (model)[attribute] = text;
     }
     document.title = this.say("dashboard.title");
+    // The browser's hyphenation, its reader's voice and its number boxes follow the page's language.
+    document.documentElement.lang = this.model.language;
     for (const button of root.querySelectorAll("button[data-word]")) {
       if (button instanceof HTMLElement) button.textContent = this.say(button.dataset.word ?? "");
     }
