@@ -29,8 +29,10 @@ class Input:
     input's units per model unit, ``unit`` the same in every language or a ``Word``, ``choices``
     ``{identifier: its label in every language}`` for a choice, ``slider`` the range of a slider beside the
     number box (None: no slider), ``bounds`` and ``default`` a setting's own (a parameter's come from the
-    model), ``buttons`` whether a choice shows as a row of buttons rather than a list.  A link may give a
-    choice by its identifier or, as older links did, by a label.
+    model), ``buttons`` whether a choice shows as a row of buttons rather than a list, ``active_when``
+    ``(input, value)``: the input does anything only while that other input has that value (else its widgets
+    are disabled, saying why: ``inputs.KEY.inactive``).  A link may give a choice by its identifier or, as
+    older links did, by a label.
     """
 
     key: str
@@ -45,10 +47,16 @@ class Input:
     bounds: tuple | None = None
     default: object = None
     buttons: bool = False
+    active_when: tuple | None = None
 
     @property
     def label(self):
         return Word(f"inputs.{self.key}.label")
+
+    @property
+    def inactive_reason(self):
+        """Why the input does nothing while ``active_when`` does not hold, in every language (None: always acts)."""
+        return None if self.active_when is None else Word(f"inputs.{self.key}.inactive")
 
     @property
     def link_key(self):
@@ -196,6 +204,7 @@ INPUTS = (
         parameter="motor_torque",
         step=1.0,
         slider=(0.0, 100.0),
+        active_when=("motor_model", "constant"),
     ),
     Input(
         "brake_torque",

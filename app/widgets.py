@@ -102,9 +102,28 @@ class Controls(pn.viewable.Viewer):
         )
         self.heading = pn.pane.Markdown(f"**{word('dashboard.units_and_view', s.language)}**", margin=(10, 5, 0, 5))
         s.param.watch(lambda _: setattr(self.download, "filename", s.csv_filename()), "mode")
+        self._language = s.language
+        watched = sorted({spec.active_when[0] for spec in INPUTS if spec.active_when})
+        if watched:
+            s.param.watch(lambda _: self.show_active(), watched)
+        self.show_active()
+
+    def show_active(self):
+        """Disable the inputs that do nothing in the set-up chosen, their number box saying why."""
+        for spec in INPUTS:
+            if spec.active_when is None:
+                continue
+            other, value = spec.active_when
+            active = getattr(self.state, other) == value
+            why = None if active else spec.inactive_reason[self._language]
+            for widget in self.widgets[spec.key]:
+                widget.disabled = not active
+            self.widgets[spec.key][0].description = why
 
     def relabel(self, language):
         """Every label in ``language``; the values, identifiers, stay."""
+        self._language = language
+        self.show_active()
         for spec in INPUTS:
             for widget in self.widgets[spec.key]:
                 widget.label = spec.text(language)

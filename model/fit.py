@@ -109,6 +109,31 @@ class FitResult:
         return rows
 
 
+def round_to_uncertainty(value, stderr, digits=2):
+    """``value`` rounded where its standard error's ``digits``-th significant digit falls.
+
+    A fitted value's digits below its uncertainty say nothing: 0.3718603961547954 ± 0.0123 is 0.372.
+
+    Parameters
+    ----------
+    value : float
+        The fitted value [its parameter's unit].
+    stderr : float
+        Its standard error [the same unit]; where it is zero or not finite, ``value`` is returned as it is.
+    digits : int, default 2
+        The significant digits of ``stderr`` kept.
+
+    Returns
+    -------
+    float
+        The rounded value [the same unit].
+    """
+    if not np.isfinite(stderr) or stderr <= 0.0 or not np.isfinite(value):
+        return float(value)
+    decimals = digits - 1 - int(np.floor(np.log10(stderr)))
+    return float(round(value, decimals))
+
+
 def _check_names(names):
     if not names:
         raise ModelInputError(message("fit.no_names", fittable=", ".join(FITTABLE)))

@@ -8,6 +8,7 @@ import pytest
 from app.bench.state import BenchSession
 from app.measured.state import MeasuredSession, parse_mapping
 from model.compare import metrics
+from model.fit import round_to_uncertainty
 from model.importer import MAX_BYTES, read_recording
 from tests.test_importer import ROOT
 
@@ -89,10 +90,15 @@ def test_fit_in_the_background_and_apply(measured):
     assert measured.fit_status == "done" and measured.fit_evaluations > 3
     values = measured.fit_result.values
     assert values["J2"] == pytest.approx(0.38, rel=0.05) and values["fill"] == pytest.approx(0.78, rel=0.05)
+    stderr = measured.fit_result.stderr
     measured.apply_fit()
     bench = measured.bench
-    assert bench.J2 == pytest.approx(values["J2"]) and bench.fill_percent == pytest.approx(100 * values["fill"])
-    assert bench.L == pytest.approx(values["L"]) and bench.error == ""
+    # Each box shows the fitted value to the digits its standard error allows: within a tenth of it.
+    for key, name, scale in (("J2", "J2", 1.0), ("fill_percent", "fill", 100.0), ("L", "L", 1.0)):
+        shown = getattr(bench, key)
+        assert shown == round_to_uncertainty(scale * values[name], scale * stderr[name])
+        assert abs(shown - scale * values[name]) <= 0.1 * scale * stderr[name] and len(repr(shown)) < 10
+    assert bench.error == ""
     assert measured.table["turbine_speed_rpm"]["rmse"] < 5.0, "the recomputed run fits the recording"
 
 

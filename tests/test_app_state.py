@@ -11,6 +11,7 @@ import pytest
 from scipy.integrate import cumulative_trapezoid
 
 from app.bench.state import CHECKPOINT_INTERVAL, MANUAL_HORIZON, BenchSession, scenario_for
+from app.widgets import Controls
 from model import characteristic, simulate
 from model.scenario import Event
 from model.schema import REQUIRED_COLUMNS, RPM
@@ -318,3 +319,16 @@ def test_a_link_breaking_a_rule_between_values_keeps_the_defaults():
     session = BenchSession.from_link({"J2": "0.1", "speed_unit": "rad/s"})
     assert session.J2 == 0.35 and session.speed_unit == "rad/s"
     assert "J_flywheel = 0.25 kg m^2 must be smaller than J2 = 0.1 kg m^2" in session.error
+
+
+def test_an_input_that_does_nothing_in_the_set_up_is_disabled_saying_why_in_the_pages_language():
+    state = BenchSession()
+    controls = Controls(state=state)
+    box, slider = controls.widgets["motor_torque"]
+    assert state.motor_model == "induction"
+    assert box.disabled and slider.disabled and "constant-torque motor only" in box.description
+    state.motor_model = "constant"
+    assert not box.disabled and not slider.disabled and box.description is None
+    state.motor_model = "induction"
+    controls.relabel("fr")
+    assert box.disabled and "moteur à couple constant" in box.description

@@ -24,6 +24,7 @@ from app.lessons.state import lessons, to_html
 from app.modes import MODES
 from model import ModelInputError, simulate
 from model.characteristic import CHOICES as CHARACTERISTICS
+from model.compare import COMPARED
 from model.messages import ENGLISH_ONLY, TEMPLATES, Message, message
 from model.parameters import parameter_names
 from model.scenario import ACTIONS
@@ -77,6 +78,8 @@ def _derived_keys():
     keys = {"name"} | {spec.label.key for spec in INPUTS}
     keys |= {spec.unit.key for spec in INPUTS if isinstance(spec.unit, Word)}
     keys |= {label.key for spec in INPUTS for label in (spec.choices or {}).values() if isinstance(label, Word)}
+    keys |= {spec.inactive_reason.key for spec in INPUTS if spec.inactive_reason is not None}
+    keys |= {f"columns.{channel}" for channel in COMPARED}
     keys |= {f"event.{action}" for action in ACTIONS} | {f"scenario_titles.{mode}" for mode in MODES}
     return keys
 

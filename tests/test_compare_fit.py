@@ -9,7 +9,7 @@ import pytest
 
 from model import dimensionless, make_parameters, simulate
 from model.compare import align, metrics, torques_from_speeds
-from model.fit import FitCancelledError, fit
+from model.fit import FitCancelledError, fit, round_to_uncertainty
 from model.importer import Recording, read_recording
 from tests.test_importer import ROOT
 
@@ -218,3 +218,19 @@ def test_a_parameter_pushed_to_its_bound_is_flagged():
     assert result.values["fill"] == pytest.approx(1.0)
     assert result.at_bound == {"fill": "upper"}
     assert "at its upper bound" in result.lines()[0] and "bound" not in result.lines()[1]
+
+
+@pytest.mark.parametrize(
+    ("value", "stderr", "rounded"),
+    [
+        (0.3718603961547954, 0.0123, 0.372),
+        (1234.4, 56.0, 1234.0),
+        (1234.4, 560.0, 1230.0),
+        (72.345678, 0.98, 72.35),
+        (2.0, 0.0, 2.0),
+        (2.123456, float("inf"), 2.123456),
+        (2.123456, float("nan"), 2.123456),
+    ],
+)
+def test_a_fitted_value_keeps_the_digits_its_standard_error_allows(value, stderr, rounded):
+    assert round_to_uncertainty(value, stderr) == rounded

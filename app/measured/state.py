@@ -12,7 +12,7 @@ import param
 
 from model import ModelInputError
 from model.compare import align, metrics
-from model.fit import fit
+from model.fit import fit, round_to_uncertainty
 from model.importer import MAX_BYTES, RecordingError, import_csv
 from model.messages import joined
 from model.schema import COLUMN_NAMES
@@ -223,10 +223,14 @@ class MeasuredSession(param.Parameterized):
         if self.fit_result is None:
             self.error = message("measured.fit_first")
             return
+        result = self.fit_result
+        # In the input's unit, then rounded: a box shows what the fit knows, not 0.3718603961547954.
         self.bench.param.update(
             **{
-                BY_PARAMETER[name].key: value * BY_PARAMETER[name].scale
-                for name, value in self.fit_result.values.items()
+                BY_PARAMETER[name].key: round_to_uncertainty(
+                    value * BY_PARAMETER[name].scale, result.stderr[name] * BY_PARAMETER[name].scale
+                )
+                for name, value in result.values.items()
             }
         )
 

@@ -112,8 +112,9 @@ class MeasuredPanel(pn.viewable.Viewer):
             say("measured.column_r2"): "r2",
             say("measured.column_samples"): "samples",
         }
+        # Each channel by its name and unit in the page's language: its errors are in that unit.
         rows = {
-            channel: {label: row[name] for label, name in columns.items()}
+            say(f"columns.{channel}"): {label: row[name] for label, name in columns.items()}
             for channel, row in self.measured.table.items()
         }
         self.table.object = pd.DataFrame.from_dict(rows, orient="index") if rows else None

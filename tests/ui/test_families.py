@@ -36,12 +36,12 @@ def test_pin_sweep_cancel_and_download(page, own_server, tmp_path):
     expect(page.locator(PINS).get_by_text("fill 80 %", exact=True)).to_be_visible()
     page.wait_for_function(f"() => ({RUNS})().length === 2")
 
-    # From 50 to 90 % in 3 steps: the range the card offers for the fill.
+    # From 40 to 80 % in 3 steps: the range the card offers for the fill, up to the recommended most.
     sweep(page, 3)
     expect(page.get_by_text("3 of 3 runs")).to_be_visible()
     page.wait_for_function(f"() => ({RUNS})().length === 5 && ({SUMMARY_POINTS})() === 3")
-    assert page.evaluate(RUNS) == ["fill 80 %", "fill 60 %", "sweep: fill 50 %", "sweep: fill 70 %", "sweep: fill 90 %"]
-    assert page.evaluate(f"() => Array.from({named('family_summary')}.data.value)") == [50, 70, 90]
+    assert page.evaluate(RUNS) == ["fill 80 %", "fill 60 %", "sweep: fill 40 %", "sweep: fill 60 %", "sweep: fill 80 %"]
+    assert page.evaluate(f"() => Array.from({named('family_summary')}.data.value)") == [40, 60, 80]
 
     sweep(page, 8)
     page.get_by_role("button", name="Cancel sweep").click()

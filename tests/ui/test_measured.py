@@ -35,7 +35,7 @@ def test_upload_shows_overlay_and_metrics(dashboard):
     dashboard.wait_for_function(f"() => ({OVERLAY_ROWS})() === 551")
     dashboard.wait_for_function(DOTS_DRAWN)
     expect(dashboard.get_by_text("'M_T' -> turbine_torque_Nm")).to_be_visible()
-    expect(dashboard.locator("table").get_by_text("turbine_torque_Nm", exact=True)).to_be_visible()
+    expect(dashboard.locator("table").get_by_text("Turbine torque M_T [N·m]", exact=True)).to_be_visible()
     dashboard.get_by_role("button", name="Align automatically").click()
     expect(dashboard.get_by_label("Time offset [s]")).to_have_value("0.49")
 
@@ -62,13 +62,17 @@ def test_fit_sets_the_controls(dashboard):
     j2 = dashboard.get_by_label("J2, turbine side with flywheel [kg·m²]", exact=True)
     expect(j2).not_to_have_value("0.35")
     text = dashboard.get_by_text("RMSE before -> after:").inner_text()
-    fitted = dict(re.findall(r"^(L|Phi|J2) = ([0-9.e+-]+) ±", text, flags=re.MULTILINE))
+    fitted = {
+        name: (float(value), float(stderr))
+        for name, value, stderr in re.findall(r"^(L|Phi|J2) = ([0-9.e+-]+) ± ([0-9.e+-]+)", text, flags=re.MULTILINE)
+    }
     assert set(fitted) == {"L", "Phi", "J2"}
-    assert float(j2.input_value()) == pytest.approx(float(fitted["J2"]), rel=1e-5)
-    assert float(dashboard.get_by_label("Loss coefficient L [-]", exact=True).input_value()) == pytest.approx(
-        float(fitted["L"]), rel=1e-5
-    )
-    assert float(fitted["J2"]) == pytest.approx(0.38, rel=0.05), "the hidden inertia of the sample"
+    # Each box shows the fitted value to the digits its standard error allows, not all sixteen.
+    for name, box in (("J2", j2), ("L", dashboard.get_by_label("Loss coefficient L [-]", exact=True))):
+        value, stderr = fitted[name]
+        shown = box.input_value()
+        assert abs(float(shown) - value) <= 0.1 * stderr + 1e-4 * abs(value) and len(shown) < 10, (name, shown)
+    assert fitted["J2"][0] == pytest.approx(0.38, rel=0.05), "the hidden inertia of the sample"
 
 
 def test_names_are_shown_as_text_not_html(dashboard, tmp_path):
