@@ -54,8 +54,8 @@ class Dashboard(pn.viewable.Viewer):
         self.bench = BenchView(state=s)
         self.lesson_panel = LessonPanel(lesson=self.lesson, language=s.language, need=self.bench.need)
         self.lesson.param.watch(self._on_phases, "phases")
-        self.lesson.param.watch(self._on_limit, "limit")
-        self.bench.set_limit(self.lesson.limit)
+        self.lesson.param.watch(self._on_lesson_view, ["limit", "focus"])
+        self.bench.set_lesson(self.lesson.limit, self.lesson.focus)
         self.measured = MeasuredSession(bench=s)
         # Built on demand: most sessions never upload, and the card's widgets cost page time and memory.
         self.open_measured = pn.widgets.Button(label=word("dashboard.open_measured", s.language), color="light")
@@ -136,9 +136,9 @@ class Dashboard(pn.viewable.Viewer):
             if panel is not None:
                 panel.language = language
 
-    def _on_limit(self, *_):
+    def _on_lesson_view(self, *_):
         with sent_together():
-            self.bench.set_limit(self.lesson.limit)
+            self.bench.set_lesson(self.lesson.limit, self.lesson.focus)
 
     def _on_phases(self, *_):
         with sent_together():

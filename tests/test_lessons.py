@@ -185,13 +185,14 @@ def test_a_lesson_never_lets_the_page_reveal_past_its_open_question():
     bench.lesson = "mode2"
     lesson = session.lesson
     # The intro shows the bench at t = 0: the finished run would answer the questions.
-    assert (bench.status, bench.time, session.limit) == ("ready", 0.0, 0.0)
+    assert (bench.status, bench.time, session.limit, session.focus) == ("ready", 0.0, 0.0, "")
     limits = [session.limit]
     session.begin()
     for number, step in enumerate(lesson.steps):
         limits.append(session.limit)
         _report_stop(bench)
         assert session.stage == "question" and session.limit == step.start == bench.time
+        assert session.focus == step.check["column"], "the line the question is about comes forward"
         session.skip() if number == 1 else session.answer(step.answer)
         assert session.limit == step.start, "answered, the phase waits for Continue"
         session.go_on()
@@ -201,7 +202,7 @@ def test_a_lesson_never_lets_the_page_reveal_past_its_open_question():
         session.go_on()
     limits.append(session.limit)
     _report_stop(bench)
-    assert session.stage == "done" and session.limit is None
+    assert session.stage == "done" and session.limit is None and session.focus == ""
     first, second = lesson.steps[:2]
     assert limits[:4] == [0.0, first.start, first.end, second.start], "playing, to the next stop and no further"
     assert (session.right, session.skipped) == (len(lesson.steps) - 1, 1)

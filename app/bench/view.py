@@ -61,6 +61,7 @@ class BenchCanvas(JSComponent):
     language = param.String(default="en", doc="The page's language, its catalogue's name: the page's lang.")
     words = param.Dict(default={}, doc="The page's words in its language, by catalogue key (page_words).")
     limit = param.Number(default=None, allow_None=True, doc="A lesson's: the run is not revealed past it [s].")
+    focus = param.String(default="", doc="The column a lesson asks about: its line drawn on top, thicker.")
     extensions = param.Dict(default={}, doc="What the page is to load, by extension (protocol.ExtensionFiles).")
 
     # The sources (js/), bundled by esbuild into one module that the page imports by URL (and caches) instead
@@ -160,9 +161,10 @@ class BenchView(pn.viewable.Viewer):
         self.canvas.language = self.state.language
         self.canvas.words = page_words(self.state.language)
 
-    def set_limit(self, limit):
-        """Reveal the run no further than ``limit`` [s] (a lesson's open question; None: to the end)."""
-        self.canvas.limit = limit
+    def set_lesson(self, limit, focus):
+        """Reveal the run no further than ``limit`` [s] (a lesson's open question; None: to the end), and draw
+        the line of column ``focus`` ("": none) above the others."""
+        self.canvas.param.update(limit=limit, focus=focus)
 
     def show_phases(self, phases):
         """Shade a lesson's ``phases`` ({start_s, end_s, label: {language: text}}) on the run's plots."""

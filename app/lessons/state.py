@@ -228,6 +228,7 @@ class LessonSession(param.Parameterized):
     right = param.Integer(default=0, doc="How many predictions were right so far.")
     skipped = param.Integer(default=0, doc="How many questions were skipped so far.")
     passed = param.Boolean(default=False, doc="The question on show was skipped, not answered.")
+    focus = param.String(default="", doc="The column the step on show asks about, which the plots bring forward.")
     limit = param.Number(
         default=None,
         allow_None=True,
@@ -248,7 +249,7 @@ class LessonSession(param.Parameterized):
         bench.param.watch(self._on_lesson, "lesson")
         bench.param.watch(self._on_mode, "mode")
         bench.param.watch(self._on_status, "status")
-        self.param.watch(self._set_limit, ["stage", "step"])
+        self.param.watch(self._set_view, ["stage", "step"])
         self._on_lesson()
 
     @property
@@ -271,7 +272,7 @@ class LessonSession(param.Parameterized):
         # The intro shows the bench at t = 0, not the finished run: that would answer the questions.
         self.bench.show_from_start()
 
-    def _set_limit(self, *_):
+    def _set_view(self, *_):
         stage = self.stage
         if stage in ("off", "done"):
             limit = None
@@ -283,7 +284,7 @@ class LessonSession(param.Parameterized):
             limit = self.current.end
         else:
             limit = self._target
-        self.limit = limit
+        self.param.update(limit=limit, focus="" if stage in ("off", "intro", "done") else self.current.check["column"])
 
     def _on_mode(self, *_):
         # Choosing another mode leaves the lesson.

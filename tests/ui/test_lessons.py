@@ -89,6 +89,10 @@ def test_a_lesson_shows_nothing_past_its_open_question_whatever_the_page_is_aske
     page.keyboard.press("Space")
     page.get_by_role("button", name="Play", exact=True).click()
     expect(page.get_by_role("button", name="Brake lock")).to_be_disabled()
+    # The line the question is about (M_T) is drawn above the others, and thicker.
+    top_line = f"{named('torques')}.renderers.at(-1)"
+    on_top = page.evaluate(f"() => [{top_line}.name, {top_line}.glyph.line_width.value]")
+    assert on_top == [lesson.steps[0].check["column"], 4]
     page.wait_for_timeout(1000)  # at 4× real time, 4 s of the run had the page played
     assert column(page, "time_s")[-1] <= start + 1e-9
     assert f"t = {start:.2f} s" in page.locator(".bench-clock").inner_text()

@@ -324,6 +324,7 @@ function axisRanges(lines, fromZero) {
 
 // app/bench/js/figures.js
 var PRESENTED_FONTS = { title: ["20px", "13px"], label: ["18px", "13px"], ticks: ["16px", "11px"] };
+var LINE_WIDTHS = { desk: 2, projector: 4, focused: 2 };
 var AXIS_UNITS = {
   "speeds-axis": ["page.speed", "speed"],
   "torques-axis": ["page.torque", "torque"],
@@ -356,6 +357,8 @@ var Figures = class {
     this.legends = models.filter((m) => m.type === "Legend");
     this.measuredLegend = models.filter((m) => m.type === "LegendItem" && (m.name ?? "").endsWith("-measured"));
     this.measuredRenderers = models.filter((m) => m.type === "GlyphRenderer" && m.data_source === this.measured);
+    this.presenting = false;
+    this.focus = null;
   }
   /**
    * Scale each line of a unit kind to its unit, and name the unit on its axis.
@@ -392,13 +395,39 @@ var Figures = class {
         axis.major_label_text_font_size = ticks;
         axis.axis_line_width = on ? 2 : 1;
       }
+    }
+    this.presenting = on;
+    this.setLineWidths();
+    return shownAgain;
+  }
+  /**
+   * Draw the live line of `column` (a lesson's question is about it) above every other line and thicker, so
+   * that none hides it; null: no line stands out.
+   * @param {string | null} column
+   */
+  setFocus(column) {
+    this.focus = column;
+    for (const figure of this.runFigures) {
+      const focused = figure.renderers.filter((r) => this.isFocused(r));
+      if (focused.length === 0) continue;
+      figure.renderers = [...figure.renderers.filter((r) => !focused.includes(r)), ...focused];
+    }
+    this.setLineWidths();
+  }
+  /** @param {Model} renderer */
+  isFocused(renderer) {
+    return this.focus !== null && renderer.name === this.focus && this.liveSources.has(renderer.data_source);
+  }
+  setLineWidths() {
+    const base = this.presenting ? LINE_WIDTHS.projector : LINE_WIDTHS.desk;
+    for (const figure of [...this.runFigures, this.characteristic]) {
       for (const renderer of figure.renderers) {
-        if (renderer.glyph.type === "Line" && this.liveSources.has(renderer.data_source)) {
-          renderer.glyph.line_width = on ? 4 : 2;
-        }
+        if (renderer.glyph.type !== "Line" || !this.liveSources.has(renderer.data_source)) continue;
+        const width = base + (this.isFocused(renderer) ? LINE_WIDTHS.focused : 0);
+        const now = renderer.glyph.line_width;
+        if ((now?.value ?? now) !== width) renderer.glyph.line_width = width;
       }
     }
-    return shownAgain;
   }
   /**
    * Show or hide a figure with its legend.
@@ -909,6 +938,7 @@ var BenchPage = class {
     this.player.stage = this;
     this.takeRun();
     this.setLimit(this.model.limit);
+    this.setFocus();
     this.setUnits();
     this.setPresentation();
     await this.rows.build(this.controls.plots);
@@ -1033,6 +1063,10 @@ var BenchPage = class {
     this.player.setLimit(limit);
     this.controls.lessonWaits(limit !== null);
     this.controls.showNotice("");
+  }
+  /** A lesson's question is about this column's line (BenchCanvas.focus; "": none). */
+  setFocus() {
+    this.figures.setFocus(this.model.focus || null);
   }
   refused() {
     this.controls.showNotice(this.say("page.lesson_first"));
@@ -1419,6 +1453,7 @@ async function render({ model, el }) {
   model.on("msg:custom", (command) => player.onCommand(command));
   model.on("directive", () => queueMicrotask(() => page.takeRun()));
   model.on("limit", () => page.setLimit(model.limit));
+  model.on("focus", () => page.setFocus());
   model.on("speed", () => player.setSpeed(model.speed));
   model.on("units", () => page.setUnits());
   model.on("present", () => page.setPresentation());

@@ -10,6 +10,8 @@ import {axisRanges} from "./ranges.js";
 /** @typedef {import("./buffers.js").Shown} Shown */
 
 const PRESENTED_FONTS = {title: ["20px", "13px"], label: ["18px", "13px"], ticks: ["16px", "11px"]};
+/** A live line's width [px], on a desk and on a projector; a lesson's line in question is this much thicker. */
+const LINE_WIDTHS = {desk: 2, projector: 4, focused: 2};
 /** The axes whose labels carry a unit: [catalogue key of the quantity, unit kind]. */
 export const AXIS_UNITS = {"speeds-axis": ["page.speed", "speed"], "torques-axis": ["page.torque", "torque"],
   "characteristic-axis": ["page.torque", "torque"]};
@@ -47,6 +49,9 @@ export class Figures {
     this.legends = models.filter((m) => m.type === "Legend");
     this.measuredLegend = models.filter((m) => m.type === "LegendItem" && (m.name ?? "").endsWith("-measured"));
     this.measuredRenderers = models.filter((m) => m.type === "GlyphRenderer" && m.data_source === this.measured);
+    this.presenting = false;
+    /** The column a lesson's question is about, drawn on top and thicker (null: none). @type {string | null} */
+    this.focus = null;
   }
 
   /**
@@ -85,13 +90,42 @@ export class Figures {
         axis.major_label_text_font_size = ticks;
         axis.axis_line_width = on ? 2 : 1;
       }
+    }
+    this.presenting = on;
+    this.setLineWidths();
+    return shownAgain;
+  }
+
+  /**
+   * Draw the live line of `column` (a lesson's question is about it) above every other line and thicker, so
+   * that none hides it; null: no line stands out.
+   * @param {string | null} column
+   */
+  setFocus(column) {
+    this.focus = column;
+    for (const figure of this.runFigures) {
+      const focused = figure.renderers.filter((/** @type {Model} */ r) => this.isFocused(r));
+      if (focused.length === 0) continue;
+      figure.renderers = [...figure.renderers.filter((/** @type {Model} */ r) => !focused.includes(r)), ...focused];
+    }
+    this.setLineWidths();
+  }
+
+  /** @param {Model} renderer */
+  isFocused(renderer) {
+    return this.focus !== null && renderer.name === this.focus && this.liveSources.has(renderer.data_source);
+  }
+
+  setLineWidths() {
+    const base = this.presenting ? LINE_WIDTHS.projector : LINE_WIDTHS.desk;
+    for (const figure of [...this.runFigures, this.characteristic]) {
       for (const renderer of figure.renderers) {
-        if (renderer.glyph.type === "Line" && this.liveSources.has(renderer.data_source)) {
-          renderer.glyph.line_width = on ? 4 : 2;
-        }
+        if (renderer.glyph.type !== "Line" || !this.liveSources.has(renderer.data_source)) continue;
+        const width = base + (this.isFocused(renderer) ? LINE_WIDTHS.focused : 0);
+        const now = renderer.glyph.line_width;  // a value spec, {value: width}
+        if ((now?.value ?? now) !== width) renderer.glyph.line_width = width;
       }
     }
-    return shownAgain;
   }
 
   /**

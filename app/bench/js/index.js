@@ -24,6 +24,7 @@ export async function render({model, el}) {
   model.on("msg:custom", (/** @type {import("./messages").Command} */ command) => player.onCommand(command));
   model.on("directive", () => queueMicrotask(() => page.takeRun()));
   model.on("limit", () => page.setLimit(model.limit));
+  model.on("focus", () => page.setFocus());
   model.on("speed", () => player.setSpeed(model.speed));
   model.on("units", () => page.setUnits());
   model.on("present", () => page.setPresentation());

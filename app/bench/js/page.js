@@ -68,6 +68,7 @@ export class BenchPage {
     this.player.stage = this;
     this.takeRun();
     this.setLimit(this.model.limit);
+    this.setFocus();
     this.setUnits();
     this.setPresentation();
     await this.rows.build(this.controls.plots);
@@ -201,6 +202,11 @@ export class BenchPage {
     this.player.setLimit(limit);
     this.controls.lessonWaits(limit !== null);
     this.controls.showNotice("");
+  }
+
+  /** A lesson's question is about this column's line (BenchCanvas.focus; "": none). */
+  setFocus() {
+    this.figures.setFocus(this.model.focus || null);
   }
 
   refused() {
