@@ -33,6 +33,22 @@ def test_the_energy_stack_closes_with_the_motors_work(dashboard):
     assert np.max(np.abs(top - supplied)) < 3e-7 * np.max(supplied)
 
 
+def test_the_energy_plot_opens_where_the_eye_is_on_a_laptops_screen(browser, server):
+    page = browser.new_page(viewport={"width": 1366, "height": 768})
+    page.set_default_timeout(20_000)
+    page.goto(server)
+    wait_for_data(page)
+    page.get_by_role("button", name="Energy plot").click()
+    view = f"window.Bokeh.index.find_one({named('energy')})"
+    page.wait_for_function(f"() => {view}?.has_finished() === true")
+    top, bottom = page.evaluate(
+        f"() => {{ const box = {view}.el.getBoundingClientRect(); return [box.top, box.bottom]; }}"
+    )
+    assert 0 <= top and bottom <= 768, "the plot the button opened is in view, whole, with no scroll of the user's"
+    expect(page.get_by_role("button", name="motor work + kinetic energy at the start")).to_be_in_viewport()
+    page.close()
+
+
 def test_the_power_flow_and_the_efficiency_follow_the_run(page, server):
     page.goto(server + "?mode=runup")
     wait_for_data(page)

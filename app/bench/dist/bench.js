@@ -1089,6 +1089,7 @@ var BenchPage = class {
       this.shownChanged();
       this.figures.followTime();
       this.fitRanges();
+      this.rows.holder(this.figures.named("energy-legend-html"))?.scrollIntoView({ block: "start" });
     }
   }
   showMeasured() {

@@ -235,6 +235,8 @@ export class BenchPage {
       this.shownChanged();
       this.figures.followTime();
       this.fitRanges();
+      // It sits below the other plots: brought to where the eye is, or the button would seem to do nothing.
+      this.rows.holder(this.figures.named("energy-legend-html"))?.scrollIntoView({block: "start"});
     }
   }
 
