@@ -16,7 +16,7 @@ from .families.state import Families
 from .families.view import FamilyPanel
 from .i18n import LANGUAGES, message, render, word
 from .inputs import INPUTS
-from .lessons.state import LessonSession
+from .lessons.state import NO_LESSON, LessonSession, lessons
 from .lessons.view import LessonPanel
 from .measured.state import MeasuredSession
 from .measured.view import MeasuredPanel
@@ -83,6 +83,15 @@ class Dashboard(pn.viewable.Viewer):
             label=word("dashboard.inputs_toggle", s.language), value=True, width=110, margin=(8, 10), color="light"
         )
         self.fold.jslink(self.sidebar, value="visible")
+        # The landing page is the instrument; this points a newcomer at what it teaches.
+        self.start_lesson = pn.widgets.Button(
+            label=word("dashboard.start_lesson", s.language),
+            color="warning",
+            margin=(8, 10),
+            visible=s.lesson == NO_LESSON,
+        )
+        self.start_lesson.on_click(lambda _: setattr(s, "lesson", lessons()[0].name))
+        s.param.watch(lambda event: setattr(self.start_lesson, "visible", event.new == NO_LESSON), "lesson")
         s.param.watch(
             self._on_state,
             [
@@ -132,6 +141,7 @@ class Dashboard(pn.viewable.Viewer):
         self.open_measured.label = word("dashboard.open_measured", language)
         self.open_families.label = word("dashboard.open_families", language)
         self.fold.label = word("dashboard.inputs_toggle", language)
+        self.start_lesson.label = word("dashboard.start_lesson", language)
         for panel in (self.measured_panel, self.family_panel):
             if panel is not None:
                 panel.language = language
@@ -227,6 +237,7 @@ class Dashboard(pn.viewable.Viewer):
         bar = pn.Row(
             self.fold,
             self.header,
+            self.start_lesson,
             sizing_mode="stretch_width",
             margin=0,
             styles={"background": "#2f4f6f", "color": "white", "align-items": "center"},

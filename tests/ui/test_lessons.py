@@ -5,7 +5,7 @@ import re
 from playwright.sync_api import expect
 
 from app.bench.state import BenchSession
-from app.lessons.state import LessonSession, by_name
+from app.lessons.state import LessonSession, by_name, lessons
 from tests.ui.conftest import column, named, wait_for_data
 
 LESSON = "mode2"
@@ -108,3 +108,13 @@ def test_a_lesson_shows_nothing_past_its_open_question_whatever_the_page_is_aske
     answer = lesson.steps[0].choices[lesson.steps[0].answer]["fr"]
     expect(panel.get_by_text(f"Question passée. Le banc montre : {answer}")).to_be_visible()
     assert column(page, "time_s")[-1] >= lesson.steps[0].end - 0.011
+
+
+def test_the_landing_page_invites_a_lesson_in_its_language(page, server):
+    page.set_default_timeout(20_000)
+    page.goto(f"{server}?lang=fr")
+    wait_for_data(page)
+    first = lessons()[0]
+    page.get_by_role("button", name="Commencer une leçon").click()
+    expect(page.locator(".bench-lesson").get_by_text(first.title["fr"])).to_be_visible()
+    expect(page.get_by_role("button", name="Commencer une leçon")).to_be_hidden()
