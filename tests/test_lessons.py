@@ -281,3 +281,21 @@ def test_the_figures_the_braking_and_fill_lessons_quote_are_their_runs():
         figures = [comma(figure) for figure in re.findall(r"\d+(?:\.\d+)?", english)]
         assert all(figure in texts["fr"] for figure in figures), (english, texts["fr"])
         assert french_lead is None or french_lead in texts["fr"]
+
+
+def test_each_phase_shown_has_a_shade_of_its_own_and_neighbours_labels_on_lines_of_their_own():
+    dashboard = Dashboard(state=BenchSession(lesson="mode3"))
+    bench, session = dashboard.state, dashboard.lesson
+    session.begin()
+    for step in session.lesson.steps:
+        _report_stop(bench)
+        session.answer(step.answer)
+        session.go_on()
+        _report_stop(bench)
+        session.go_on()
+    phases = dashboard.bench.canvas.phases
+    count = len(session.lesson.steps)
+    assert len(phases["color"]) == len(phases["label_y"]) == count == 5
+    assert len(set(phases["color"])) == count, "five phases, five shades"
+    heights = phases["label_y"]
+    assert all(len({*heights[i : i + 3]}) == 3 for i in range(count - 2)), "three phases in a row: three lines"

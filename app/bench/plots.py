@@ -149,8 +149,10 @@ class _Builder:
             name: ColumnDataSource({column: [] for column in columns}, name=name)
             for name, columns in (*per_plot, ("measured", PLOTTED), ("energy_live", energy))
         }
-        self.events = ColumnDataSource({"time_s": [], "label": []}, name="events")
-        self.phases = ColumnDataSource({"start_s": [], "end_s": [], "label": []}, name="phases")
+        self.events = ColumnDataSource({"time_s": [], "label": [], "label_y": []}, name="events")
+        self.phases = ColumnDataSource(
+            {"start_s": [], "end_s": [], "label": [], "color": [], "label_y": []}, name="phases"
+        )
         self.x_range = Range1d(0.0, 6.0, name="time_range")
 
     def _glyph_y(self, column, kind):
@@ -199,7 +201,7 @@ class _Builder:
             )
             fig.yaxis[0].axis_label_text_color = plot.lines[0][2]
         fig.add_glyph(
-            self.phases, VStrip(x0="start_s", x1="end_s", fill_color="#ffd54f", fill_alpha=0.22, line_alpha=0.0)
+            self.phases, VStrip(x0="start_s", x1="end_s", fill_color="color", fill_alpha=0.22, line_alpha=0.0)
         )
         fig.add_glyph(self.events, VSpan(x="time_s", line_color="#888888", line_dash="dotted"))
         self._lines(
@@ -332,7 +334,7 @@ class _Builder:
         figures["speeds"].add_layout(
             LabelSet(
                 x="time_s",
-                y=4,
+                y="label_y",
                 y_units="screen",
                 text="label",
                 source=self.events,
@@ -345,7 +347,7 @@ class _Builder:
         figures["torques"].add_layout(
             LabelSet(
                 x="start_s",
-                y=4,
+                y="label_y",
                 y_units="screen",
                 text="label",
                 source=self.phases,

@@ -28,6 +28,10 @@ from .state import CHARACTERISTIC_SPEED_RPM, BenchSession
 
 HERE = Path(__file__).parent
 TABLES = protocol.Tables(actions=list(protocol.BENCH_ACTIONS), columns=list(SENT))
+PHASE_SHADES = ("#ffd54f", "#80cbc4", "#ef9a9a", "#b39ddb", "#a5d6a7")
+"""The shades of a lesson's phases, in turn (amber, teal, red, violet, green: told apart also in grey)."""
+PHASE_LABEL_Y_PX = (4, 20, 36)
+"""Where a phase's label stands [px above the torques plot's bottom], in turn."""
 PAGE_SECTIONS = ("page", "figures", "schematic", "event", "scenario_titles")
 """The catalogue's sections the page's script says by key (``BenchCanvas.words``)."""
 PAGE_KEYS = ("dashboard.title",)
@@ -57,7 +61,9 @@ class BenchCanvas(JSComponent):
     speed = param.Number(default=1.0, doc="Playback speed [x real time].")
     units = param.Dict(default={"speed": "rpm", "torque": "N m"})
     present = param.List(default=[], doc="The plots a projector shows: large fonts, thick lines; empty: off.")
-    phases = param.Dict(default={"start_s": [], "end_s": [], "label": []}, doc="A lesson's phases, shaded.")
+    phases = param.Dict(
+        default={"start_s": [], "end_s": [], "label": [], "color": [], "label_y": []}, doc="A lesson's phases, shaded."
+    )
     language = param.String(default="en", doc="The page's language, its catalogue's name: the page's lang.")
     words = param.Dict(default={}, doc="The page's words in its language, by catalogue key (page_words).")
     limit = param.Number(default=None, allow_None=True, doc="A lesson's: the run is not revealed past it [s].")
@@ -173,6 +179,10 @@ class BenchView(pn.viewable.Viewer):
             "start_s": [phase["start_s"] for phase in phases],
             "end_s": [phase["end_s"] for phase in phases],
             "label": [phase["label"][language] for phase in phases],
+            # Each phase a shade of its own, and its label on the next of three lines: a short phase's label
+            # would otherwise run into the next ones'.
+            "color": [PHASE_SHADES[index % len(PHASE_SHADES)] for index in range(len(phases))],
+            "label_y": [PHASE_LABEL_Y_PX[index % len(PHASE_LABEL_Y_PX)] for index in range(len(phases))],
         }
 
     def set_speed(self):

@@ -324,6 +324,17 @@ function axisRanges(lines, fromZero) {
 
 // app/bench/js/figures.js
 var PRESENTED_FONTS = { title: ["20px", "13px"], label: ["18px", "13px"], ticks: ["16px", "11px"] };
+var CLOSE_EVENTS_SHARE = 0.04;
+var EVENT_LABEL_STEP_PX = 70;
+var EVENT_LABEL_BASE_PX = 4;
+function eventLabelHeights(times, close) {
+  const levels = [];
+  for (let index = 0; index < times.length; index++) {
+    const crowded = index > 0 && times[index] - times[index - 1] < close;
+    levels.push(crowded ? (levels[index - 1] + 1) % 3 : 0);
+  }
+  return levels.map((level) => EVENT_LABEL_BASE_PX + level * EVENT_LABEL_STEP_PX);
+}
 var LINE_WIDTHS = { desk: 2, projector: 4, focused: 2 };
 var AXIS_UNITS = {
   "speeds-axis": ["page.speed", "speed"],
@@ -471,7 +482,8 @@ var Figures = class {
   markEvents(times, labels) {
     const shown = this.events.data;
     if (times.length === shown.time_s.length && times.every((time, index) => time === shown.time_s[index] && labels[index] === shown.label[index])) return;
-    this.events.data = { time_s: times, label: labels };
+    const span = (this.timeRange.end ?? 6) - (this.timeRange.start ?? 0);
+    this.events.data = { time_s: times, label: labels, label_y: eventLabelHeights(times, CLOSE_EVENTS_SHARE * span) };
   }
   /**
    * Overlay a measured recording (the schema's columns, aligned), or clear it with empty columns.  Its dots

@@ -10,6 +10,29 @@ import {axisRanges} from "./ranges.js";
 /** @typedef {import("./buffers.js").Shown} Shown */
 
 const PRESENTED_FONTS = {title: ["20px", "13px"], label: ["18px", "13px"], ticks: ["16px", "11px"]};
+/** Two event marks closer than this [s] of a 6-s run's time axis would print their labels over each other. */
+const CLOSE_EVENTS_SHARE = 0.04;
+/** How far up [px] a crowded event's label is printed above the one before it, and where the first is. */
+const EVENT_LABEL_STEP_PX = 70;
+const EVENT_LABEL_BASE_PX = 4;
+
+/**
+ * Where each event's label stands [px above the plot's bottom]: at the foot, but a label that would print
+ * over the one before it (its event within `close` [s]) one step higher, up to three levels.
+ * @param {number[]} times  the events' times, in order [s]
+ * @param {number} close  [s]
+ * @returns {number[]}
+ */
+export function eventLabelHeights(times, close) {
+  /** @type {number[]} */
+  const levels = [];
+  for (let index = 0; index < times.length; index++) {
+    const crowded = index > 0 && times[index] - times[index - 1] < close;
+    levels.push(crowded ? (levels[index - 1] + 1) % 3 : 0);
+  }
+  return levels.map((level) => EVENT_LABEL_BASE_PX + level * EVENT_LABEL_STEP_PX);
+}
+
 /** A live line's width [px], on a desk and on a projector; a lesson's line in question is this much thicker. */
 const LINE_WIDTHS = {desk: 2, projector: 4, focused: 2};
 /** The axes whose labels carry a unit: [catalogue key of the quantity, unit kind]. */
@@ -174,7 +197,8 @@ export class Figures {
     const shown = this.events.data;
     if (times.length === shown.time_s.length &&
         times.every((time, index) => time === shown.time_s[index] && labels[index] === shown.label[index])) return;
-    this.events.data = {time_s: times, label: labels};
+    const span = (this.timeRange.end ?? 6) - (this.timeRange.start ?? 0);
+    this.events.data = {time_s: times, label: labels, label_y: eventLabelHeights(times, CLOSE_EVENTS_SHARE * span)};
   }
 
   /**
