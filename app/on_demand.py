@@ -50,7 +50,7 @@ class OnDemand:
 
     def need(self, name, then):
         """Run ``then()`` once extension ``name`` is loaded in the page: now, if it is."""
-        if name not in self._loaded and extension_files(name) is None:
+        if name not in self._loaded and loads_its_own_files(MODELS[name]):
             self._declare(name)
         if name in self._loaded:
             then()

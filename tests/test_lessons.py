@@ -232,7 +232,7 @@ def test_a_skipped_question_is_counted_and_its_phase_still_shown():
     assert session.skipped == 2
 
 
-def test_each_steps_choices_are_shuffled_by_the_seed_alike_in_every_language():
+def test_each_steps_choices_are_shuffled_by_the_seed_and_each_choice_comes_first_as_often():
     bench = BenchSession()
     orders = {}
     for seed in range(40):

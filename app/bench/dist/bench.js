@@ -482,7 +482,7 @@ var Figures = class {
   markEvents(times, labels) {
     const shown = this.events.data;
     if (times.length === shown.time_s.length && times.every((time, index) => time === shown.time_s[index] && labels[index] === shown.label[index])) return;
-    const span = (this.timeRange.end ?? 6) - (this.timeRange.start ?? 0);
+    const span = this.timeRange.end - this.timeRange.start;
     this.events.data = { time_s: times, label: labels, label_y: eventLabelHeights(times, CLOSE_EVENTS_SHARE * span) };
   }
   /**

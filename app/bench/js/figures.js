@@ -10,7 +10,7 @@ import {axisRanges} from "./ranges.js";
 /** @typedef {import("./buffers.js").Shown} Shown */
 
 const PRESENTED_FONTS = {title: ["20px", "13px"], label: ["18px", "13px"], ticks: ["16px", "11px"]};
-/** Two event marks closer than this [s] of a 6-s run's time axis would print their labels over each other. */
+/** Two event marks closer than this share of the time axis's span print their labels over each other. */
 const CLOSE_EVENTS_SHARE = 0.04;
 /** How far up [px] a crowded event's label is printed above the one before it, and where the first is. */
 const EVENT_LABEL_STEP_PX = 70;
@@ -197,7 +197,7 @@ export class Figures {
     const shown = this.events.data;
     if (times.length === shown.time_s.length &&
         times.every((time, index) => time === shown.time_s[index] && labels[index] === shown.label[index])) return;
-    const span = (this.timeRange.end ?? 6) - (this.timeRange.start ?? 0);
+    const span = this.timeRange.end - this.timeRange.start;
     this.events.data = {time_s: times, label: labels, label_y: eventLabelHeights(times, CLOSE_EVENTS_SHARE * span)};
   }
 
