@@ -12,6 +12,7 @@ import param
 from .bench.state import BenchSession
 from .bench.view import BenchView
 from .compat import sent_together
+from .design import SKIP_LINK_CSS, BenchDesign, LandmarkColumn, LandmarkRow, skip_link
 from .families.state import Families
 from .families.view import FamilyPanel
 from .i18n import LANGUAGES, message, render, word
@@ -34,8 +35,25 @@ _DASHBOARDS = weakref.WeakKeyDictionary()
 ALIVE = weakref.WeakSet()
 """Every Dashboard not yet freed, closed or not: /status counts them, so that a leak shows."""
 URL_FIELDS = {spec.key: spec.link_key for spec in INPUTS}
+PRESENTED_FONT = "24px"
+"""The page's text and buttons on a projector, read from the back of a room (the bench's own: app/bench/js)."""
+HEADING_CSS = "h1 { font-size: 1.5em; margin-block: 0.42em; }"
+"""The page's title, its one level-1 heading, in the size of the level-2 heading it was (Panel's markdown.css)."""
+DARK_TEXT_CSS = ":host .bk-btn { color: #000; }"
+"""Black on Bootstrap's amber, 10:1, where its white was 2:1."""
 SEED_KEY = "seed"
 """The link's key that fixes the order of the lessons' choices (a class shares one; a test fixes it)."""
+
+
+def tool_toggle(label):
+    """The button of a tool's card (measured data, families): pressed while its card is open."""
+    return pn.widgets.Toggle(label=label, color="primary", variant="outline", margin=(4, 10))
+
+
+def tool_slot():
+    """Where a tool's card opens, built when first opened: most sessions never open one, and a card's widgets
+    cost page time and memory.  Till then a spacer, as Bokeh warns of an empty layout."""
+    return pn.Column(pn.Spacer(height=0, margin=0), sizing_mode="stretch_width", visible=False)
 
 
 class Dashboard(pn.viewable.Viewer):
@@ -52,35 +70,46 @@ class Dashboard(pn.viewable.Viewer):
         self.lesson = LessonSession(s, seed=self.lesson_seed)
         self.controls = Controls(state=s)
         self.bench = BenchView(state=s)
-        self.lesson_panel = LessonPanel(lesson=self.lesson, language=s.language, need=self.bench.need)
+        self.lesson_panel = LessonPanel(
+            lesson=self.lesson, language=s.language, need=self.bench.need, shown=self.bench.show_focus
+        )
         self.lesson.param.watch(self._on_phases, "phases")
         self.lesson.param.watch(self._on_lesson_view, ["limit", "focus"])
         self.bench.set_lesson(self.lesson.limit, self.lesson.focus)
         self.measured = MeasuredSession(bench=s)
-        # Built on demand: most sessions never upload, and the card's widgets cost page time and memory.
-        self.open_measured = pn.widgets.Button(label=word("dashboard.open_measured", s.language), color="light")
-        self.open_measured.on_click(self._show_measured_panel)
-        self.measured_slot = pn.Column(self.open_measured, sizing_mode="stretch_width")
+        self.open_measured = tool_toggle(word("dashboard.open_measured", s.language))
+        self.open_measured.param.watch(self._show_measured_panel, "value")
+        self.measured_slot = tool_slot()
         self.measured_panel = None
         self.measured.param.watch(self._on_measured, "revision")
         self.measured.param.watch(self._on_busy, "busy")
         self.families = Families(bench=s)
-        # Built on demand too, and for the same reason.
-        self.open_families = pn.widgets.Button(label=word("dashboard.open_families", s.language), color="light")
-        self.open_families.on_click(self._show_family_panel)
-        self.family_slot = pn.Column(self.open_families, sizing_mode="stretch_width")
+        self.open_families = tool_toggle(word("dashboard.open_families", s.language))
+        self.open_families.param.watch(self._show_family_panel, "value")
+        self.family_slot = tool_slot()
         self.family_panel = None
         self.families.param.watch(self._on_busy, "busy")
         self._poll_callback = None
         self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
         self.warning = pn.pane.Alert("", alert_type="warning", visible=False, sizing_mode="stretch_width")
-        self.header = pn.pane.Markdown(
-            f"## {word('dashboard.title', s.language)}", margin=(0, 10), styles={"color": "white"}
+        # The page's first Tab stop, out of sight until then, and its one level-1 heading, sized as an h2 was.
+        self.skip = pn.pane.HTML(
+            skip_link(word("dashboard.skip_to_bench", s.language)), margin=0, stylesheets=[SKIP_LINK_CSS]
         )
-        # Folds the inputs away, in the browser alone: on a tablet the plots take the width.
-        self.sidebar = pn.Column(self.controls, margin=(0, 0, 0, 5))
+        self.header = pn.pane.Markdown(
+            f"# {word('dashboard.title', s.language)}",
+            disable_anchors=True,
+            margin=(0, 10),
+            styles={"color": "white"},
+            stylesheets=[HEADING_CSS],
+        )
+        # Folds the inputs away, in the browser alone: on a tablet or a projector the plots take the width.
+        unfolded = s.present != "1"
+        self.sidebar = LandmarkColumn(
+            self.controls, margin=(0, 0, 0, 5), visible=unfolded, html_attributes=self._inputs_landmark(s.language)
+        )
         self.fold = pn.widgets.Toggle(
-            label=word("dashboard.inputs_toggle", s.language), value=True, width=110, margin=(8, 10), color="light"
+            label=word("dashboard.inputs_toggle", s.language), value=unfolded, width=110, margin=(8, 10), color="light"
         )
         self.fold.jslink(self.sidebar, value="visible")
         # The landing page is the instrument; this points a newcomer at what it teaches.
@@ -89,6 +118,7 @@ class Dashboard(pn.viewable.Viewer):
             color="warning",
             margin=(8, 10),
             visible=s.lesson == NO_LESSON,
+            stylesheets=[DARK_TEXT_CSS],
         )
         self.start_lesson.on_click(lambda _: setattr(s, "lesson", lessons()[0].name))
         s.param.watch(lambda event: setattr(self.start_lesson, "visible", event.new == NO_LESSON), "lesson")
@@ -108,6 +138,30 @@ class Dashboard(pn.viewable.Viewer):
                 "language",
             ],
         )
+        self.bar = LandmarkRow(
+            self.skip,
+            self.fold,
+            self.header,
+            self.start_lesson,
+            sizing_mode="stretch_width",
+            margin=0,
+            styles={"background": "#2f4f6f", "color": "white", "align-items": "center", "--bench-focus-color": "#fff"},
+            html_attributes={"role": "banner"},
+        )
+        self.tools = pn.Row(self.open_measured, self.open_families, margin=0)
+        self.main = LandmarkColumn(
+            self.error,
+            self.warning,
+            self.lesson_panel,
+            # The tools open their cards here, between their buttons and the bench.
+            self.tools,
+            self.measured_slot,
+            self.family_slot,
+            self.bench,
+            sizing_mode="stretch_width",
+            html_attributes={"role": "main"},
+        )
+        self._set_presentation()
         self._on_messages()
 
     def _on_state(self, *events):
@@ -126,6 +180,9 @@ class Dashboard(pn.viewable.Viewer):
                 self.bench.set_units()
             if changed & {"present", "mode"}:
                 self.bench.set_presentation()
+            if "present" in changed:
+                self.fold.value = self.state.present != "1"
+                self._set_presentation()
             if "language" in changed:
                 self._set_language()
             if changed & {"error", "warnings", "language"}:
@@ -137,7 +194,9 @@ class Dashboard(pn.viewable.Viewer):
         self.bench.set_language()
         self.bench.show_phases(self.lesson.phases)
         self.lesson_panel.language = language
-        self.header.object = f"## {word('dashboard.title', language)}"
+        self.header.object = f"# {word('dashboard.title', language)}"
+        self.skip.object = skip_link(word("dashboard.skip_to_bench", language))
+        self.sidebar.html_attributes = self._inputs_landmark(language)
         self.open_measured.label = word("dashboard.open_measured", language)
         self.open_families.label = word("dashboard.open_families", language)
         self.fold.label = word("dashboard.inputs_toggle", language)
@@ -145,6 +204,10 @@ class Dashboard(pn.viewable.Viewer):
         for panel in (self.measured_panel, self.family_panel):
             if panel is not None:
                 panel.language = language
+
+    @staticmethod
+    def _inputs_landmark(language):
+        return {"role": "form", "aria-label": word("dashboard.inputs_landmark", language)}
 
     def _on_lesson_view(self, *_):
         with sent_together():
@@ -154,17 +217,21 @@ class Dashboard(pn.viewable.Viewer):
         with sent_together():
             self.bench.show_phases(self.lesson.phases)
 
-    def _show_measured_panel(self, *_):
-        self.bench.need("filedropper", self._build_measured_panel)
+    def _show_measured_panel(self, event):
+        self.measured_slot.visible = event.new
+        if event.new:
+            self.bench.need("filedropper", self._build_measured_panel)
 
     def _build_measured_panel(self):
         if self.measured_panel is None:  # a second click while the page loaded the upload's scripts
             self.measured_panel = MeasuredPanel(measured=self.measured, language=self.state.language)
             self.measured_slot.objects = [self.measured_panel]
 
-    def _show_family_panel(self, *_):
-        self.family_panel = FamilyPanel(families=self.families, language=self.state.language)
-        self.family_slot.objects = [self.family_panel]
+    def _show_family_panel(self, event):
+        self.family_slot.visible = event.new
+        if event.new and self.family_panel is None:
+            self.family_panel = FamilyPanel(families=self.families, language=self.state.language)
+            self.family_slot.objects = [self.family_panel]
 
     def _on_measured(self, *_):
         with sent_together():
@@ -233,26 +300,21 @@ class Dashboard(pn.viewable.Viewer):
             lambda: location.update_query(**{key: getattr(self.state, field) for field, key in URL_FIELDS.items()})
         )
 
+    def _set_presentation(self):
+        presenting = self.state.present == "1"
+        # The projector's room goes to the bench and its plots; an open card stays open.
+        self.tools.visible = not presenting
+        # Custom properties cross the parts' shadow roots, where Bokeh's widgets take their size from them.
+        size = PRESENTED_FONT if presenting else "inherit"
+        for part in (self.fold, self.start_lesson, self.main):
+            part.styles = {**part.styles, "font-size": size, "--bokeh-font-size": size}
+
     def __panel__(self):
-        bar = pn.Row(
-            self.fold,
-            self.header,
-            self.start_lesson,
+        return pn.Column(
+            self.bar,
+            pn.Row(self.sidebar, self.main, sizing_mode="stretch_width"),
             sizing_mode="stretch_width",
             margin=0,
-            styles={"background": "#2f4f6f", "color": "white", "align-items": "center"},
-        )
-        main = pn.Column(
-            self.error,
-            self.warning,
-            self.lesson_panel,
-            self.bench,
-            self.measured_slot,
-            self.family_slot,
-            sizing_mode="stretch_width",
-        )
-        return pn.Column(
-            bar, pn.Row(self.sidebar, main, sizing_mode="stretch_width"), sizing_mode="stretch_width", margin=0
         )
 
 
@@ -270,6 +332,7 @@ def create_app(max_sessions):
     Past ``max_sessions`` open sessions a page is told that the bench is full.
     """
     pn.config.exception_handler = report_failure
+    pn.config.design = BenchDesign
     session_extensions()
     if len(_DASHBOARDS) >= max_sessions:
         language = (pn.state.session_args or {}).get("lang", [b"en"])[-1].decode("utf-8", "replace")

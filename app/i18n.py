@@ -18,7 +18,8 @@ same fields; ``add_catalogue`` refuses one that does not, naming what is wrong. 
 its file.  Lessons are content: their texts stay in their files (``lessons.state``).
 
 A ``Message`` (``model.messages``) is worded in a language by ``render``; a value of it that is a message,
-or a list of them, is worded in that language too.
+or a list of them, is worded in that language too, and a number is written in its decimal mark
+(``format.decimal_mark``: 1,5 in French).
 """
 
 import string
@@ -157,6 +158,7 @@ def word(key, language=ENGLISH, /, **values):
         values,
         word=lambda piece: render(piece, language),
         separator=template("format.list_separator", language),
+        decimal_mark=template("format.decimal_mark", language),
     )
 
 

@@ -16,7 +16,7 @@ from model.characteristic import CHOICES as CHARACTERISTICS
 from model.characteristic import PAPER
 from model.parameters import describe
 
-from .i18n import LANGUAGE_NAMES, Word, message
+from .i18n import ENGLISH, LANGUAGE_NAMES, Word, catalogue, message
 from .lessons.state import NO_LESSON, check_settings, lesson_choices
 from .modes import MODES
 
@@ -52,6 +52,11 @@ class Input:
     @property
     def label(self):
         return Word(f"inputs.{self.key}.label")
+
+    @property
+    def short(self):
+        """A model parameter's short name, as a run's label and the fit's results name it (in English its link key)."""
+        return Word(f"inputs.{self.key}.short")
 
     @property
     def inactive_reason(self):
@@ -132,6 +137,13 @@ def translated(text, language):
     return text[language] if isinstance(text, Mapping) else text
 
 
+def characteristic_label(name):
+    """The paper's loop or a table, by its own words where the catalogue has them (a shipped table's), else
+    as ``Table: NAME``."""
+    key = f"inputs.characteristic.choices.{name}"
+    return Word(key) if name == PAPER or key in catalogue(ENGLISH) else Word("inputs.characteristic.table", name=name)
+
+
 def catalogued(key, identifiers):
     """The choices ``identifiers`` of input ``key``, each labelled by the catalogue's ``inputs.KEY.choices.ID``."""
     return {identifier: Word(f"inputs.{key}.choices.{identifier}") for identifier in identifiers}
@@ -173,6 +185,8 @@ INPUTS = (
         step=0.1,
         slider=(0.5, 10.0),
         fit=True,
+        # A table sets the loss coefficient from its curve (model/characteristic.py): L is the paper's loop's.
+        active_when=("characteristic", PAPER),
     ),
     Input(
         "Phi",
@@ -185,12 +199,7 @@ INPUTS = (
     Input(
         "characteristic",
         parameter="characteristic",
-        choices={
-            name: Word("inputs.characteristic.choices.paper")
-            if name == PAPER
-            else Word("inputs.characteristic.table", name=name)
-            for name in CHARACTERISTICS
-        },
+        choices={name: characteristic_label(name) for name in CHARACTERISTICS},
     ),
     Input(
         "motor_model",

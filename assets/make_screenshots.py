@@ -1,8 +1,10 @@
-"""Take the README's screenshots of the dashboard, at 1366 x 768:
+"""Take the README's and the docs' screenshots of the dashboard, at 1366 x 768 unless said:
 
 - ``assets/energy-view.png``: the braking run with its energy plot and power flow shown;
-- ``assets/lesson-question.png``: the mode-2 lesson paused at its first question;
-- ``assets/sweep-family.png``: a sweep of the fill from 50 to 90 % in 5 steps, its family and summary plot.
+- ``assets/lesson-question.png``: the braking lesson at its first question, as the window shows it: the
+  question docked above the plot it asks about;
+- ``assets/projector.png``: the projector view of the braking test at 1920 x 1080;
+- ``assets/sweep-family.png``: a sweep of the fill over its default range in 5 steps, its family and summary plot.
 
     python assets/make_screenshots.py
 
@@ -65,11 +67,19 @@ def energy_view(page, url):
 
 
 def lesson_question(page, url):
-    page.goto(url + "?lesson=mode2&speed=2")
+    page.goto(url + "?lesson=braking&speed=2&seed=1")
     page.get_by_role("button", name="Begin").click(timeout=60_000)
     page.get_by_text("Predict, then press Continue").wait_for(timeout=30_000)
     page.wait_for_timeout(800)
-    page.screenshot(path=HERE / "lesson-question.png", full_page=True)
+    page.screenshot(path=HERE / "lesson-question.png")
+
+
+def projector(page, url):
+    page.set_viewport_size({"width": 1920, "height": 1080})
+    page.goto(url + "?mode=braking&present=1")
+    page.wait_for_function(f"() => {LIVE}?.data.time_s.length === 601", timeout=60_000)
+    page.wait_for_timeout(1000)
+    page.screenshot(path=HERE / "projector.png")
 
 
 def sweep_family(page, url):
@@ -93,7 +103,7 @@ def main():
             browser = playwright.chromium.launch(
                 executable_path=os.environ.get("CHROMIUM", "/usr/bin/chromium"), args=ARGS
             )
-            for shoot in (energy_view, lesson_question, sweep_family):
+            for shoot in (energy_view, lesson_question, projector, sweep_family):
                 page = browser.new_page(viewport={"width": 1366, "height": 768})
                 shoot(page, url)
                 page.close()

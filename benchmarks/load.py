@@ -427,6 +427,9 @@ async def browser_student(browser, url, name, phase, record):
             "?.data.time_s.length > 0",
             timeout=TIMEOUT * 1000,
         )
+        # The card opens above the bench: the student scrolls down to the bench and its plots, which are fed
+        # only while in view.
+        await page.get_by_role("button", name="Play", exact=True).evaluate("(b) => b.scrollIntoView({block: 'start'})")
         fills = iter(FILLS * 1000)
         await phase.wait_for_all()
         while phase.working():

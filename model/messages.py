@@ -4,19 +4,25 @@ A ``Message`` is the English text, so a caller that prints it (the command line)
 also carries the ``id`` of its template and the ``values`` of its fields, from which a dashboard words it in
 another language (``app.i18n``).  A value may itself be a message, or a list of messages, worded piece by
 piece: ``message("table.problems", file="x.toml", problems=[...])``.  Numbers are formatted by the
-template's own format spec.
+template's own format spec, in the language's decimal mark (``format.decimal_mark``; a number's ``!r`` too).
 
 An id is ``group.name``.  The groups ``scenario``, ``table``, ``cli`` and ``api`` are what only a
 scenario file, a characteristic table, the command line or a caller of the Python API can meet; the others
 (``format``, ``parameter``, ``run``, ``recording``, ``fit``, ``summary``) a user of the dashboard meets too.
 """
 
+import numbers
+import string
+
 SEPARATOR = "; "
 """Between the messages of a list, in English."""
+DECIMAL_MARK = "."
+"""Between a number's whole part and its fraction, in English."""
 
 TEMPLATES = {
     # how messages are put together
     "format.list_separator": SEPARATOR,
+    "format.decimal_mark": DECIMAL_MARK,
     "format.joined": "{parts}",
     # model/parameters.py
     "parameter.unknown": "unknown parameter {name!r}; known: {known}",
@@ -210,6 +216,10 @@ TEMPLATES = {
     "cli.no_common_channel": "the recording and the run share no channel over a common time span",
     # what a caller of the Python API passes
     "api.option_out_of_range": "{name} must be a number in ({low:g}, {high:g}], not {value!r}",
+    "api.step_unstable": (
+        "step = {step:g} s is above {limit:.4g} s, the longest step at which the paper's scheme stays stable "
+        "on this bench; give a shorter step or method = 'adaptive'"
+    ),
     "api.unknown_method": "method must be one of {methods}, not {method!r}",
     "api.unknown_action": "unknown action {action!r}; actions: {actions}",
     "api.action_takes_no_values": "action {action!r} takes no values, got {names}",
@@ -246,9 +256,31 @@ class Message(str):
         return Message, (self.id, str(self), self.values)
 
 
-def fill(template, values, word=str, separator=SEPARATOR):
+def _is_number(value):
+    return isinstance(value, numbers.Real) and not isinstance(value, bool)
+
+
+class _Marked(string.Formatter):
+    """``str.format`` that writes the numbers of a template with ``mark`` for their decimal point."""
+
+    def __init__(self, mark):
+        self.mark = mark
+
+    def convert_field(self, value, conversion):
+        # A number's repr is its digits: those are written in the mark too.
+        if conversion == "r" and _is_number(value):
+            return value
+        return super().convert_field(value, conversion)
+
+    def format_field(self, value, format_spec):
+        text = super().format_field(value, format_spec)
+        return text.replace(".", self.mark) if _is_number(value) else text
+
+
+def fill(template, values, word=str, separator=SEPARATOR, decimal_mark=DECIMAL_MARK):
     """``template`` with its fields from ``values``: a message among them as ``word`` words it, a list of
-    messages joined by ``separator``, any other value as the field's format spec formats it."""
+    messages joined by ``separator``, any other value as the field's format spec formats it, a number with
+    ``decimal_mark`` for its point."""
 
     def piece(value):
         if isinstance(value, Message):
@@ -257,7 +289,10 @@ def fill(template, values, word=str, separator=SEPARATOR):
             return separator.join(piece(item) for item in value)
         return value
 
-    return template.format(**{name: piece(value) for name, value in values.items()})
+    fields = {name: piece(value) for name, value in values.items()}
+    if decimal_mark == DECIMAL_MARK:
+        return template.format(**fields)
+    return _Marked(decimal_mark).format(template, **fields)
 
 
 def joined(parts):

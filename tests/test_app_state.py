@@ -332,3 +332,15 @@ def test_an_input_that_does_nothing_in_the_set_up_is_disabled_saying_why_in_the_
     state.motor_model = "induction"
     controls.relabel("fr")
     assert box.disabled and "moteur à couple constant" in box.description
+
+
+def test_the_loss_coefficient_is_disabled_under_a_table_which_truly_ignores_it():
+    state = BenchSession()
+    controls = Controls(state=state)
+    box, slider = controls.widgets["L"]
+    assert not box.disabled and box.description is None, "the paper's loop uses L"
+    state.characteristic = "example"
+    assert box.disabled and slider.disabled and "paper's loop only" in box.description
+    # What makes it right: under the table, L changes nothing in the run.
+    runs = [simulate("braking", characteristic="example", L=value) for value in (1.0, 4.0)]
+    np.testing.assert_array_equal(runs[0]["turbine_torque_Nm"], runs[1]["turbine_torque_Nm"])

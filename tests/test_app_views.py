@@ -30,7 +30,7 @@ def test_dashboard_document_passes_bokehs_checks():
     # The server skips Bokeh's per-page validation for speed; this is where it is done.
     dashboard = Dashboard()
     assert issues_of(dashboard) == []
-    dashboard.open_measured.clicks += 1
+    dashboard.open_measured.value = True
     page_loaded(dashboard)
     dashboard.measured.load("synthetic-braking.csv", (ASSETS / "synthetic-braking.csv").read_bytes())
     assert dashboard.measured.error == ""

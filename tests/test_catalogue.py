@@ -20,7 +20,7 @@ from app.bench.view import BenchCanvas
 from app.dashboard import URL_FIELDS, Dashboard
 from app.i18n import CatalogueError, Word, add_catalogue, catalogue, fields, is_english_only, remove_catalogue, render
 from app.inputs import BY_KEY, INPUTS
-from app.lessons.state import lessons, to_html
+from app.lessons.state import filled, lessons, to_html
 from app.modes import MODES
 from model import ModelInputError, simulate
 from model.characteristic import CHOICES as CHARACTERISTICS
@@ -74,13 +74,15 @@ def _keys_named_in(constants):
 
 
 def _derived_keys():
-    """The keys the app builds from its inputs rather than writes out: labels, translated units, choices."""
+    """The keys the app builds from its inputs rather than writes out: labels, translated units, choices, the
+    parameters' short names."""
     keys = {"name"} | {spec.label.key for spec in INPUTS}
     keys |= {spec.unit.key for spec in INPUTS if isinstance(spec.unit, Word)}
     keys |= {label.key for spec in INPUTS for label in (spec.choices or {}).values() if isinstance(label, Word)}
     keys |= {spec.inactive_reason.key for spec in INPUTS if spec.inactive_reason is not None}
     keys |= {f"columns.{channel}" for channel in COMPARED}
     keys |= {f"event.{action}" for action in ACTIONS} | {f"scenario_titles.{mode}" for mode in MODES}
+    keys |= {spec.short.key for spec in INPUTS if spec.parameter is not None}
     return keys
 
 
@@ -288,9 +290,9 @@ def _finish(session, timeout=30.0):
 
 
 def _lesson_texts():
-    """Every text of every lesson in English, as the Markdown of its file and as HTML (``to_html``)."""
+    """Every text of every lesson in English, its figures filled in, as Markdown and as HTML (``to_html``)."""
     texts = set()
-    for lesson in lessons():
+    for lesson in map(filled, (lesson.name for lesson in lessons())):
         texts |= {lesson.title["en"], lesson.intro["en"]}
         for step in lesson.steps:
             texts |= {step.phase["en"], step.question["en"], step.text["en"], *(c["en"] for c in step.choices)}
@@ -313,8 +315,8 @@ def test_a_language_added_by_one_file_is_offered_and_the_whole_dashboard_speaks_
     bench, lesson = dashboard.state, dashboard.lesson
     assert bench.language == pseudo
     assert "fill" in dashboard.error.object and not _unwrapped_words(dashboard.error.object, {"'abc'"}), "the link"
-    dashboard.open_measured.clicks += 1
-    dashboard.open_families.clicks += 1
+    dashboard.open_measured.value = True
+    dashboard.open_families.value = True
     page_loaded(dashboard)
     families = dashboard.families
     families.pin()
@@ -352,7 +354,7 @@ def test_a_language_added_by_one_file_words_every_message(pseudo):
         *simulate("braking", duration=180.0, relay_class="off").warnings,
     ]
     assert {warning.id for warning in warnings} >= {"run.relay_tripped", "run.plug_melted"}
-    dashboard.open_measured.clicks += 1
+    dashboard.open_measured.value = True
     page_loaded(dashboard)
     dashboard.measured.load("photo.png", b"\x89PNG\r\n\x1a\n\x00\x00")
     _finish(dashboard.measured)
@@ -373,3 +375,10 @@ def test_the_pseudo_language_is_gone_once_removed(pseudo):
     assert pseudo not in i18n.LANGUAGES
     with pytest.raises(ValueError, match="not a language of the catalogues"):
         BenchSession(language=pseudo)
+
+
+def test_a_parameters_short_name_is_its_link_key_in_english():
+    """So that a run's label and the fit's results read in English as before: ``fill 60 %``, ``Phi = 0.3``."""
+    parameters = [spec for spec in INPUTS if spec.parameter is not None]
+    assert [spec.short["en"] for spec in parameters] == [spec.link_key for spec in parameters]
+    assert BY_KEY["Phi"].short["fr"] == "Φ" and BY_KEY["fill_percent"].short["fr"] == "remplissage"

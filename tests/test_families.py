@@ -203,6 +203,35 @@ def test_sweep_runs_equal_direct_runs_and_come_in_as_they_finish(families):
     assert [run.label for run in families.runs] == ["as default", "sweep: J2 0.3 kg·m²", "sweep: J2 0.9 kg·m²"]
 
 
+def test_a_relay_trip_and_an_over_fill_are_marked_on_the_family_as_on_the_run(families):
+    families.start_sweep("fill_percent", 70.0, 90.0, 3)
+    finish(families)
+    over = direct(families.bench, fill=0.9)
+    trips = [event["time_s"] for event in over.events if event["action"] == "relay_tripped"]
+    assert len(trips) == 1 and 5 < trips[0] < 6, "the 90 % braking run trips the motor's relay"
+    assert [run.over_filled for run in families.swept] == [False, False, True]
+    assert [len(run.alarms) for run in families.swept] == [0, 0, 1]
+    points = families.alarm_points()
+    assert points["time_s"] == pytest.approx(trips, abs=1e-12)
+    # On the run's line: between its samples either side of the trip.
+    after = int(np.searchsorted(over["time_s"], trips[0]))
+    for name in ("turbine_speed_rpm", "turbine_torque_Nm"):
+        around = over[name][after - 1 : after + 1]
+        assert min(around) - 1e-9 <= points[name][0] <= max(around) + 1e-9
+    assert [str(label) for label in points["label"]] == ["relay tripped"]
+    assert families.summary_points("peak_turbine_torque")["warned"] == [False, False, True]
+    # As the card draws them: the cross and its name on both plots, the run's label saying it was over-filled.
+    panel = FamilyPanel(families=families)
+    assert panel.alarms_source.data["time_s"] == points["time_s"]
+    assert panel.runs_source.data["label"][-1] == "sweep: fill 90 % · over-filled"
+    families.bench.fill_percent = 90.0
+    families.bench.finish()
+    families.pin()
+    assert families.pins[0].over_filled and [label.id for _, label in families.pins[0].alarms] == [
+        "event.relay_tripped"
+    ]
+
+
 def test_cancel_keeps_the_runs_done_and_stops_the_rest(families):
     families.start_sweep("brake_torque", 10.0, 45.0, 8)
     deadline = time.monotonic() + 30
@@ -278,25 +307,29 @@ def test_the_card_draws_the_family_and_passes_bokehs_checks(families):
     finish(families)
     issues = check_integrity(list(doc.models))
     assert [issue.code for issue in issues.error + issues.warning] == []
-    # The words around the settings in the panel's language, the settings' identifiers in every language.
+    # In the panel's language: the words around the settings, the settings' short names and decimal mark.
     assert panel.runs_source.data["label"] == [
         "par défaut",
-        "balayage : fill 50 %",
-        "balayage : fill 70 %",
-        "balayage : fill 90 %",
+        "balayage : remplissage 50 %",
+        "balayage : remplissage 70 %",
+        "balayage : remplissage 90 % · trop rempli",
     ]
+    assert [str(run.label) for run in families.sweep] == ["sweep: fill 50 %", "sweep: fill 70 %", "sweep: fill 90 %"]
     assert panel.summary_source.data["value"] == [50.0, 70.0, 90.0]
     assert panel.progress.object == "3 essais sur 3"
     assert panel.summary_plot.xaxis[0].axis_label == "Remplissage d'huile [%]"
     families.set_visible(0, False)
-    assert panel.runs_source.data["label"][0] == "balayage : fill 50 %", "a hidden pin leaves the plot"
+    assert panel.runs_source.data["label"][0] == "balayage : remplissage 50 %", "a hidden pin leaves the plot"
 
 
 def test_the_dashboard_builds_the_card_on_demand_and_stops_the_sweep_on_close():
     dashboard = Dashboard()
-    assert dashboard.family_slot.objects == [dashboard.open_families]
-    dashboard.open_families.clicks += 1
-    assert dashboard.family_slot.objects[0].title == "Families of runs"
+    assert dashboard.family_panel is None and not dashboard.family_slot.visible
+    dashboard.open_families.value = True
+    assert dashboard.family_slot.visible and dashboard.family_slot.objects[0].title == "Families of runs"
+    dashboard.open_families.value = False
+    assert not dashboard.family_slot.visible, "the button closes the card it opened"
+    dashboard.open_families.value = True
     doc = Document()
     pn.panel(dashboard).server_doc(doc)
     assert check_integrity(list(doc.models)).error == []

@@ -1,4 +1,5 @@
-"""Lessons: every file loads, its right answers are what its run shows, and a lesson plays to its end."""
+"""Lessons: every file loads, its right answers are what its run shows, the figures it quotes are its runs',
+what it sets or asks the student to set is in range and warns of nothing unasked, and a lesson plays to its end."""
 
 import re
 
@@ -9,7 +10,17 @@ from app.bench.state import BenchSession, model_values, scenario_for
 from app.dashboard import Dashboard
 from app.i18n import LANGUAGES
 from app.inputs import BY_KEY
-from app.lessons.state import LessonError, LessonSession, by_name, lessons, parse_lesson, shows, to_html
+from app.lessons.state import (
+    LessonError,
+    LessonSession,
+    figure_text,
+    figure_values,
+    filled,
+    lessons,
+    parse_lesson,
+    shows,
+    to_html,
+)
 from model import simulate
 from model.summary import time_to_stop
 
@@ -90,6 +101,52 @@ def test_a_bad_lesson_is_refused_naming_the_file_step_and_fault(change, message)
     with pytest.raises(LessonError, match="lesson broken, step 1") as error:
         parse_lesson("broken", _lesson(**change))
     assert message in str(error.value)
+
+
+def _quoting(en, fr, **figures):
+    """A lesson whose first explanation says ``en`` and ``fr``, with ``figures``."""
+    data = _lesson(text={"en": en, "fr": fr})
+    return {**data, "figures": figures} if figures else data
+
+
+SLIP = {"column": "slip", "at": 5.0, "scale": 100.0}
+
+
+@pytest.mark.parametrize(
+    ("data", "message"),
+    [
+        (_quoting("{slip} %", "{slip} %"), "step 1: text in en quotes {slip}, which [figures] does not define"),
+        (_quoting("x", "x", slip=SLIP), "lesson broken: no text quotes figure slip of [figures]"),
+        (_quoting("{slip} %", "3,5 %", slip=SLIP), "step 1: text in fr and in English quote other figures ({slip})"),
+        ({**_quoting("x", "x"), "intro": {"en": "at {speed} rpm"}}, "lesson broken: intro in en quotes {speed}"),
+        (_quoting("{slip}", "{slip}", slip={"column": "slip"}), "figure slip: needs one of at, mean, max"),
+        (_quoting("{slip}", "{slip}", slip={**SLIP, "mean": [1, 2]}), "figure slip: needs one of at, mean, max"),
+        (_quoting("{slip}", "{slip}", slip={**SLIP, "rund": 1}), "and no other key (rund)"),
+        (_quoting("{slip}", "{slip}", slip={**SLIP, "column": "slipp"}), "figure slip: at needs a schema column"),
+        (_quoting("{slip}", "{slip}", slip={"column": "slip", "mean": [2, 1]}), "mean starts at 2 s, not before"),
+        (_quoting("{slip}", "{slip}", slip={"column": "slip", "max": 1}), "max needs two times [start, end]"),
+        (_quoting("{slip}", "{slip}", slip={**SLIP, "run": "half"}), "figure slip: run 'half' is none of [runs]"),
+        (_quoting("{slip}", "{slip}", slip={**SLIP, "round": 0.5}), "round must be a whole number"),
+        (_quoting("{slip}", "{slip}", slip={"summary": "slip"}), "summary must be one of peak_turbine_torque"),
+        (_quoting("{slip}", "{slip}", slip={"parameter": "slip"}), "parameter 'slip' is no model parameter"),
+        ({**_lesson(), "runs": {"hot": {"expects_warning": "melt"}}}, "run hot: expects_warning 'melt' is not"),
+    ],
+)
+def test_a_figure_quoted_but_not_defined_defined_but_not_quoted_or_ill_defined_is_refused(data, message):
+    with pytest.raises(LessonError, match="lesson broken") as error:
+        parse_lesson("broken", data)
+    assert message in str(error.value)
+
+
+def test_figures_quote_the_prose_not_the_math_and_a_figure_the_run_lacks_is_refused_by_name():
+    lesson = parse_lesson("quoting", _quoting("$M_{T1}$ = {slip} %", "$M_{T1}$ = {slip} %", slip=SLIP))
+    assert figure_values(lesson)["slip"] == pytest.approx(100 * simulate("mode1")["slip"][500])
+    outside = parse_lesson("outside", _quoting("{slip}", "{slip}", slip={**SLIP, "at": 9.0}))
+    with pytest.raises(LessonError, match="lesson outside, figure slip: at 9 s is outside its run, 0 to 8 s"):
+        figure_values(outside)
+    never = parse_lesson("never", _quoting("{stop}", "{stop}", stop={"summary": "time_to_stop"}))
+    with pytest.raises(LessonError, match="lesson never, figure stop: its run gives nan, not a number"):
+        figure_values(never)
 
 
 def test_every_shipped_lesson_speaks_every_language_of_the_catalogues():
@@ -258,29 +315,170 @@ def _at(run, column, time):
     return float(np.interp(time, run["time_s"], run[column]))
 
 
-def test_the_figures_the_braking_and_fill_lessons_quote_are_their_runs():
+def _mean(run, column, start, end):
+    time = np.asarray(run["time_s"])
+    return float(np.mean(np.asarray(run[column])[(time > start - 1e-6) & (time < end + 1e-6)]))
+
+
+def _prose(text):
+    """``text`` without its math, where braces are LaTeX's."""
+    return re.sub(r"\$\$.+?\$\$|\$[^$\n]+?\$", " ", text, flags=re.S)
+
+
+def _all_texts(lesson):
+    """Every text of ``lesson`` a page shows, with where it is."""
+    texts = {"title": lesson.title, "intro": lesson.intro}
+    for number, step in enumerate(lesson.steps, start=1):
+        texts |= {f"step {number} {field}": getattr(step, field) for field in ("phase", "question", "text")}
+        texts |= {f"step {number} choice {index}": choice for index, choice in enumerate(step.choices, start=1)}
+    return texts
+
+
+def test_the_figures_the_lessons_quote_are_their_runs():
+    """Each figure recomputed here from ``simulate``, as the prose says it, in English and in French; not
+    from the lessons' [figures]."""
     service, half = simulate("braking"), simulate("braking", fill=0.5)
+    modes = {mode: simulate(mode) for mode in ("mode1", "mode2", "mode3", "mode4", "runup")}
     parameters = service.parameters
+    fr = lambda figure: figure.replace(".", ",")  # noqa: E731
+    brake = f"{parameters['brake_torque']:.1f}"
+    fill, service_fill = f"{100 * half.parameters['fill']:.0f}", f"{100 * parameters['fill']:.0f}"
+    speed, stall = f"{_at(service, 'turbine_speed_rpm', 0.9):.0f}", f"{service['turbine_torque_Nm'][-1]:.0f}"
+    half_speed = f"{round(_at(half, 'turbine_speed_rpm', 0.9), -2):.0f}"
+    half_stall = f"{half['turbine_torque_Nm'][-1]:.0f}"
     before, after = _at(service, "motor_speed_rpm", 0.99), service["motor_speed_rpm"][-1]
-    braking, fill = by_name("braking"), by_name("fill")
-    comma = lambda text: text.replace(".", ",")  # noqa: E731
+    inertia = f"{parameters['J2'] - parameters['J_flywheel']:.1f}"
+    stop = f"{time_to_stop(service, service.events):.1f}"
+    loss = f"{_mean(service, 'hydraulic_loss_W', 3.0, 6.0) / 1000:.0f}"
+    load = {
+        mode: f"{_mean(modes[mode], 'turbine_torque_Nm', *window):.1f}"
+        for mode, window in {"mode1": (6.0, 8.0), "mode3": (6.0, 8.0), "mode4": (4.0, 7.0)}.items()
+    }
+    slip = {
+        mode: f"{100 * _mean(modes[mode], 'slip', *window):.1f}"
+        for mode, window in {"mode2": (3.25, 6.0), "runup": (3.0, 10.0)}.items()
+    }
+    runup_speed = f"{_mean(modes['runup'], 'turbine_speed_rpm', 3.0, 10.0):.0f}"
+    synchronous = 60 * parameters["motor_frequency"] / parameters["motor_pole_pairs"]
+    taught = {name: filled(name) for name in EXPECTED}
+    fill_lesson, braking = taught["fill"], taught["braking"]
     quoted = [
-        (fill.intro, f"{_at(service, 'turbine_speed_rpm', 0.9):.0f} rpm", "tr/min"),
-        (fill.intro, f"held {_at(service, 'turbine_torque_Nm', 5.9):.0f} N·m", "tenait"),
-        (fill.intro, f"{100 * parameters['fill']:.0f} %", None),
-        (fill.steps[0].text, f"about {100 * _at(half, 'slip', 0.9):.0f} %", "environ"),
-        (fill.steps[0].text, f"near {round(_at(half, 'turbine_speed_rpm', 0.9), -2):.0f} rpm", "vers"),
-        (fill.steps[1].text, f"about {_at(half, 'turbine_torque_Nm', 5.9):.0f} N·m", "environ"),
-        (braking.steps[0].text, f"{parameters['J2'] - parameters['J_flywheel']:.1f} kg·m²", None),
-        (braking.steps[0].text, f"about {time_to_stop(service, service.events):.1f} s", None),
-        (braking.steps[1].text, f"from {before:.0f} to {after:.0f} rpm, by {100 * (1 - after / before):.0f} %", "de"),
+        (fill_lesson.intro, f"sets the fill to {fill} %", f"règle le remplissage à {fill} %"),
+        (fill_lesson.intro, f"service fill of {service_fill} %", f"remplissage de service de {service_fill} %"),
+        (
+            fill_lesson.intro,
+            f"ran at {speed} rpm under the brake's {brake} N·m",
+            f"à {speed} tr/min sous les {fr(brake)} N·m",
+        ),
+        (fill_lesson.intro, f"held {stall} N·m when blocked", f"bloquée, M_T se stabilisait à {stall} N·m"),
+        (fill_lesson.intro, f"back to {service_fill} % and compare", f"remettez {service_fill} % et comparez"),
+        (fill_lesson.steps[0].choices[0], f"near {half_speed} rpm", f"vers {half_speed} tr/min"),
+        (
+            fill_lesson.steps[0].choices[1],
+            f"As at {service_fill} %, {speed} rpm",
+            f"Comme à {service_fill} %, {speed} tr/min",
+        ),
+        (
+            fill_lesson.steps[0].text,
+            f"about {100 * _at(half, 'slip', 0.9):.0f} %",
+            f"environ {100 * _at(half, 'slip', 0.9):.0f} %",
+        ),
+        (fill_lesson.steps[0].text, f"the same {brake} N·m", f"les mêmes {fr(brake)} N·m"),
+        (fill_lesson.steps[0].text, f"near {half_speed} rpm", f"vers {half_speed} tr/min"),
+        (
+            fill_lesson.steps[1].question,
+            f"At {service_fill} % it held {stall} N·m",
+            f"À {service_fill} %, M_T se stabilisait à {stall} N·m",
+        ),
+        (fill_lesson.steps[1].choices[0], f"The same {stall} N·m", f"Les mêmes {stall} N·m"),
+        (fill_lesson.steps[1].choices[1], f"about {half_stall} N·m", f"environ {half_stall} N·m"),
+        (fill_lesson.steps[1].text, f"about {half_stall} N·m", f"environ {half_stall} N·m"),
+        (braking.steps[0].text, f"= {inertia} kg·m²", f"= {fr(inertia)} kg·m²"),
+        (braking.steps[0].text, f"in about {stop} s", f"en {fr(stop)} s environ"),
+        (
+            braking.steps[1].text,
+            f"from {before:.0f} to {after:.0f} rpm, by {100 * (1 - after / before):.0f} %",
+            f"de {before:.0f} à {after:.0f} tr/min, soit {100 * (1 - after / before):.0f} % de moins",
+        ),
+        (braking.steps[2].text, f"about {loss} kW", f"environ {loss} kW"),
+        (taught["mode1"].steps[3].text, f"the brake's {load['mode1']} N·m", f"les {fr(load['mode1'])} N·m du frein"),
+        (taught["mode2"].steps[2].text, f"about {slip['mode2']} % here", f"environ {fr(slip['mode2'])} % ici"),
+        (taught["mode2"].steps[2].text, f"the brake's {brake} N·m", f"les {fr(brake)} N·m du frein"),
+        (taught["mode3"].steps[4].text, f"the brake's {load['mode3']} N·m", f"les {fr(load['mode3'])} N·m du frein"),
+        (taught["mode4"].steps[3].text, f"load, {load['mode4']} N·m", f"charge du frein, {fr(load['mode4'])} N·m"),
+        (
+            taught["runup"].steps[2].choices[0],
+            f"synchronous {synchronous:.0f} rpm",
+            f"moteur, {synchronous:.0f} tr/min",
+        ),
+        (taught["runup"].steps[2].choices[1], f"about {runup_speed} rpm", f"environ {runup_speed} tr/min"),
+        (taught["runup"].steps[2].text, f"about {slip['runup']} %", f"environ {fr(slip['runup'])} %"),
     ]
-    for texts, english, french_lead in quoted:
-        assert english in texts["en"], english
-        # The French says the same figures, with decimal commas and its own units and words around them.
-        figures = [comma(figure) for figure in re.findall(r"\d+(?:\.\d+)?", english)]
-        assert all(figure in texts["fr"] for figure in figures), (english, texts["fr"])
-        assert french_lead is None or french_lead in texts["fr"]
+    for texts, english, french in quoted:
+        # As a page reads them: a line break in the file is a space.
+        shown = {language: " ".join(texts[language].split()) for language in ("en", "fr")}
+        assert english in shown["en"], (english, shown["en"])
+        assert french in shown["fr"], (french, shown["fr"])
+
+
+def test_no_placeholder_is_left_and_each_language_writes_its_decimal_mark():
+    """In every text of every lesson, in every language of the catalogues; French with decimal commas."""
+    for lesson in lessons():
+        for where, texts in _all_texts(filled(lesson.name)).items():
+            for language in LANGUAGES:
+                prose = _prose(texts[language])
+                assert not re.search(r"\{\w+\}", prose), (lesson.name, where, language, prose)
+                other_mark = r"\d\.\d" if language == "fr" else r"\d,\d"
+                assert not re.search(other_mark, prose), (lesson.name, where, language, prose)
+
+
+def test_a_figure_is_rounded_as_its_file_says_in_the_languages_mark():
+    assert [figure_text(1102.03, -2), figure_text(26.64, 1, ","), figure_text(0.2897, 1), figure_text(-0.01, 1)] == [
+        "1100",
+        "26,6",
+        "0.3",
+        "0.0",
+    ]
+
+
+def _setup_problems(mode, settings, setup):
+    """What is wrong with ``setup`` of a lesson of ``mode`` set up with ``settings``, as the student sets it on
+    the bench: an input out of its range or refused, or a warning other than the one it expects."""
+    problems = [
+        f"{key} = {value!r} is outside its input's range"
+        for key, value in setup.settings.items()
+        if key not in BY_KEY or not BY_KEY[key].accepts(value)
+    ]
+    if problems:
+        return problems
+    bench = BenchSession()
+    bench.set_up(mode, **settings)
+    bench.param.update(**setup.settings)
+    warned = [warning.id for warning in bench.warnings]
+    expected = [] if setup.expects_warning is None else [setup.expects_warning]
+    return [bench.error] * bool(bench.error) + ([f"warns of {warned}, not {expected}"] if warned != expected else [])
+
+
+@pytest.mark.parametrize("lesson", lessons(), ids=lambda lesson: lesson.name)
+def test_no_setup_a_lesson_plays_or_asks_for_leaves_the_inputs_range_or_warns_unless_it_is_about_it(lesson):
+    for run, setup in lesson.setups.items():
+        assert _setup_problems(lesson.mode, lesson.settings, setup) == [], run
+
+
+@pytest.mark.parametrize(
+    ("run", "problem"),
+    [
+        ({"fill_percent": 85.0}, "warns of ['parameter.over_fill'], not []"),
+        ({"fill_percent": 90.0}, "warns of ['parameter.over_fill', 'run.relay_tripped'], not []"),
+        ({"fill_percent": 120.0}, "fill_percent = 120.0 is outside its input's range"),
+        ({"fill_percent": 80.0, "expects_warning": "run.plug_melted"}, "warns of [], not ['run.plug_melted']"),
+        ({"fill_percent": 85.0, "expects_warning": "parameter.over_fill"}, None),
+    ],
+)
+def test_a_setup_that_leaves_the_range_or_warns_unasked_is_found(run, problem):
+    lesson = parse_lesson("tried", {**_lesson(), "mode": "braking", "runs": {"tried": run}})
+    expected = [] if problem is None else [problem]
+    assert _setup_problems(lesson.mode, lesson.settings, lesson.setups["tried"]) == expected
 
 
 def test_each_phase_shown_has_a_shade_of_its_own_and_neighbours_labels_on_lines_of_their_own():

@@ -13,7 +13,7 @@ from app.bench.plots import WORD_TAG, figures_spec
 from app.bench.state import BenchSession
 from app.bench.view import PAGE_SECTIONS, TABLES, page_words
 from app.dashboard import URL_FIELDS
-from app.i18n import LANGUAGES, render
+from app.i18n import LANGUAGES, render, word
 from app.modes import MODES
 from model import ModelInputError, Simulator, simulate
 from model.scenario import BUILTIN_NAMES
@@ -43,7 +43,7 @@ def test_the_pages_words_are_what_its_script_can_fill_in_every_language():
     """The script fills plain ``{name}`` fields only: no format spec, no conversion."""
     for language in LANGUAGES:
         words = page_words(language)
-        assert {key.split(".", 1)[0] for key in words} == {*PAGE_SECTIONS, "dashboard"}
+        assert {key.split(".", 1)[0] for key in words} == {*PAGE_SECTIONS, "dashboard", "format"}
         for key, template in words.items():
             for _, name, spec, conversion in string.Formatter().parse(template):
                 assert name is None or (name.isidentifier() and not spec and not conversion), (language, key)
@@ -70,9 +70,12 @@ def session():
 
 def test_a_rejected_input_is_told_in_french_with_the_inputs_french_label(session):
     session.fill_percent = 150.0
-    assert render(session.error, "fr") == "Remplissage d'huile = 150.0 est hors de sa plage valide [0, 100] %"
+    # In the French decimal mark, and an interval's ends apart by a semicolon.
+    assert render(session.error, "fr") == "Remplissage d'huile = 150,0 est hors de sa plage valide [0 ; 100] %"
     session.playback = 20.0
-    assert render(session.error, "fr") == "Vitesse de lecture = 20.0 est hors de sa plage valide [0.1, 10] × temps réel"
+    assert (
+        render(session.error, "fr") == "Vitesse de lecture = 20,0 est hors de sa plage valide [0,1 ; 10] × temps réel"
+    )
     session.act("motor_off", 6.0)
     assert render(session.error, "fr") == (
         "l'essai est terminé : appuyez sur Lecture pour le rejouer, ou sur Remise à zéro"
@@ -83,7 +86,7 @@ def test_a_link_is_told_in_french_piece_by_piece():
     session = BenchSession.from_link({"fill_percent": "abc", "mode": "x", "J2": "0.1"}, names=URL_FIELDS)
     assert render(session.error, "fr") == (
         "Le lien contient des valeurs inutilisables : fill = 'abc' n'est pas un nombre ; mode = 'x' n'est pas l'un "
-        f"de {', '.join(MODES)} ; J_flywheel = 0.25 kg m^2 doit être inférieur à J2 = 0.1 kg m^2 (J2 comprend le "
+        f"de {', '.join(MODES)} ; J_flywheel = 0,25 kg m^2 doit être inférieur à J2 = 0,1 kg m^2 (J2 comprend le "
         "volant et la roue de turbine)"
     )
     assert render(session.error, "en") == session.error
@@ -101,10 +104,21 @@ def test_a_fill_after_the_plug_melted_is_refused_in_french():
 
 @pytest.mark.parametrize(
     ("relay_class", "french"),
-    [("10", "le relais de surcharge du moteur (classe 10"), ("off", "le bouchon fusible a fondu à t = ")],
+    [("10", "le relais thermique du moteur (classe 10"), ("off", "le bouchon fusible a fondu à t = ")],
 )
 def test_a_long_braking_warns_in_french_of_the_relay_or_the_plug(relay_class, french):
     braking = simulate("braking", duration=180.0, relay_class=relay_class)
     warnings = [render(text, "fr") for text in braking.warnings]
     assert any(text.startswith(french) for text in warnings), braking.warnings
     assert [render(text, "en") for text in braking.warnings] == braking.warnings
+
+
+def test_a_french_message_writes_its_numbers_with_a_decimal_comma_and_its_texts_as_they_are():
+    melted = word("run.plug_melted", "fr", time_s=12.345, oil_C=140.0)
+    assert melted.startswith("le bouchon fusible a fondu à t = 12,35 s (huile à 140 °C)")
+    # A number's repr too; a text, quoted as typed, keeps its point.
+    assert word("input.out_of_range", "fr", input="J2", value=0.25, range="[0,3 ; 2] kg·m²").startswith("J2 = 0,25 ")
+    assert word("link.not_a_number", "fr", key="J2", text="0.2x") == "J2 = '0.2x' n'est pas un nombre"
+    assert word("run.plug_melted", "en", time_s=12.345, oil_C=140.0).startswith(
+        "the fusible plug melted at t = 12.35 s"
+    )

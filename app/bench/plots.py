@@ -27,6 +27,7 @@ on screen, not all of them.
 
 Names are the browser's handles: sources ``live-<plot>``, ``ghost-<plot>``, ``energy_live``, ``measured``,
 ``events``, ``phases`` (a lesson's, shaded), ``plug_limit``, ``characteristic_curve``, ``operating_point``;
+the formatters of a decimal mark other than the point, ``decimal_ticks`` and ``hover_numbers``;
 the live renderers carry their column's name; scaled renderers carry the
 tag of their unit kind; transforms are named ``kind:unit``.
 """
@@ -34,6 +35,7 @@ tag of their unit kind; transforms are named ``kind:unit``.
 import functools
 import json
 import math
+from pathlib import Path
 from typing import NamedTuple
 
 from bokeh.core.properties import value
@@ -45,6 +47,7 @@ from bokeh.models import (
     Div,
     GlyphRenderer,
     HoverTool,
+    InlineStyleSheet,
     LabelSet,
     Legend,
     LegendItem,
@@ -60,6 +63,7 @@ from bokeh.models import (
 from bokeh.plotting import figure
 from bokeh.transform import transform
 
+from .. import decimals
 from ..i18n import word
 from .columns import DEFAULT_UNITS, ENERGY_IN, ENERGY_SPLIT, PLOTTED, STACKED, UNITS
 
@@ -85,6 +89,10 @@ class RunPlot(NamedTuple):
     def columns(self):
         return ("time_s", *(column for column, _, _ in self.every_line))
 
+
+FOCUS_CSS = Path(__file__).parents[1] / "focus.css"
+"""The focus ring of every control of the page (app/design.py gives it to Panel's widgets): here to the figures'
+canvases, toolbars and legends, each drawn in a shadow root of its own."""
 
 # c2 and slip share a plot (on two axes): one canvas fewer to lay out and paint, and slip drives c2.
 RUN_PLOTS = (
@@ -154,6 +162,7 @@ class _Builder:
             {"start_s": [], "end_s": [], "label": [], "color": [], "label_y": []}, name="phases"
         )
         self.x_range = Range1d(0.0, 6.0, name="time_range")
+        self.hover_numbers = decimals.hover(decimals.POINT, name="hover_numbers")
 
     def _glyph_y(self, column, kind):
         return column if kind is None else transform(column, self.transforms[kind][DEFAULT_UNITS[kind]])
@@ -231,8 +240,12 @@ class _Builder:
         )
         for renderer, (column_name, _, _) in zip(live, plot.every_line, strict=True):
             renderer.name = column_name
+        # Symbols, the same in every language, and numbers in the page's decimal mark (js/figures.js sets it).
+        numbers = {"@time_s": self.hover_numbers, "$y": self.hover_numbers}
         fig.add_tools(
-            HoverTool(renderers=live, mode="vline", tooltips=[("t", "@time_s{0.000} s"), ("value", "$y{0.000}")])
+            HoverTool(
+                renderers=live, mode="vline", tooltips=[("t", "@time_s{3} s"), ("y", "$y{3}")], formatters=numbers
+            )
         )
         items = [
             LegendItem(label=legend, renderers=[renderer])
@@ -339,7 +352,8 @@ class _Builder:
                 text="label",
                 source=self.events,
                 angle=math.pi / 2,
-                text_font_size="8pt",
+                text_font_size="11px",
+                name="event_labels",
                 x_offset=-3,
                 text_color="#555555",
             )
@@ -351,7 +365,8 @@ class _Builder:
                 y_units="screen",
                 text="label",
                 source=self.phases,
-                text_font_size="9pt",
+                text_font_size="11px",
+                name="phase_labels",
                 x_offset=3,
                 text_color="#7a5c00",
             )
@@ -363,14 +378,23 @@ class _Builder:
             plug, Line(x="time_s", y="oil_temperature_C", line_color="#d62728", line_dash="dashed", line_width=2)
         )
         temperature.legend.items.insert(-1, LegendItem(label="figures.fusible_plug", renderers=[limit]))
-        # Every transform is in the document, so that the browser can swap them.
-        figures["speeds"].tags = [transform for units in self.transforms.values() for transform in units.values()]
+        # Every transform is in the document, so that the browser can swap them, and the ticks of a language
+        # whose decimal mark is not the point, which the browser gives every axis of such a page.
+        figures["speeds"].tags = [
+            *(transform for units in self.transforms.values() for transform in units.values()),
+            decimals.ticks(decimals.POINT, name="decimal_ticks"),
+        ]
         figures["energy"] = self.energy_figure()
         figures["characteristic"] = self.characteristic_figure()
+        focus = InlineStyleSheet(css=FOCUS_CSS.read_text(encoding="utf-8"))
         rows = []
         for key, fig in figures.items():
             legends = [model for model in fig.center if isinstance(model, Legend)]
             fig.center = [model for model in fig.center if not isinstance(model, Legend)]
+            fig.stylesheets = [focus]
+            # Bokeh's logo, a link to its site in every toolbar, is a Tab stop the bench does not need; without
+            # it a toolbar's tools fit, none behind its "⋯".
+            fig.toolbar.update(logo=None, stylesheets=[focus])
             rows += [
                 Div(
                     name=f"{key}-legend-html",
@@ -378,6 +402,7 @@ class _Builder:
                     margin=(4, 5, 0, 50),
                     visible=fig.visible,
                     tags=legends,
+                    stylesheets=[focus],
                 ),
                 fig,
             ]
@@ -396,13 +421,33 @@ TOOL_WORDS = {
     ("WheelZoomTool", "width"): "figures.tool_zoom_x",
     ("WheelZoomTool", "both"): "figures.tool_zoom",
     ("ResetTool", None): "figures.tool_reset",
+    ("BoxZoomTool", None): "figures.tool_box_zoom",
+    ("SaveTool", None): "figures.tool_save",
+    ("HoverTool", None): "figures.tool_hover",
 }
-"""The catalogue keys of the toolbar's tools, by kind and dimensions: Bokeh would name them in English."""
+"""The catalogue keys of the toolbar's tools, by kind and dimensions (None: any): Bokeh would name them in
+English."""
+
+
+def tool_word(tool):
+    """The catalogue key of a toolbar tool's name (None: none the catalogue has): by its kind and dimensions,
+    else by its kind alone."""
+    kind = type(tool).__name__
+    return TOOL_WORDS.get((kind, getattr(tool, "dimensions", None)), TOOL_WORDS.get((kind, None)))
+
+
+def name_tools(figures, say):
+    """Name the tools of ``figures``' toolbars ``say(key)`` (their tooltips), the catalogue's words."""
+    for fig in figures:
+        for tool in fig.toolbar.tools:
+            key = tool_word(tool)
+            if key:
+                tool.description = say(key)
 
 
 def _word_key(model):
     if isinstance(model, Tool):
-        return "description", TOOL_WORDS.get((type(model).__name__, getattr(model, "dimensions", None)))
+        return "description", tool_word(model)
     attribute = next((name for kind, name in WORDED.items() if isinstance(model, kind)), None)
     key = getattr(model, attribute, None) if attribute else None
     return attribute, key.value if attribute == "label" and key is not None else key

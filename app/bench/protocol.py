@@ -135,7 +135,14 @@ class Answered:
     kind: Literal["answered"] = "answered"
 
 
-Command = Hold | Cue | Answered
+@dataclasses.dataclass(frozen=True)
+class ShowFocus:
+    """A lesson's question or explanation is on show: bring the plot of the line in focus into view below it."""
+
+    kind: Literal["show_focus"] = "show_focus"
+
+
+Command = Hold | Cue | Answered | ShowFocus
 
 
 # --- state ---------------------------------------------------------------------------------------------

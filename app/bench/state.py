@@ -25,7 +25,7 @@ import math
 
 import param
 
-from model import ModelInputError, Simulator
+from model import ModelInputError, Simulator, simulate
 from model.characteristic import CHOICES as CHARACTERISTICS
 from model.characteristic import PAPER
 from model.messages import joined
@@ -80,6 +80,18 @@ def model_values(fields):
         BY_KEY[field].parameter: value if BY_KEY[field].is_choice else value / BY_KEY[field].scale
         for field, value in fields.items()
     }
+
+
+def lesson_inputs(settings):
+    """Every parameter input at its default but ``settings`` (``{input: value}``): a lesson's bench."""
+    return {**{field: BY_KEY[field].initial for field in PARAMETER_INPUTS}, **settings}
+
+
+def lesson_run(mode, settings):
+    """The run a bench shows once ``set_up(mode, **settings)``, computed as the session computes it."""
+    return simulate(
+        scenario_for(mode), sample_interval=SAMPLE_INTERVAL["scripted"], **model_values(lesson_inputs(settings))
+    )
 
 
 def _declaration(spec):
@@ -283,8 +295,7 @@ class BenchSession(_Inputs):
 
     def set_up(self, mode, **settings):
         """``mode`` with every model parameter at its default but ``settings`` (how a lesson starts)."""
-        defaults = {field: BY_KEY[field].initial for field in PARAMETER_INPUTS}
-        self.param.update(mode=mode, **{**defaults, **settings})
+        self.param.update(mode=mode, **lesson_inputs(settings))
 
     def play_until(self, until, restart=False):
         """Ask the browser to play (from the start if ``restart``) and pause at ``until`` [s] (None: the end)."""

@@ -34,8 +34,9 @@ PHASE_LABEL_Y_PX = (4, 20, 36)
 """Where a phase's label stands [px above the torques plot's bottom], in turn."""
 PAGE_SECTIONS = ("page", "figures", "schematic", "event", "scenario_titles")
 """The catalogue's sections the page's script says by key (``BenchCanvas.words``)."""
-PAGE_KEYS = ("dashboard.title",)
-"""And the keys of other sections it says: the browser tab's title, which pn.serve sets once, in English."""
+PAGE_KEYS = ("dashboard.title", "format.decimal_mark")
+"""And the keys of other sections it says: the browser tab's title, which pn.serve sets once, in English, and the
+decimal mark of the numbers it writes."""
 
 
 def page_words(language):
@@ -171,6 +172,10 @@ class BenchView(pn.viewable.Viewer):
         """Reveal the run no further than ``limit`` [s] (a lesson's open question; None: to the end), and draw
         the line of column ``focus`` ("": none) above the others."""
         self.canvas.param.update(limit=limit, focus=focus)
+
+    def show_focus(self):
+        """Bring the plot of the line in focus into view, below the lesson's panel that asks about it."""
+        self.canvas.send(protocol.ShowFocus())
 
     def show_phases(self, phases):
         """Shade a lesson's ``phases`` ({start_s, end_s, label: {language: text}}) on the run's plots."""

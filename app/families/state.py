@@ -7,13 +7,15 @@ independent, so each is a ``workers.Job`` (``sweep_run``), ``workers.MAX_RUNNING
 at a time on the server's cores; ``poll``, called on the session's own thread
 while ``busy``, takes each in as it finishes.
 
-A run's label is a Message: what sets the run apart, written in the links' identifiers (``fill 60 %``,
-``J2 0.8 kg·m²``) with the few words around them (``as default``, ``sweep:``) translated where shown; the
-CSV names the runs by its English.
+A run's label is a Message: what sets the run apart, in English the links' identifiers (``fill 60 %``,
+``J2 0.8 kg·m²``), where shown in another language the inputs' short names and its decimal mark
+(``remplissage 60 %``, ``J2 0,8 kg·m²``), the few words around them (``as default``, ``sweep:``)
+translated too; the CSV names the runs by their English.
 """
 
 import collections
 import dataclasses
+import functools
 import math
 
 import numpy as np
@@ -21,7 +23,7 @@ import param
 
 from model import ModelInputError, simulate
 from model.messages import joined
-from model.parameters import check_parameters
+from model.parameters import check_parameters, fill_warning
 from model.schema import COLUMN_NAMES, CSV_FLOAT_FORMAT
 from model.summary import summarize
 
@@ -48,13 +50,16 @@ STEPS = (2, 10)
 SWEEP_RAMP = ("#440154", "#472d7b", "#3b528b", "#2c728e", "#21918c", "#28ae80", "#5ec962", "#addc30")
 """Viridis without its last, pale yellows: a sweep's runs coloured in the order of their values."""
 SWEEP_STATUSES = ("idle", "running", "done", "cancelled")
+ALARMS = ("relay_tripped", "plug_melted")
+"""The bench events a family's plots mark on their runs' lines, as the run plots mark them."""
 
 
 @dataclasses.dataclass
 class Run:
     """One run of a family: ``label`` a Message, ``columns`` in the schema, ``value`` the swept value (None for
     a pin), ``summary`` the figures of ``model.summary`` (a sweep's runs only), ``inputs`` ``{field: value}``
-    (a pin's only)."""
+    (a pin's only), ``alarms`` its relay trips and plug melts ``[(time [s], label Message)]``, ``over_filled``
+    whether it ran above the recommended fill."""
 
     label: str
     colour: str
@@ -63,21 +68,43 @@ class Run:
     summary: dict | None = None
     inputs: dict | None = None
     visible: bool = True
+    alarms: tuple = ()
+    over_filled: bool = False
+
+
+def run_alarms(result):
+    """What a family marks on a run (a model Result): ``{"alarms": its ALARMS events as (time [s], label),
+    "over_filled": whether its fill is above the recommended maximum}``."""
+    return {
+        "alarms": tuple((event["time_s"], event["label"]) for event in result.events if event["action"] in ALARMS),
+        "over_filled": fill_warning(result.parameters["fill"]) is not None,
+    }
 
 
 def sweep_run(scenario, parameters):
-    """One run of a sweep, in a worker: ``{"columns": schema columns, "summary": model.summary figures}``."""
+    """One run of a sweep, in a worker: ``{"columns": schema columns, "summary": model.summary figures}`` and
+    its ``run_alarms``."""
     result = simulate(scenario, sample_interval=SAMPLE_INTERVAL["scripted"], **parameters)
-    return {"columns": {name: result[name] for name in COLUMN_NAMES}, "summary": summarize(result)}
+    return {
+        "columns": {name: result[name] for name in COLUMN_NAMES},
+        "summary": summarize(result),
+        **run_alarms(result),
+    }
 
 
 def describe(field, value):
-    """``field`` at ``value`` as a run's label names it: ``fill 60 %``, ``J2 0.8 kg·m²``, ``motor constant``."""
+    """``field`` at ``value`` as a run's label names it, a Message: ``fill 60 %``, ``J2 0.8 kg·m²``, ``motor
+    constant`` (a choice by its identifier)."""
     spec = BY_KEY[field]
     if spec.is_choice:
-        return f"{spec.link_key} {value}"
+        return message("families.choice", name=spec.short.message(), value=value)
     unit = "" if spec.unit == "-" else f" {spec.unit}"
-    return f"{spec.link_key} {value:.4g}{unit}"
+    return message("families.setting", name=spec.short.message(), value=value, unit=unit)
+
+
+def _listed(parts):
+    """The parts of a label as one Message: ``mode2, fill 60 %, J2 0.8 kg·m²``."""
+    return functools.reduce(lambda first, then: message("families.also", first=first, then=then), parts)
 
 
 def _same(a, b):
@@ -105,7 +132,7 @@ def pin_labels(pins):
             if field in varying or not _same(pin[field], defaults[field])
         ]
         if parts or pin["mode"] != defaults["mode"]:
-            label = message("families.settings", settings=", ".join(parts) or pin["mode"])
+            label = message("families.settings", settings=_listed(parts) if parts else pin["mode"])
         else:
             label = message("families.as_default")
         repeats = labels.count(label) + sum(other.startswith(label + " (") for other in labels)
@@ -167,7 +194,7 @@ class Families(param.Parameterized):
         used = {pin.colour for pin in self.pins}
         colour = next(colour for colour in PALETTE if colour not in used)
         inputs = {"mode": bench.mode, **{field: getattr(bench, field) for field in PARAMETER_INPUTS}}
-        self.pins.append(Run("", colour, dict(run.columns), inputs=inputs))
+        self.pins.append(Run("", colour, dict(run.columns), inputs=inputs, **run_alarms(run)))
         self._relabel()
 
     def remove(self, index):
@@ -292,7 +319,18 @@ class Families(param.Parameterized):
             self._jobs.remove(entry)
             label = message("families.swept_run", settings=describe(self.sweep_field, value))
             if job.state == "done":
-                self.sweep.append(Run(label, colour, job.result["columns"], value=value, summary=job.result["summary"]))
+                result = job.result
+                self.sweep.append(
+                    Run(
+                        label,
+                        colour,
+                        result["columns"],
+                        value=value,
+                        summary=result["summary"],
+                        alarms=result["alarms"],
+                        over_filled=result["over_filled"],
+                    )
+                )
                 taken = True
             elif job.state == "refused":
                 problems.append(message("families.at_run", run=label, problem=job.message))
@@ -350,7 +388,23 @@ class Families(param.Parameterized):
             "figure": [run.summary[key] for run in runs],
             "label": [run.label for run in runs],
             "colour": [run.colour for run in runs],
+            "warned": [bool(run.alarms) or run.over_filled for run in runs],
         }
+
+    def alarm_points(self):
+        """Where each shown run's alarms fall on its lines: ``{"time_s", "turbine_speed_rpm",
+        "turbine_torque_Nm", "label" (Messages), "colour"}``, one entry an alarm."""
+        points = {"time_s": [], "turbine_speed_rpm": [], "turbine_torque_Nm": [], "label": [], "colour": []}
+        for run in self.runs:
+            if not run.visible:
+                continue
+            for time, label in run.alarms:
+                points["time_s"].append(time)
+                for name in ("turbine_speed_rpm", "turbine_torque_Nm"):
+                    points[name].append(float(np.interp(time, run.columns["time_s"], run.columns[name])))
+                points["label"].append(label)
+                points["colour"].append(run.colour)
+        return points
 
     def csv(self):
         """Every pinned and swept run as CSV text: a ``run`` column (its label), then the model's schema."""

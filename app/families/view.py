@@ -11,11 +11,13 @@ import io
 import panel as pn
 import param
 from bokeh.layouts import column
-from bokeh.models import ColumnDataSource, HoverTool, Legend
+from bokeh.models import ColumnDataSource, HoverTool, LabelSet, Legend
 from bokeh.plotting import figure
 
 from model.summary import BY_SUMMARY, SUMMARIES
 
+from .. import decimals
+from ..bench.plots import name_tools
 from ..compat import sent_together
 from ..i18n import render, word
 from ..inputs import BY_KEY
@@ -24,12 +26,16 @@ from .state import SWEEP_RANGES, Families
 FRAME_WIDTH = 520
 """The family plots' frame width [px], the same for both so that their time axes line up."""
 TOOLS = "pan,box_zoom,wheel_zoom,reset,save"
+WARNED_RING = "#b00020"
+"""The red of an alarm's name on the family plots, and of the ring round a warned run's figure."""
+NO_RING = "rgba(0, 0, 0, 0)"
 SWATCH = '<span style="display:inline-block;width:14px;height:14px;background:{colour}"></span>'
 
 
-def _family_figures(source):
-    """Turbine speed over turbine torque against time, one line per run of ``source``; the legend on the first.
-    Their words are set by ``FamilyPanel.relabel``."""
+def _family_figures(source, alarms):
+    """Turbine speed over turbine torque against time, one line per run of ``source``, each relay trip and plug
+    melt of ``alarms`` a cross on its run's line, named; the legend on the first.  Their words are set by
+    ``FamilyPanel.relabel``."""
     speed = figure(height=240, frame_width=FRAME_WIDTH, min_border_left=70, tools=TOOLS)
     torque = figure(height=220, frame_width=FRAME_WIDTH, min_border_left=70, x_range=speed.x_range, tools=TOOLS)
     # Outside the frame, so that it hides no curve; the second plot's frame is as wide, with no legend.
@@ -49,14 +55,39 @@ def _family_figures(source):
     torque.multi_line(
         xs="time_s", ys="turbine_torque_Nm", line_color="colour", line_width=2, source=source, name="family_torque"
     )
+    for plot, y in ((speed, "turbine_speed_rpm"), (torque, "turbine_torque_Nm")):
+        plot.scatter(
+            x="time_s", y=y, source=alarms, marker="x", size=14, line_width=3, color="colour", name=f"alarms-{y}"
+        )
+        plot.add_layout(
+            LabelSet(
+                x="time_s",
+                y=y,
+                text="label",
+                source=alarms,
+                x_offset=-8,
+                text_align="right",  # alarms come late in a run: their names stand left of them, inside the plot
+                y_offset=4,
+                text_font_size="9pt",
+                text_color=WARNED_RING,
+            )
+        )
     return column(speed, torque)
 
 
 def _summary_figure(source):
     plot = figure(height=300, width=460, tools=TOOLS)
     plot.line(x="value", y="figure", source=source, line_color="#777777")
+    # A run that tripped the relay, melted the plug or was over-filled: ringed in red, as its figure comes from it.
+    plot.scatter(x="value", y="figure", source=source, size=17, fill_alpha=0, line_color="ring", line_width=2)
     points = plot.scatter(x="value", y="figure", source=source, color="colour", size=9)
-    plot.add_tools(HoverTool(renderers=[points], tooltips="@label: @figure{0.[0000]}"))
+    plot.add_tools(
+        HoverTool(
+            renderers=[points],
+            tooltips="@label: @figure{0-4} @warned",
+            formatters={"@figure": decimals.hover(decimals.POINT)},
+        )
+    )
     return plot
 
 
@@ -87,10 +118,11 @@ class FamilyPanel(pn.viewable.Viewer):
         self.progress = pn.pane.Str("", sizing_mode="stretch_width")
         self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
         self.runs_source = ColumnDataSource(name="family_runs")
+        self.alarms_source = ColumnDataSource(name="family_alarms")
         self.summary_source = ColumnDataSource(name="family_summary")
         self.figure_choice = pn.widgets.Select(options=[summary.key for summary in SUMMARIES], width=260)
         self.figure_choice.param.watch(self._draw_summary, "value")
-        self.family_plot = _family_figures(self.runs_source)
+        self.family_plot = _family_figures(self.runs_source, self.alarms_source)
         self.summary_plot = _summary_figure(self.summary_source)
         self.download = pn.widgets.FileDownload(
             callback=lambda: io.StringIO(f.csv()), filename=f.csv_filename(), color="light"
@@ -148,6 +180,9 @@ class FamilyPanel(pn.viewable.Viewer):
             torque.xaxis.axis_label = say("families.time")
             torque.yaxis.axis_label = say("families.torque")
             self.summary_plot.title.text = say("families.summary")
+            plots = (speed, torque, self.summary_plot)
+            name_tools(plots, say)
+            decimals.mark_plots(plots, say("format.decimal_mark"))
         self._label_ends()
         self._pins_key = None
         self._draw()
@@ -168,13 +203,23 @@ class FamilyPanel(pn.viewable.Viewer):
         data = {
             name: [run.columns[name] for run in runs] for name in ("time_s", "turbine_speed_rpm", "turbine_torque_Nm")
         }
-        labels = [render(run.label, self.language) for run in runs]
+        labels = [
+            self.say("families.over_filled", label=render(run.label, self.language))
+            if run.over_filled
+            else render(run.label, self.language)
+            for run in runs
+        ]
         return {**data, "colour": [run.colour for run in runs], "label": labels}
+
+    def _alarms_data(self):
+        points = self.families.alarm_points()
+        return {**points, "label": [render(label, self.language) for label in points["label"]]}
 
     def _draw(self, *_):
         # One block, so that the page gets the change as one message.
         with sent_together():
             self.runs_source.data = self._runs_data()
+            self.alarms_source.data = self._alarms_data()
             self._draw_summary()
             self._draw_pins()
             self.download.disabled = not self.families.runs
@@ -183,6 +228,8 @@ class FamilyPanel(pn.viewable.Viewer):
         f, summary = self.families, BY_SUMMARY[self.figure_choice.value]
         points = f.summary_points(summary.key)
         points["label"] = [render(label, self.language) for label in points["label"]]
+        points["ring"] = [WARNED_RING if warned else NO_RING for warned in points["warned"]]
+        points["warned"] = [f"({self.say('families.warned')})" if warned else "" for warned in points["warned"]]
         # Panel hands a widget's event over without the document's lock, which a change of a Bokeh model needs.
         with sent_together():
             self.summary_source.data = points

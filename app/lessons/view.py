@@ -1,15 +1,34 @@
 """The lesson on the page: its text, the question at each stop, the explanation, over ``LessonSession``."""
 
+import re
+from pathlib import Path
+
 import panel as pn
 import param
+from panel.custom import JSComponent
 
 from ..i18n import word
 from .state import NO_LESSON, LessonSession, to_html
+
+_MATH_MARKS = re.compile(r"[$\\]")
+"""What a question's LaTeX adds that a screen reader should not spell out."""
 
 
 def rich_text(text):
     """A lesson's Markdown with its LaTeX, rendered by KaTeX in the browser."""
     return pn.pane.LaTeX(to_html(text), renderer="katex", sizing_mode="stretch_width", margin=(0, 10))
+
+
+class ChoiceButtons(JSComponent):
+    """A lesson's choices, a button each, the chosen one pressed (``aria-pressed``): Bokeh's button groups say
+    nothing of which is chosen to a screen reader."""
+
+    options = param.List(default=[], doc="The choices' texts, in the order offered.")
+    value = param.Integer(default=None, allow_None=True, doc="The index in ``options`` of the one chosen.")
+    disabled = param.Boolean(default=False)
+    label = param.String(default="", doc="The group's accessible name: the question.")
+
+    _esm = Path(__file__).parents[1] / "bench" / "js" / "choices.js"
 
 
 class LessonPanel(pn.viewable.Viewer):
@@ -19,6 +38,9 @@ class LessonPanel(pn.viewable.Viewer):
 
     lesson = param.ClassSelector(class_=LessonSession)
     language = param.String(default="en")
+    shown = param.Callable(
+        default=lambda: None, doc="shown(): a question or an explanation is on show (BenchView.show_focus)."
+    )
     need = param.Callable(
         default=lambda extension, then: then(),
         doc="need(extension, then): then() once the page has loaded the extension (BenchView.need).",
@@ -33,7 +55,19 @@ class LessonPanel(pn.viewable.Viewer):
             sizing_mode="stretch_width",
             visible=False,
             css_classes=["bench-lesson"],
-            styles={"border": "2px solid #f0c040", "border-radius": "6px", "background": "#fffbea", "padding": "4px"},
+            # Docked at the top of the view, so that the question stays beside the plot it asks about, which the
+            # page brings up under it (app/bench/js/page.js showFocus); it scrolls within itself past half the view.
+            styles={
+                "border": "2px solid #f0c040",
+                "border-radius": "6px",
+                "background": "#fffbea",
+                "padding": "4px",
+                "position": "sticky",
+                "top": "0",
+                "z-index": "10",
+                "max-height": "50vh",
+                "overflow-y": "auto",
+            },
         )
         self.action = None
         self.lesson.param.watch(self.render, ["stage", "step", "choice"])
@@ -50,9 +84,7 @@ class LessonPanel(pn.viewable.Viewer):
         self.title = pn.pane.Markdown("", margin=margin, styles={"font-weight": "bold", "font-size": "1.15em"})
         self.header = pn.pane.Markdown("", margin=margin)
         self.text = rich_text("")
-        self.choices = pn.widgets.RadioButtonGroup(
-            options=[], value=None, orientation="vertical", color="default", variant="outline", margin=margin
-        )
+        self.choices = ChoiceButtons(margin=margin, sizing_mode="stretch_width")
         self.choices.param.watch(self._on_choice, "value")
         self.skip = pn.widgets.Button(label="", color="light", margin=margin)
         self.skip.on_click(lambda _: self.lesson.skip())
@@ -75,7 +107,7 @@ class LessonPanel(pn.viewable.Viewer):
     def _on_choice(self, event):
         session = self.lesson
         if session.stage == "question" and event.new is not None:
-            session.answer(session.choice_order()[list(self.choices.options).index(event.new)])
+            session.answer(session.choice_order()[event.new])
 
     def _on_action(self, _):
         session = self.lesson
@@ -122,14 +154,21 @@ class LessonPanel(pn.viewable.Viewer):
         for name in ("header", "text", "choices", "skip", "note", "verdict", "explanation", "action"):
             getattr(self, name).visible = name in shown
         self.action.disabled = stage in ("playing", "question")
+        if stage in ("question", "explained"):
+            self.shown()
 
     def _step(self, session, step, stage, say):
         """Fill the step's parts for ``stage``; the names of those to show."""
         language = self.language
         labels = [choice[language] for choice in step.choices]
+        order = session.choice_order()
         chosen = None if session.choice is None else labels[session.choice]
-        offered = [labels[index] for index in session.choice_order()]
-        self.choices.param.update(options=offered, value=chosen, disabled=stage != "question")
+        self.choices.param.update(
+            options=[labels[index] for index in order],
+            value=None if session.choice is None else order.index(session.choice),
+            disabled=stage != "question",
+            label=_MATH_MARKS.sub("", step.question[language]),
+        )
         if stage == "question":
             self.note.object = say("lesson.predict")
             return {"text", "choices", "skip", "note"}

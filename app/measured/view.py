@@ -6,10 +6,23 @@ import panel as pn
 import param
 
 from model.importer import MAX_BYTES
+from model.messages import Message
 
-from ..i18n import render, word
+from ..i18n import message, render, word
+from ..inputs import BY_PARAMETER, FIT_CHOICES
 from ..widgets import number_input
 from .state import MeasuredSession
+
+
+def _named(line, names):
+    """A fit's result ``line`` (a Message, maybe around another) with the parameter it names as ``names`` has
+    it: the page's words for the model's identifier."""
+    values = {
+        name: _named(value, names) if isinstance(value, Message) else value for name, value in line.values.items()
+    }
+    if "name" in values:
+        values["name"] = names[values["name"]]
+    return message(line.id, **values)
 
 
 class MeasuredPanel(pn.viewable.Viewer):
@@ -37,7 +50,9 @@ class MeasuredPanel(pn.viewable.Viewer):
         self.align = pn.widgets.Button(color="default")
         self.align.on_click(lambda _: m.auto_align())
         self.table = pn.pane.DataFrame(None, sizing_mode="stretch_width", index=True)
-        self.fit_names = pn.widgets.MultiChoice.from_param(m.param.fit_names)
+        # Boxes to tick, named in the page's language: a MultiChoice would say "Remove item" in English.
+        self.fit_label = pn.pane.HTML("", margin=(5, 10, 0, 10))
+        self.fit_names = pn.widgets.CheckBoxGroup.from_param(m.param.fit_names, inline=True)
         self.fit = pn.widgets.Button(color="primary")
         self.fit.on_click(lambda _: m.start_fit())
         self.cancel = pn.widgets.Button(color="warning")
@@ -53,7 +68,7 @@ class MeasuredPanel(pn.viewable.Viewer):
             pn.Row(self.mapping, self.remap),
             pn.Row(self.offset, self.align),
             self.table,
-            pn.Row(self.fit_names, self.fit, self.cancel, self.apply),
+            pn.Row(pn.Column(self.fit_label, self.fit_names), self.fit, self.cancel, self.apply),
             self.progress,
             self.fit_text,
             collapsed=False,
@@ -75,6 +90,9 @@ class MeasuredPanel(pn.viewable.Viewer):
         self.offset.label = say("measured.offset")
         self.align.label = say("measured.align")
         self.fit_names.label = say("measured.fit_names")
+        self.fit_label.object = html.escape(self.fit_names.label)
+        self.fit_names.options = {BY_PARAMETER[name].short[self.language]: name for name in FIT_CHOICES}
+        self.table.decimal = say("format.decimal_mark")
         self.fit.label = say("measured.fit")
         self.cancel.label = say("measured.cancel")
         self.apply.label = say("measured.apply")
@@ -129,13 +147,19 @@ class MeasuredPanel(pn.viewable.Viewer):
             self.fit_text.object = say("measured.fitting", count=m.fit_evaluations)
         elif m.fit_status == "done":
             result = m.fit_result
+            names = {name: BY_PARAMETER[name].short[self.language] for name in FIT_CHOICES}
             lines = [
-                say("measured.fitted", line=line, initial=result.initial[name])
+                say("measured.fitted", line=_named(line, names), initial=result.initial[name])
                 for name, line in zip(result.values, result.lines(), strict=True)
             ]
             lines.append(say("measured.rmse"))
             lines += [
-                say("measured.rmse_change", channel=channel, before=result.before[channel]["rmse"], after=row["rmse"])
+                say(
+                    "measured.rmse_change",
+                    channel=say(f"columns.{channel}"),
+                    before=result.before[channel]["rmse"],
+                    after=row["rmse"],
+                )
                 for channel, row in result.after.items()
             ]
             self.fit_text.object = "\n".join(lines)

@@ -16,6 +16,10 @@ describe("eventLabelHeights", () => {
     assert.deepEqual(eventLabelHeights([1.0, 1.1, 1.2, 1.3, 3.0], 0.24), [4, 74, 144, 4, 4]);
   });
 
+  it("on a projector, spaces the longer labels further apart on two levels", () => {
+    assert.deepEqual(eventLabelHeights([1.0, 1.1, 1.2], 0.24, {step: 110, levels: 2}), [4, 114, 4]);
+  });
+
   it("has nothing to place for no events", () => {
     assert.deepEqual(eventLabelHeights([], 0.24), []);
   });

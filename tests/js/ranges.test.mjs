@@ -40,4 +40,10 @@ describe("axisRanges", () => {
     assert.deepEqual(axisRanges([line("default", [50, 50])], false).get("default"), {start: 50 - 50 * PAD, end: 50 + 50 * PAD});
     assert.deepEqual(axisRanges([line("default", [0, 0])], false).get("default"), {start: -PAD, end: PAD});
   });
+
+  it("takes lines apart only by rounding for flat: a span of a millionth of their size is none", () => {
+    // The braking lesson's first stop: M_P, M_T, motor and brake all at 26.6 N·m but for the last digits.
+    const {start, end} = axisRanges([line("default", [26.6, 26.599999999999984])], false).get("default");
+    assert.ok(end - start > 2 && end > 26.6 + 1 && start < 26.6 - 1, `${start} to ${end}`);
+  });
 });

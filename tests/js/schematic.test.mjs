@@ -96,6 +96,11 @@ describe("powerText", () => {
     assert.equal(powerText(999.7), "1.00 kW");
     assert.equal(powerText(-999.7), "-1.00 kW");
   });
+
+  it("writes the kilowatts in the page's decimal mark", () => {
+    assert.equal(powerText(15_234, ","), "15,23 kW");
+    assert.equal(powerText(250, ","), "250 W");
+  });
 });
 
 describe("powerLine", () => {
@@ -108,5 +113,10 @@ describe("powerLine", () => {
     const flow = {motor: 2000, clutch: 0, pump: 1000, loss: 200, turbine: 800, brake: 800, flywheel: 0, efficiency: 0.8};
     assert.match(powerLine(flow, say), /^Power now: motor 2\.00 kW → clutch loss 0 W → .* coupling efficiency 80\.0 %$/);
     assert.match(powerLine({...flow, efficiency: null}, say), /coupling efficiency –$/);
+  });
+
+  it("writes its numbers in the page's decimal mark", () => {
+    const flow = {motor: 2000, clutch: 0, pump: 1000, loss: 200, turbine: 805, brake: 800, flywheel: 5, efficiency: 0.805};
+    assert.match(powerLine(flow, say, ","), /^Power now: motor 2,00 kW → .* coupling efficiency 80,5 %$/);
   });
 });

@@ -135,7 +135,7 @@ def app_server(home, tmp_path_factory):
     text = server.stop()
     # Tornado may log a closed-websocket write when a page closes mid-message (bokeh/bokeh#7619);
     # a traceback through this project's code is a failure.
-    assert f'File "{ROOT}' not in text, text
+    assert f'File "{ROOT}/' not in text, text
 
 
 @pytest.fixture(scope="session")

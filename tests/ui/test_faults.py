@@ -13,7 +13,7 @@ import pytest
 from playwright.sync_api import expect
 
 from tests.test_importer import ROOT
-from tests.ui.conftest import ALL_MODELS, LIVE, SLOW_WORKERS, VIEWPORT, live, wait_for_data
+from tests.ui.conftest import LIVE, SLOW_WORKERS, VIEWPORT, live, wait_for_data
 from tests.ui.test_measured import OVERLAY_ROWS, open_card, upload
 
 TORQUES = live("turbine_torque_Nm")
@@ -139,9 +139,9 @@ def test_a_fit_does_not_hold_up_another_session(browser, own_server):
     fitting.get_by_label("Mode").select_option("Mode 2")
     upload(fitting, "synthetic-mode2-ms.csv")
     fitting.wait_for_function(f"() => ({OVERLAY_ROWS})() === 1201")
-    # All five parameters, as a user picks them in the list: the longest fit there is.
-    fitting.evaluate(f"""() => {{ const choice = {ALL_MODELS}.find((m) => m.title === 'Parameters to fit');
-      choice.value = ['L', 'Phi', 'J1', 'J2', 'fill']; }}""")
+    # All five parameters, as a user ticks them: the longest fit there is.
+    for name in ("fill", "J1"):
+        fitting.get_by_role("checkbox", name=name, exact=True).check()
     fitting.get_by_role("button", name="Fit", exact=True).click()
     running = fitting.get_by_text("fitting:", exact=False)
     expect(running).to_be_visible()

@@ -23,16 +23,16 @@ def test_a_french_link_shows_the_bench_in_french_and_the_switch_brings_english_b
     page.wait_for_function('() => document.title === "Banc d\'essai du coupleur hydraulique"')
     assert page.evaluate("() => document.documentElement.lang") == "fr"
     expect(page.get_by_role("button", name="Lecture", exact=True)).to_be_visible()
-    expect(page.get_by_role("button", name="Bloquer le frein")).to_be_visible()
-    expect(page.locator(".bench-status").first).to_contain_text("Moteur marche")
-    expect(page.locator(".bench-clock")).to_contain_text("Freinage : la turbine bloquée en marche normale")
+    expect(page.get_by_role("button", name="Serrer le frein", exact=True)).to_be_visible()
+    expect(page.locator(".bench-status").first).to_contain_text("Moteur en marche")
+    expect(page.locator(".bench-clock")).to_contain_text("Freinage : blocage de la turbine en marche normale")
     title = page.evaluate(f"() => {named('speeds')}.title.text")
     events = page.evaluate(f"() => Array.from({named('events')}.data.label)")
-    assert (title, events[0]) == ("Vitesses", "blocage du frein")
+    assert (title, events[0]) == ("Vitesses", "serrage du frein")
     box = page.get_by_label("Remplissage d'huile [%]", exact=True)
     box.fill("150")
     box.press("Enter")
-    expect(page.get_by_text(re.compile("Remplissage d'huile = 150(\\.0)? est hors de sa plage valide"))).to_be_visible()
+    expect(page.get_by_text(re.compile("Remplissage d'huile = 150(,0)? est hors de sa plage valide"))).to_be_visible()
     # The link keeps its identifiers in every language.
     assert _query(page)["mode"] == "braking" and _query(page)["lang"] == "fr"
 
@@ -121,8 +121,8 @@ def test_a_language_added_by_one_file_is_the_whole_pages_in_a_browser(own_server
     page.get_by_role("button", name=f"{OPEN}Energy plot{CLOSE}", exact=True).click()
     texts = page.evaluate(PAGE_TEXT)
     assert len(texts) > 100
-    # The time, the power's units, the schematic's tachometers and torque meters; Bokeh's logo.
-    symbols = {"t", "W", "kW", "n", "M_P", "M_T", "Bokeh"}
+    # The time, the power's units, the schematic's tachometers and torque meters.
+    symbols = {"t", "W", "kW", "n", "M_P", "M_T"}
     unwrapped = [(text, set(_unwrapped_words(text, _lesson_texts())) - symbols) for text in texts]
     assert [(text, words) for text, words in unwrapped if words] == []
     shown = " ".join(texts)

@@ -174,10 +174,18 @@ var STYLE = `
   .bench-notice:empty { display: none; }
   .bench-bar button:disabled { opacity: 0.5; cursor: not-allowed; }
   .bench-status { margin: 2px 0 6px 0; color: #333; }
-  .presenting .bench-status, .presenting .bench-clock { font-size: 20px; color: #000; }
-  .presenting .bench-bar button { font-size: 18px; padding: 6px 12px; }
   .bench-schematic svg { width: 100%; height: auto; max-height: 160px; }
+  .presenting .bench-status, .presenting .bench-clock, .presenting .bench-notice { font-size: 24px; color: #000; }
+  .presenting .bench-bar button { font-size: 24px; padding: 4px 14px; }
+  .presenting .bench-schematic svg { max-height: min(21vw, calc(18vh + 60px)); }
+  .presenting .bench-schematic text { font-size: var(--schematic-text, 15px); }
 `;
+var PRESENTED_SCHEMATIC_TEXT_PX = 20.5;
+var PRESENTED_SCHEMATIC_TEXT_UNITS = 15;
+function schematicTextUnits(box, view, px) {
+  const scale = Math.min(box.width / view.width, box.height / view.height);
+  return scale > 0 ? Math.max(PRESENTED_SCHEMATIC_TEXT_UNITS, px / scale) : PRESENTED_SCHEMATIC_TEXT_UNITS;
+}
 function bar(buttons, say) {
   const row = document.createElement("div");
   row.className = "bench-bar";
@@ -218,6 +226,8 @@ var Controls = class {
     ], say);
     this.energyButton = /** @type {HTMLElement} */
     playback.lastChild;
+    this.play = /** @type {HTMLElement} */
+    playback.firstChild;
     this.energyButton.setAttribute("aria-pressed", "false");
     this.clock = element("span", "bench-clock");
     playback.appendChild(this.clock);
@@ -226,6 +236,16 @@ var Controls = class {
     this.benchGroup = bench;
     this.schematic = element("div", "bench-schematic");
     this.schematic.innerHTML = schematic;
+    const svg = (
+      /** @type {SVGSVGElement | null} */
+      this.schematic.querySelector("svg")
+    );
+    if (svg) {
+      new ResizeObserver(() => this.schematic.style.setProperty(
+        "--schematic-text",
+        `${schematicTextUnits(svg.getBoundingClientRect(), svg.viewBox.baseVal, PRESENTED_SCHEMATIC_TEXT_PX).toFixed(1)}px`
+      )).observe(svg);
+    }
     this.notice = element("p", "bench-notice");
     this.notice.setAttribute("role", "status");
     this.statusLine = element("p", "bench-status");
@@ -296,9 +316,14 @@ function isPlayKey(event) {
   const target = event.composedPath()[0];
   return !(target instanceof HTMLElement && (target.isContentEditable || target.closest("[role=slider]") || ["INPUT", "TEXTAREA", "SELECT", "BUTTON"].includes(target.tagName)));
 }
+function isSkipLink(event) {
+  const target = event.composedPath()[0];
+  return target instanceof Element && target.closest("a.bench-skip") !== null;
+}
 
 // app/bench/js/ranges.js
 var PAD = 0.05;
+var FLAT = 1e-6;
 function axisRanges(lines, fromZero) {
   const bounds = /* @__PURE__ */ new Map();
   for (const { axis, values, end, factor } of lines) {
@@ -316,24 +341,33 @@ function axisRanges(lines, fromZero) {
   for (const [axis, [lowest, max]] of bounds) {
     const min = fromZero ? Math.min(0, lowest) : lowest;
     if (!(min <= max)) continue;
-    const pad = max > min ? PAD * (max - min) : Math.max(1, Math.abs(max)) * PAD;
+    const size = Math.max(1, Math.abs(max));
+    const pad = max - min > FLAT * size ? PAD * (max - min) : size * PAD;
     ranges.set(axis, { start: min - pad, end: max + pad });
   }
   return ranges;
 }
 
 // app/bench/js/figures.js
-var PRESENTED_FONTS = { title: ["20px", "13px"], label: ["18px", "13px"], ticks: ["16px", "11px"] };
+var PRESENTED_FONTS = {
+  title: ["26px", "13px"],
+  label: ["22px", "13px"],
+  ticks: ["20px", "11px"],
+  marks: ["20px", "11px"]
+};
+var PRESENTED_HEIGHT_PX = 230;
+var PRESENTED_Y_TICKS = 4;
 var CLOSE_EVENTS_SHARE = 0.04;
-var EVENT_LABEL_STEP_PX = 70;
+var EVENT_LABEL_LEVELS = { desk: { step: 70, levels: 3 }, projector: { step: 110, levels: 2 } };
 var EVENT_LABEL_BASE_PX = 4;
-function eventLabelHeights(times, close) {
+var PHASE_LABEL_SCALE = { desk: 1, projector: 2 };
+function eventLabelHeights(times, close, spacing = EVENT_LABEL_LEVELS.desk) {
   const levels = [];
   for (let index = 0; index < times.length; index++) {
     const crowded = index > 0 && times[index] - times[index - 1] < close;
-    levels.push(crowded ? (levels[index - 1] + 1) % 3 : 0);
+    levels.push(crowded ? (levels[index - 1] + 1) % spacing.levels : 0);
   }
-  return levels.map((level) => EVENT_LABEL_BASE_PX + level * EVENT_LABEL_STEP_PX);
+  return levels.map((level) => EVENT_LABEL_BASE_PX + level * spacing.step);
 }
 var LINE_WIDTHS = { desk: 2, projector: 4, focused: 2 };
 var AXIS_UNITS = {
@@ -362,6 +396,7 @@ var Figures = class {
     this.curve = named("characteristic_curve");
     this.point = named("operating_point");
     this.phases = named("phases");
+    this.markLabels = [named("event_labels"), named("phase_labels")];
     this.timeRange = named("time_range");
     this.energyRange = named("energy_time_range");
     this.scaled = models.filter((m) => m.type === "GlyphRenderer" && m.tags.length > 0);
@@ -369,7 +404,29 @@ var Figures = class {
     this.measuredLegend = models.filter((m) => m.type === "LegendItem" && (m.name ?? "").endsWith("-measured"));
     this.measuredRenderers = models.filter((m) => m.type === "GlyphRenderer" && m.data_source === this.measured);
     this.presenting = false;
+    this.deskHeights = new Map(this.runFigures.concat(this.characteristic).map((figure) => [figure, figure.height]));
+    this.deskTicks = /* @__PURE__ */ new Map();
+    this.axes = models.filter((m) => m.type?.endsWith("Axis"));
+    this.ownTicks = /* @__PURE__ */ new Map();
+    this.eventsMarkedPresenting = null;
     this.focus = null;
+  }
+  /**
+   * Write the numbers of the ticks and the tooltips with `mark` for the decimal point: a mark other than the
+   * point gives every axis the spec's `decimal_ticks` formatter (app/decimals.py), the point gives each its own
+   * back.  A page in English changes nothing.
+   * @param {string} mark
+   */
+  setDecimalMark(mark) {
+    const ticks = this.named("decimal_ticks");
+    const hover = this.named("hover_numbers");
+    if (hover.args.mark !== mark) hover.args = { ...hover.args, mark };
+    if (mark === "." && this.ownTicks.size === 0) return;
+    if (ticks.args.mark !== mark) ticks.args = { ...ticks.args, mark };
+    for (const axis of this.axes) {
+      if (!this.ownTicks.has(axis)) this.ownTicks.set(axis, axis.formatter);
+      axis.formatter = mark === "." ? this.ownTicks.get(axis) : ticks;
+    }
   }
   /**
    * Scale each line of a unit kind to its unit, and name the unit on its axis.
@@ -393,7 +450,8 @@ var Figures = class {
    */
   setPresentation(shown) {
     const on = shown.length > 0;
-    const [title, label, ticks] = Object.values(PRESENTED_FONTS).map(([big, small]) => on ? big : small);
+    const [title, label, ticks, marks] = Object.values(PRESENTED_FONTS).map(([big, small]) => on ? big : small);
+    for (const labels of this.markLabels) labels.text_font_size = marks;
     const shownAgain = [];
     for (const figure of [...this.runFigures, this.characteristic]) {
       if (figure === this.energy) continue;
@@ -401,10 +459,15 @@ var Figures = class {
       if (visible && !figure.visible) shownAgain.push(figure);
       this.show(figure, visible);
       figure.title.text_font_size = title;
+      figure.height = on ? PRESENTED_HEIGHT_PX : this.deskHeights.get(figure);
       for (const axis of [...figure.left, ...figure.below, ...figure.right]) {
         axis.axis_label_text_font_size = label;
         axis.major_label_text_font_size = ticks;
         axis.axis_line_width = on ? 2 : 1;
+      }
+      for (const axis of [...figure.left, ...figure.right]) {
+        if (!this.deskTicks.has(axis)) this.deskTicks.set(axis, axis.ticker.desired_num_ticks);
+        axis.ticker.desired_num_ticks = on ? PRESENTED_Y_TICKS : this.deskTicks.get(axis);
       }
     }
     this.presenting = on;
@@ -450,20 +513,25 @@ var Figures = class {
     this.named(`${figure.name}-legend-html`).visible = visible;
   }
   /**
-   * Set each shown figure's y axes to span its lines (ranges.js), in the units shown.
+   * Set each shown figure's y axes to span its lines (ranges.js), in the units shown: the whole run, so that
+   * the axes hold still while it plays, but not past a lesson's `limit`, whose axes would tell what comes.
    * @param {(source: Model) => Shown | null} shownOf  what a played source shows (null: it is not played)
+   * @param {number | null} limit  a lesson's [s] (null: none)
    */
-  fitRanges(shownOf) {
+  fitRanges(shownOf, limit = null) {
     for (const figure of this.runFigures) {
       if (!figure.visible) continue;
       const lines = [];
       for (const renderer of figure.renderers) {
         const field = renderer.glyph?.y?.field;
-        if (field === void 0 || !renderer.visible) continue;
+        if (field === void 0 || !renderer.visible || this.outOfRange(renderer)) continue;
         const source = renderer.data_source;
         const played = shownOf(source);
         const values = (played === null ? source.data : played.rows)[field] ?? [];
-        const end = played !== null && this.ghostSources.has(source) ? played.count : values.length;
+        let end = played !== null && this.ghostSources.has(source) ? played.count : values.length;
+        if (limit !== null && played !== null && this.liveSources.has(source)) {
+          end = Math.min(end, rowsUpTo(played.rows.time_s ?? [], limit));
+        }
         const factor = renderer.glyph.y.transform ? renderer.glyph.y.transform.compute(1) : 1;
         lines.push({ axis: renderer.y_range_name, values, end, factor });
       }
@@ -474,6 +542,18 @@ var Figures = class {
     }
   }
   /**
+   * Whether `renderer`'s line is left out of its axis's range: the plug's limit, while a lesson asks about the
+   * oil's temperature, whose rise of a few degrees would look flat on an axis that reaches the limit.
+   * @param {Model} renderer
+   */
+  outOfRange(renderer) {
+    return renderer.data_source === this.plug && this.focus === "oil_temperature_C";
+  }
+  /** The figure whose line a lesson's question is about (null: none). */
+  focusedFigure() {
+    return this.runFigures.find((figure) => figure.visible && figure.renderers.some((r) => this.isFocused(r))) ?? null;
+  }
+  /**
    * Mark the run's events shown so far on every run plot; not when they are the ones marked already (five
    * renderers to fill again).
    * @param {number[]} times
@@ -481,9 +561,23 @@ var Figures = class {
    */
   markEvents(times, labels) {
     const shown = this.events.data;
-    if (times.length === shown.time_s.length && times.every((time, index) => time === shown.time_s[index] && labels[index] === shown.label[index])) return;
+    if (this.eventsMarkedPresenting === this.presenting && times.length === shown.time_s.length && times.every((time, index) => time === shown.time_s[index] && labels[index] === shown.label[index])) return;
     const span = this.timeRange.end - this.timeRange.start;
-    this.events.data = { time_s: times, label: labels, label_y: eventLabelHeights(times, CLOSE_EVENTS_SHARE * span) };
+    const spacing = EVENT_LABEL_LEVELS[this.presenting ? "projector" : "desk"];
+    this.eventsMarkedPresenting = this.presenting;
+    this.events.data = {
+      time_s: times,
+      label: labels,
+      label_y: eventLabelHeights(times, CLOSE_EVENTS_SHARE * span, spacing)
+    };
+  }
+  /**
+   * Shade a lesson's phases (BenchCanvas.phases), their labels' lines spaced for the text's size.
+   * @param {Record<string, any[]>} phases
+   */
+  showPhases(phases) {
+    const scale = PHASE_LABEL_SCALE[this.presenting ? "projector" : "desk"];
+    this.phases.data = { ...phases, label_y: phases.label_y.map((y) => y * scale) };
   }
   /**
    * Overlay a measured recording (the schema's columns, aligned), or clear it with empty columns.  Its dots
@@ -708,6 +802,78 @@ var Rows = class {
   }
 };
 
+// app/bench/js/words.js
+var WORD_TAG = "word:";
+var UPLOAD = "page.upload.";
+function marked(text, mark) {
+  return mark === "." ? text : text.replace(".", mark);
+}
+function uploadLabels(words, mark) {
+  const labels = { labelDecimalSeparator: mark };
+  for (const [key, text] of Object.entries(words)) {
+    if (key.startsWith(UPLOAD) && key !== `${UPLOAD}browse`) labels[key.slice(UPLOAD.length)] = text;
+  }
+  const browse = `<span class="filepond--label-action">${words[`${UPLOAD}browse`] ?? ""}</span>`;
+  if (labels.labelIdle) labels.labelIdle = labels.labelIdle.replace("{browse}", browse);
+  return labels;
+}
+var Words = class {
+  /** @param {{words: Record<string, string>, language: string}} model  the bench's component */
+  constructor(model) {
+    this.model = model;
+    this.keys = /* @__PURE__ */ new Map();
+  }
+  /**
+   * The words of catalogue `key` in the page's language, each `{name}` filled from `values`; the key itself
+   * when the catalogue lacks it, which the pseudo-language's browser test sees.
+   * @param {string} key
+   * @param {Record<string, string>} [values]
+   */
+  say(key, values) {
+    const words = this.model.words[key] ?? key;
+    return values ? words.replace(/\{(\w+)\}/g, (_, name) => values[name]) : words;
+  }
+  /** The page's decimal mark (the catalogue's format.decimal_mark). */
+  get mark() {
+    return this.model.words["format.decimal_mark"] ?? ".";
+  }
+  /**
+   * Remember the keys of the figures' titles, axes and legends (their tags' "word:KEY", plots.py) and of the
+   * schematic's labels (data-word), to say them again in another language; the axes whose labels carry a unit
+   * are named by figures.js instead.
+   * @param {Iterable<Model>} models
+   * @param {string[]} unitAxes
+   * @param {ParentNode} schematic
+   */
+  remember(models, unitAxes, schematic) {
+    for (const model of models) {
+      const tag = (model.tags ?? []).find((tag2) => typeof tag2 === "string" && tag2.startsWith(WORD_TAG));
+      if (tag === void 0 || unitAxes.includes(model.name)) continue;
+      const attribute = model.type === "LegendItem" ? "label" : model.type === "Title" ? "text" : model.type.endsWith("Tool") ? "description" : "axis_label";
+      this.keys.set(model, [attribute, tag.slice(WORD_TAG.length)]);
+    }
+    for (const node of schematic.querySelectorAll("[data-word]")) {
+      if (node instanceof SVGElement) this.keys.set(node, ["textContent", node.dataset.word ?? ""]);
+    }
+  }
+  /**
+   * Say everything remembered, and every button under `root` marked with its key, in the page's language.
+   * @param {ParentNode} root
+   */
+  apply(root) {
+    for (const [model, [attribute, key]] of this.keys) {
+      const text = this.say(key);
+      if (attribute === "label") model.label = { value: text };
+      else model[attribute] = text;
+    }
+    document.title = this.say("dashboard.title");
+    document.documentElement.lang = this.model.language;
+    for (const button of root.querySelectorAll("button[data-word]")) {
+      if (button instanceof HTMLElement) button.textContent = this.say(button.dataset.word ?? "");
+    }
+  }
+};
+
 // app/bench/js/schematic.js
 function benchAt(events, time, initial) {
   const index = rowsUpTo(events.time_s, time) - 1;
@@ -733,14 +899,14 @@ function powerFlow(run, row) {
     efficiency: pump > 0 && turbine >= 0 ? turbine / pump : null
   };
 }
-function powerText(watts) {
+function powerText(watts, mark = ".") {
   const whole = Number(watts.toFixed(0));
-  return Math.abs(whole) >= 1e3 ? `${(watts / 1e3).toFixed(2)} kW` : `${whole === 0 ? 0 : whole} W`;
+  return Math.abs(whole) >= 1e3 ? `${marked((watts / 1e3).toFixed(2), mark)} kW` : `${whole === 0 ? 0 : whole} W`;
 }
-function powerLine(flow, say) {
+function powerLine(flow, say, mark = ".") {
   const { efficiency, ...powers } = flow;
-  const values = { efficiency: efficiency === null ? "\u2013" : `${(100 * efficiency).toFixed(1)} %` };
-  for (const [name, watts] of Object.entries(powers)) values[name] = powerText(watts);
+  const values = { efficiency: efficiency === null ? "\u2013" : `${marked((100 * efficiency).toFixed(1), mark)} %` };
+  for (const [name, watts] of Object.entries(powers)) values[name] = powerText(watts, mark);
   return say("page.power_line", values);
 }
 var Schematic = class {
@@ -758,10 +924,11 @@ var Schematic = class {
    * @param {number} fill  the oil fill now [-]
    * @param {number} brakeSetting  the released brake's torque [N·m]
    * @param {Say} say
+   * @param {string} [mark]  the decimal mark
    */
-  draw(bench, fill, brakeSetting, say) {
+  draw(bench, fill, brakeSetting, say, mark = ".") {
     const locked = bench.brake_locked === 1;
-    const brake = locked ? say("page.brake_setting_locked") : `${+brakeSetting.toFixed(6)} N\xB7m`;
+    const brake = locked ? say("page.brake_setting_locked") : `${marked(String(+brakeSetting.toFixed(6)), mark)} N\xB7m`;
     const key = [
       bench.motor_on,
       bench.clutch_engaged,
@@ -835,63 +1002,9 @@ var SourceFeed = class {
   }
 };
 
-// app/bench/js/words.js
-var WORD_TAG = "word:";
-var Words = class {
-  /** @param {{words: Record<string, string>, language: string}} model  the bench's component */
-  constructor(model) {
-    this.model = model;
-    this.keys = /* @__PURE__ */ new Map();
-  }
-  /**
-   * The words of catalogue `key` in the page's language, each `{name}` filled from `values`; the key itself
-   * when the catalogue lacks it, which the pseudo-language's browser test sees.
-   * @param {string} key
-   * @param {Record<string, string>} [values]
-   */
-  say(key, values) {
-    const words = this.model.words[key] ?? key;
-    return values ? words.replace(/\{(\w+)\}/g, (_, name) => values[name]) : words;
-  }
-  /**
-   * Remember the keys of the figures' titles, axes and legends (their tags' "word:KEY", plots.py) and of the
-   * schematic's labels (data-word), to say them again in another language; the axes whose labels carry a unit
-   * are named by figures.js instead.
-   * @param {Iterable<Model>} models
-   * @param {string[]} unitAxes
-   * @param {ParentNode} schematic
-   */
-  remember(models, unitAxes, schematic) {
-    for (const model of models) {
-      const tag = (model.tags ?? []).find((tag2) => typeof tag2 === "string" && tag2.startsWith(WORD_TAG));
-      if (tag === void 0 || unitAxes.includes(model.name)) continue;
-      const attribute = model.type === "LegendItem" ? "label" : model.type === "Title" ? "text" : model.type.endsWith("Tool") ? "description" : "axis_label";
-      this.keys.set(model, [attribute, tag.slice(WORD_TAG.length)]);
-    }
-    for (const node of schematic.querySelectorAll("[data-word]")) {
-      if (node instanceof SVGElement) this.keys.set(node, ["textContent", node.dataset.word ?? ""]);
-    }
-  }
-  /**
-   * Say everything remembered, and every button under `root` marked with its key, in the page's language.
-   * @param {ParentNode} root
-   */
-  apply(root) {
-    for (const [model, [attribute, key]] of this.keys) {
-      const text = this.say(key);
-      if (attribute === "label") model.label = { value: text };
-      else model[attribute] = text;
-    }
-    document.title = this.say("dashboard.title");
-    document.documentElement.lang = this.model.language;
-    for (const button of root.querySelectorAll("button[data-word]")) {
-      if (button instanceof HTMLElement) button.textContent = this.say(button.dataset.word ?? "");
-    }
-  }
-};
-
 // app/bench/js/page.js
 var CHARACTERISTIC_EVERY_MS = 100;
+var FOCUS_AT_FOOT = 0.9;
 var BenchPage = class {
   /**
    * @param {Model} model  the bench's component (BenchCanvas)
@@ -939,6 +1052,11 @@ var BenchPage = class {
       event.preventDefault();
       player.toggle();
     };
+    this.onSkip = (event) => {
+      if (!isSkipLink(event)) return;
+      event.preventDefault();
+      this.controls.play.focus();
+    };
   }
   /** @type {import("./schematic.js").Say} */
   say = (text, values) => this.words.say(text, values);
@@ -946,13 +1064,13 @@ var BenchPage = class {
     if (Object.keys(this.model.words).length > 0) this.applyWords();
     else this.labelControls();
     this.showMeasured();
-    this.showPhases();
     this.player.stage = this;
     this.takeRun();
     this.setLimit(this.model.limit);
     this.setFocus();
     this.setUnits();
     this.setPresentation();
+    document.addEventListener("click", this.onSkip);
     await this.rows.build(this.controls.plots);
     document.addEventListener("keydown", this.onKey);
   }
@@ -990,19 +1108,22 @@ var BenchPage = class {
     const { player } = this;
     const { clock } = player;
     const title = player.directive?.title ?? "";
-    const total = player.manual ? "" : ` ${this.say("page.of")} ${+player.end.toFixed(6)} s`;
+    const { mark } = this.words;
+    const total = player.manual ? "" : ` ${this.say("page.of")} ${marked(String(+player.end.toFixed(6)), mark)} s`;
     this.controls.showClock(
       this.say(`page.statuses.${clock.status}`),
-      `t = ${clock.t.toFixed(2)} s${total} \xB7 ${title ? this.say(title) : ""}`
+      `t = ${marked(clock.t.toFixed(2), mark)} s${total} \xB7 ${title ? this.say(title) : ""}`
     );
     this.revealEvents(force);
     if (player.run.length === 0) return;
     const run = player.run;
     const fill = run.shown > 0 ? run.now("fill") : 0;
-    this.schematic.draw(this.benchNow(), fill, player.directive?.brake_setting ?? 0, this.say);
+    this.schematic.draw(this.benchNow(), fill, player.directive?.brake_setting ?? 0, this.say, mark);
     if (force || now - this.lastCharacteristic > CHARACTERISTIC_EVERY_MS) {
       this.drawCharacteristic();
-      if (run.shown > 0) this.controls.powerLine.textContent = powerLine(powerFlow(run.columns, run.shown - 1), this.say);
+      if (run.shown > 0) {
+        this.controls.powerLine.textContent = powerLine(powerFlow(run.columns, run.shown - 1), this.say, mark);
+      }
       this.lastCharacteristic = now;
     }
   }
@@ -1037,7 +1158,7 @@ var BenchPage = class {
     if (legend) view.el.addEventListener("click", (event) => toggleLegendItem(legend, event));
   }
   fitRanges() {
-    this.figures.fitRanges((source) => this.shownOf(source));
+    this.figures.fitRanges((source) => this.shownOf(source), this.player.limit);
   }
   benchNow() {
     const { player } = this;
@@ -1049,7 +1170,8 @@ var BenchPage = class {
     const events = this.model.run_events.data;
     const count = rowsUpTo(events.time_s, Math.max(run.shownTime(), clock.t));
     if (!force && count === this.figures.events.data.time_s.length) return;
-    const labels = Array.from(events.word).slice(0, count).map((key, index) => this.say(key, { changes: events.changes[index] }));
+    const { mark } = this.words;
+    const labels = Array.from(events.word).slice(0, count).map((key, index) => this.say(key, { changes: String(events.changes[index]).replace(/(\d)\.(\d)/g, `$1${mark}$2`) }));
     this.figures.markEvents(Array.from(events.time_s).slice(0, count), labels);
   }
   drawCharacteristic() {
@@ -1065,7 +1187,7 @@ var BenchPage = class {
     );
   }
   drawLegends() {
-    drawLegends(this.figures.legends, this.figures.named, this.model.present.length > 0 ? 18 : 12);
+    drawLegends(this.figures.legends, this.figures.named, this.model.present.length > 0 ? 24 : 12);
   }
   /**
    * A lesson's limit (app/lessons/state.py's ``limit``): the run is not revealed past its open question.
@@ -1075,10 +1197,27 @@ var BenchPage = class {
     this.player.setLimit(limit);
     this.controls.lessonWaits(limit !== null);
     this.controls.showNotice("");
+    this.fitRanges();
   }
   /** A lesson's question is about this column's line (BenchCanvas.focus; "": none). */
   setFocus() {
     this.figures.setFocus(this.model.focus || null);
+    this.fitRanges();
+  }
+  /**
+   * Bring the plot a lesson asks about into view, at the view's foot: the lesson's panel, docked at the top
+   * (app/lessons/view.py), holds the question above it.  After the next layout: the panel's new text, which
+   * came just before, may have moved the plot.
+   */
+  showFocus() {
+    requestAnimationFrame(() => this.bringFocusIntoView());
+  }
+  bringFocusIntoView() {
+    const figure = this.figures.focusedFigure();
+    const holder = figure === null ? void 0 : this.rows.holder(figure);
+    if (holder === void 0) return;
+    const { bottom } = holder.getBoundingClientRect();
+    if (bottom > innerHeight || bottom < FOCUS_AT_FOOT * innerHeight) holder.scrollIntoView({ block: "end" });
   }
   refused() {
     this.controls.showNotice(this.say("page.lesson_first"));
@@ -1091,6 +1230,8 @@ var BenchPage = class {
     const shown = this.model.present;
     this.el.classList.toggle("presenting", shown.length > 0);
     for (const figure of this.figures.setPresentation(shown)) this.catchUp(figure);
+    this.showPhases();
+    this.revealEvents(true);
     this.drawLegends();
     this.fitRanges();
   }
@@ -1110,16 +1251,31 @@ var BenchPage = class {
     this.drawLegends();
   }
   showPhases() {
-    this.figures.phases.data = { ...this.model.phases };
+    this.figures.showPhases(this.model.phases);
   }
   applyWords() {
     this.words.apply(this.el);
+    this.figures.setDecimalMark(this.words.mark);
+    this.labelUpload();
     this.controls.relabel(this.say);
     this.schematic.forget();
     this.labelControls();
     this.drawLegends();
     this.setUnits();
     this.draw(performance.now(), true);
+  }
+  /**
+   * The upload's words in the page's language: FilePond's page-wide options (FilePond.setOptions, which also
+   * words a pond made already), which Panel's FileDropper, setting none of them, takes.  Once FilePond is in
+   * the page (loader.js), and again with each new language.
+   */
+  labelUpload() {
+    const pond = window.FilePond;
+    if (!pond?.setOptions) return;
+    for (const plugin of [window.FilePondPluginFileValidateType, window.FilePondPluginFileValidateSize]) {
+      if (plugin) pond.registerPlugin(plugin);
+    }
+    pond.setOptions(uploadLabels(this.model.words, this.words.mark));
   }
   labelControls() {
     labelControls(document);
@@ -1129,6 +1285,7 @@ var BenchPage = class {
   }
   stop() {
     document.removeEventListener("keydown", this.onKey);
+    document.removeEventListener("click", this.onSkip);
     this.rows.stop();
   }
 };
@@ -1322,6 +1479,7 @@ var Player = class {
     if (command.kind === "hold") this.onHold();
     else if (command.kind === "cue") this.onCue(command.until, command.restart);
     else if (command.kind === "answered" && this.held && command.id === this.holdRequest) this.release();
+    else if (command.kind === "show_focus") this.stage?.showFocus();
   }
   onHold() {
     const time = this.now();
@@ -1460,7 +1618,10 @@ applyPatches(window.Bokeh);
 async function render({ model, el }) {
   const player = new Player(model, model.speed);
   const page = new BenchPage(model, el, player);
-  const loader = new Loader(document, (request) => model.send_msg(request));
+  const loader = new Loader(document, (request) => {
+    if (request.name === "filedropper" && request.failed === null) page.labelUpload();
+    model.send_msg(request);
+  });
   loader.want(model.extensions);
   model.on("extensions", () => loader.want(model.extensions));
   model.on("msg:custom", (command) => player.onCommand(command));

@@ -15,12 +15,30 @@ const STYLE = `
   .bench-notice:empty { display: none; }
   .bench-bar button:disabled { opacity: 0.5; cursor: not-allowed; }
   .bench-status { margin: 2px 0 6px 0; color: #333; }
-  .presenting .bench-status, .presenting .bench-clock { font-size: 20px; color: #000; }
-  .presenting .bench-bar button { font-size: 18px; padding: 6px 12px; }
   .bench-schematic svg { width: 100%; height: auto; max-height: 160px; }
+  .presenting .bench-status, .presenting .bench-clock, .presenting .bench-notice { font-size: 24px; color: #000; }
+  .presenting .bench-bar button { font-size: 24px; padding: 4px 14px; }
+  .presenting .bench-schematic svg { max-height: min(21vw, calc(18vh + 60px)); }
+  .presenting .bench-schematic text { font-size: var(--schematic-text, 15px); }
 `;
 
 /** @typedef {(key: string, values?: Record<string, string>) => string} Say */
+
+/** The schematic's text on a projector: at least this high on the screen [px], and this in its own units. */
+const PRESENTED_SCHEMATIC_TEXT_PX = 20.5;
+const PRESENTED_SCHEMATIC_TEXT_UNITS = 15;
+
+/**
+ * The size of the schematic's text in the drawing's own units for it to stand `px` high on the screen, however
+ * the drawing is scaled to fit `box` (the SVG's element, its drawing centred inside it).
+ * @param {{width: number, height: number}} box  [px]
+ * @param {{width: number, height: number}} view  the drawing's viewBox [its units]
+ * @param {number} px
+ */
+export function schematicTextUnits(box, view, px) {
+  const scale = Math.min(box.width / view.width, box.height / view.height);
+  return scale > 0 ? Math.max(PRESENTED_SCHEMATIC_TEXT_UNITS, px / scale) : PRESENTED_SCHEMATIC_TEXT_UNITS;
+}
 /** @typedef {[string, string, () => void]} ButtonSpec  its words' catalogue key, its class, what a click does */
 
 /**
@@ -69,6 +87,8 @@ export class Controls {
     const playback = bar([["page.play", "play", on.play], ["page.pause", "pause", on.pause],
       ["page.reset", "", on.reset], ["page.energy_plot", "", on.energy]], say);
     this.energyButton = /** @type {HTMLElement} */ (playback.lastChild);
+    /** Play: where the page's skip link brings the keyboard (isSkipLink). */
+    this.play = /** @type {HTMLElement} */ (playback.firstChild);
     this.energyButton.setAttribute("aria-pressed", "false");
     this.clock = element("span", "bench-clock");
     playback.appendChild(this.clock);
@@ -77,6 +97,13 @@ export class Controls {
     this.benchGroup = bench;
     this.schematic = element("div", "bench-schematic");
     this.schematic.innerHTML = schematic;
+    const svg = /** @type {SVGSVGElement | null} */ (this.schematic.querySelector("svg"));
+    if (svg) {
+      // Scaled with the width, its text is sized again to read from the back of a room.
+      new ResizeObserver(() => this.schematic.style.setProperty("--schematic-text",
+        `${schematicTextUnits(svg.getBoundingClientRect(), svg.viewBox.baseVal, PRESENTED_SCHEMATIC_TEXT_PX).toFixed(1)}px`))
+        .observe(svg);
+    }
     this.notice = element("p", "bench-notice");
     this.notice.setAttribute("role", "status");
     this.statusLine = element("p", "bench-status");
@@ -166,4 +193,14 @@ export function isPlayKey(event) {
   const target = event.composedPath()[0];
   return !(target instanceof HTMLElement && (target.isContentEditable || target.closest("[role=slider]") ||
     ["INPUT", "TEXTAREA", "SELECT", "BUTTON"].includes(target.tagName)));
+}
+
+/**
+ * Whether a click (Enter too) is on the page's skip link, the banner's first Tab stop (app/design.py's SKIP_LINK),
+ * which is in a shadow root of its own.
+ * @param {Event} event
+ */
+export function isSkipLink(event) {
+  const target = event.composedPath()[0];
+  return target instanceof Element && target.closest("a.bench-skip") !== null;
 }

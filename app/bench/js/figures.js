@@ -4,33 +4,46 @@
 // drives by their names (plots.py's docstring lists them) and sets what a run, a unit or the projector
 // changes on them; the views are built by rows.js.
 
+import {rowsUpTo} from "./buffers.js";
 import {axisRanges} from "./ranges.js";
 
 /** @typedef {any} Model  a BokehJS model (the page reads and sets its documented properties) */
 /** @typedef {import("./buffers.js").Shown} Shown */
 
-const PRESENTED_FONTS = {title: ["20px", "13px"], label: ["18px", "13px"], ticks: ["16px", "11px"]};
+/** The figures' text on a projector and on a desk: read from the back of a room, or beside the inputs. */
+export const PRESENTED_FONTS = {title: ["26px", "13px"], label: ["22px", "13px"], ticks: ["20px", "11px"],
+  marks: ["20px", "11px"]};
+/** A figure's height on a projector [px]: room for its plot inside the large type. */
+const PRESENTED_HEIGHT_PX = 230;
+/** The ticks a projector's y axes aim at (Bokeh's default is 6): fewer, larger labels that do not touch. */
+const PRESENTED_Y_TICKS = 4;
 /** Two event marks closer than this share of the time axis's span print their labels over each other. */
 const CLOSE_EVENTS_SHARE = 0.04;
-/** How far up [px] a crowded event's label is printed above the one before it, and where the first is. */
-const EVENT_LABEL_STEP_PX = 70;
+/**
+ * How far up [px] a crowded event's label is printed above the one before it, and on how many levels, at the
+ * desk's size and at the projector's (whose longer labels leave room for two in a plot).
+ */
+const EVENT_LABEL_LEVELS = {desk: {step: 70, levels: 3}, projector: {step: 110, levels: 2}};
 const EVENT_LABEL_BASE_PX = 4;
+/** How much higher a phase's label line stands on a projector than the server placed it for the desk. */
+const PHASE_LABEL_SCALE = {desk: 1, projector: 2};
 
 /**
  * Where each event's label stands [px above the plot's bottom]: at the foot, but a label that would print
- * over the one before it (its event within `close` [s]) one step higher, up to three levels.
+ * over the one before it (its event within `close` [s]) one level higher, round the levels.
  * @param {number[]} times  the events' times, in order [s]
  * @param {number} close  [s]
+ * @param {{step: number, levels: number}} spacing
  * @returns {number[]}
  */
-export function eventLabelHeights(times, close) {
+export function eventLabelHeights(times, close, spacing = EVENT_LABEL_LEVELS.desk) {
   /** @type {number[]} */
   const levels = [];
   for (let index = 0; index < times.length; index++) {
     const crowded = index > 0 && times[index] - times[index - 1] < close;
-    levels.push(crowded ? (levels[index - 1] + 1) % 3 : 0);
+    levels.push(crowded ? (levels[index - 1] + 1) % spacing.levels : 0);
   }
-  return levels.map((level) => EVENT_LABEL_BASE_PX + level * EVENT_LABEL_STEP_PX);
+  return levels.map((level) => EVENT_LABEL_BASE_PX + level * spacing.step);
 }
 
 /** A live line's width [px], on a desk and on a projector; a lesson's line in question is this much thicker. */
@@ -66,6 +79,7 @@ export class Figures {
     this.curve = named("characteristic_curve");
     this.point = named("operating_point");
     this.phases = named("phases");
+    this.markLabels = [named("event_labels"), named("phase_labels")];
     this.timeRange = named("time_range");
     this.energyRange = named("energy_time_range");
     this.scaled = models.filter((m) => m.type === "GlyphRenderer" && m.tags.length > 0);
@@ -73,8 +87,34 @@ export class Figures {
     this.measuredLegend = models.filter((m) => m.type === "LegendItem" && (m.name ?? "").endsWith("-measured"));
     this.measuredRenderers = models.filter((m) => m.type === "GlyphRenderer" && m.data_source === this.measured);
     this.presenting = false;
+    this.deskHeights = new Map(this.runFigures.concat(this.characteristic).map((figure) => [figure, figure.height]));
+    /** @type {Map<Model, number>} */
+    this.deskTicks = new Map();
+    this.axes = models.filter((m) => m.type?.endsWith("Axis"));
+    /** Each axis's own formatter, while it has the decimal mark's (setDecimalMark). @type {Map<Model, Model>} */
+    this.ownTicks = new Map();
+    /** Whether the events were last marked for a projector (null: never marked). @type {boolean | null} */
+    this.eventsMarkedPresenting = null;
     /** The column a lesson's question is about, drawn on top and thicker (null: none). @type {string | null} */
     this.focus = null;
+  }
+
+  /**
+   * Write the numbers of the ticks and the tooltips with `mark` for the decimal point: a mark other than the
+   * point gives every axis the spec's `decimal_ticks` formatter (app/decimals.py), the point gives each its own
+   * back.  A page in English changes nothing.
+   * @param {string} mark
+   */
+  setDecimalMark(mark) {
+    const ticks = this.named("decimal_ticks");
+    const hover = this.named("hover_numbers");
+    if (hover.args.mark !== mark) hover.args = {...hover.args, mark};
+    if (mark === "." && this.ownTicks.size === 0) return;
+    if (ticks.args.mark !== mark) ticks.args = {...ticks.args, mark};
+    for (const axis of this.axes) {
+      if (!this.ownTicks.has(axis)) this.ownTicks.set(axis, axis.formatter);
+      axis.formatter = mark === "." ? this.ownTicks.get(axis) : ticks;
+    }
   }
 
   /**
@@ -100,7 +140,8 @@ export class Figures {
    */
   setPresentation(shown) {
     const on = shown.length > 0;
-    const [title, label, ticks] = Object.values(PRESENTED_FONTS).map(([big, small]) => (on ? big : small));
+    const [title, label, ticks, marks] = Object.values(PRESENTED_FONTS).map(([big, small]) => (on ? big : small));
+    for (const labels of this.markLabels) labels.text_font_size = marks;
     const shownAgain = [];
     for (const figure of [...this.runFigures, this.characteristic]) {
       if (figure === this.energy) continue;  // its own button
@@ -108,10 +149,15 @@ export class Figures {
       if (visible && !figure.visible) shownAgain.push(figure);
       this.show(figure, visible);
       figure.title.text_font_size = title;
+      figure.height = on ? PRESENTED_HEIGHT_PX : this.deskHeights.get(figure);
       for (const axis of [...figure.left, ...figure.below, ...figure.right]) {
         axis.axis_label_text_font_size = label;
         axis.major_label_text_font_size = ticks;
         axis.axis_line_width = on ? 2 : 1;
+      }
+      for (const axis of [...figure.left, ...figure.right]) {
+        if (!this.deskTicks.has(axis)) this.deskTicks.set(axis, axis.ticker.desired_num_ticks);
+        axis.ticker.desired_num_ticks = on ? PRESENTED_Y_TICKS : this.deskTicks.get(axis);
       }
     }
     this.presenting = on;
@@ -162,21 +208,26 @@ export class Figures {
   }
 
   /**
-   * Set each shown figure's y axes to span its lines (ranges.js), in the units shown.
+   * Set each shown figure's y axes to span its lines (ranges.js), in the units shown: the whole run, so that
+   * the axes hold still while it plays, but not past a lesson's `limit`, whose axes would tell what comes.
    * @param {(source: Model) => Shown | null} shownOf  what a played source shows (null: it is not played)
+   * @param {number | null} limit  a lesson's [s] (null: none)
    */
-  fitRanges(shownOf) {
+  fitRanges(shownOf, limit = null) {
     for (const figure of this.runFigures) {
       if (!figure.visible) continue;  // set when it is shown
       const lines = [];
       for (const renderer of figure.renderers) {
         const field = renderer.glyph?.y?.field;
-        if (field === undefined || !renderer.visible) continue;
+        if (field === undefined || !renderer.visible || this.outOfRange(renderer)) continue;
         const source = renderer.data_source;
         const played = shownOf(source);
         const values = (played === null ? source.data : played.rows)[field] ?? [];
-        // The whole run, but the ghost only as it was shown.
-        const end = played !== null && this.ghostSources.has(source) ? played.count : values.length;
+        // The whole run, but the ghost only as it was shown, and a lesson's run up to its limit.
+        let end = played !== null && this.ghostSources.has(source) ? played.count : values.length;
+        if (limit !== null && played !== null && this.liveSources.has(source)) {
+          end = Math.min(end, rowsUpTo(played.rows.time_s ?? [], limit));
+        }
         const factor = renderer.glyph.y.transform ? renderer.glyph.y.transform.compute(1) : 1;
         lines.push({axis: renderer.y_range_name, values, end, factor});
       }
@@ -188,6 +239,21 @@ export class Figures {
   }
 
   /**
+   * Whether `renderer`'s line is left out of its axis's range: the plug's limit, while a lesson asks about the
+   * oil's temperature, whose rise of a few degrees would look flat on an axis that reaches the limit.
+   * @param {Model} renderer
+   */
+  outOfRange(renderer) {
+    return renderer.data_source === this.plug && this.focus === "oil_temperature_C";
+  }
+
+  /** The figure whose line a lesson's question is about (null: none). */
+  focusedFigure() {
+    return this.runFigures.find((figure) => figure.visible &&
+      figure.renderers.some((/** @type {Model} */ r) => this.isFocused(r))) ?? null;
+  }
+
+  /**
    * Mark the run's events shown so far on every run plot; not when they are the ones marked already (five
    * renderers to fill again).
    * @param {number[]} times
@@ -195,10 +261,22 @@ export class Figures {
    */
   markEvents(times, labels) {
     const shown = this.events.data;
-    if (times.length === shown.time_s.length &&
+    if (this.eventsMarkedPresenting === this.presenting && times.length === shown.time_s.length &&
         times.every((time, index) => time === shown.time_s[index] && labels[index] === shown.label[index])) return;
     const span = this.timeRange.end - this.timeRange.start;
-    this.events.data = {time_s: times, label: labels, label_y: eventLabelHeights(times, CLOSE_EVENTS_SHARE * span)};
+    const spacing = EVENT_LABEL_LEVELS[this.presenting ? "projector" : "desk"];
+    this.eventsMarkedPresenting = this.presenting;
+    this.events.data = {time_s: times, label: labels,
+      label_y: eventLabelHeights(times, CLOSE_EVENTS_SHARE * span, spacing)};
+  }
+
+  /**
+   * Shade a lesson's phases (BenchCanvas.phases), their labels' lines spaced for the text's size.
+   * @param {Record<string, any[]>} phases
+   */
+  showPhases(phases) {
+    const scale = PHASE_LABEL_SCALE[this.presenting ? "projector" : "desk"];
+    this.phases.data = {...phases, label_y: phases.label_y.map((y) => y * scale)};
   }
 
   /**

@@ -18,7 +18,11 @@ applyPatches(window.Bokeh);
 export async function render({model, el}) {
   const player = new Player(model, model.speed);
   const page = new BenchPage(model, el, player);
-  const loader = new Loader(document, (request) => model.send_msg(request));
+  const loader = new Loader(document, (request) => {
+    // Before the server is told, which then sends the upload's pond: it is made in the page's words.
+    if (request.name === "filedropper" && request.failed === null) page.labelUpload();
+    model.send_msg(request);
+  });
   loader.want(model.extensions);
   model.on("extensions", () => loader.want(model.extensions));
   model.on("msg:custom", (/** @type {import("./messages").Command} */ command) => player.onCommand(command));

@@ -75,6 +75,11 @@ export interface Answered {
   kind: "answered";
 }
 
+/** A lesson's question or explanation is on show: bring the plot of the line in focus into view below it. */
+export interface ShowFocus {
+  kind: "show_focus";
+}
+
 /** How to show the run now published (``BenchCanvas.directive``). */
 export interface RunDirective {
   revision: number;
@@ -106,4 +111,4 @@ export interface Tables {
 }
 
 export type Request = Play | Pause | Reset | Finished | Act | Extend | Held | Loaded;
-export type Command = Hold | Cue | Answered;
+export type Command = Hold | Cue | Answered | ShowFocus;

@@ -3,13 +3,13 @@
 
 import {rowsUpTo} from "./buffers.js";
 import {drawCharacteristic} from "./characteristic.js";
-import {Controls, isPlayKey, labelControls} from "./controls.js";
+import {Controls, isPlayKey, isSkipLink, labelControls} from "./controls.js";
 import {AXIS_UNITS, Figures} from "./figures.js";
 import {drawLegends, toggleLegendItem} from "./legends.js";
 import {Rows} from "./rows.js";
 import {benchAt, powerFlow, powerLine, Schematic} from "./schematic.js";
 import {SourceFeed} from "./sources.js";
-import {Words} from "./words.js";
+import {marked, uploadLabels, Words} from "./words.js";
 
 /** @typedef {any} Model  a BokehJS model, or the bench's Panel component */
 /** @typedef {import("./player.js").Player} Player */
@@ -18,6 +18,9 @@ import {Words} from "./words.js";
 
 /** The characteristic and the power line are drawn at most this often while playing [ms]. */
 const CHARACTERISTIC_EVERY_MS = 100;
+
+/** A plot a lesson asks about whose foot is above this share of the view's height is brought down to its foot. */
+const FOCUS_AT_FOOT = 0.9;
 
 /** @implements {Stage} */
 export class BenchPage {
@@ -54,6 +57,11 @@ export class BenchPage {
       event.preventDefault();
       player.toggle();
     };
+    this.onSkip = (/** @type {MouseEvent} */ event) => {
+      if (!isSkipLink(event)) return;
+      event.preventDefault();
+      this.controls.play.focus();
+    };
   }
 
   /** @type {import("./schematic.js").Say} */
@@ -64,13 +72,13 @@ export class BenchPage {
     if (Object.keys(this.model.words).length > 0) this.applyWords();
     else this.labelControls();
     this.showMeasured();
-    this.showPhases();
     this.player.stage = this;
     this.takeRun();
     this.setLimit(this.model.limit);
     this.setFocus();
     this.setUnits();
     this.setPresentation();
+    document.addEventListener("click", this.onSkip);
     await this.rows.build(this.controls.plots);
     document.addEventListener("keydown", this.onKey);
   }
@@ -111,17 +119,20 @@ export class BenchPage {
     const {player} = this;
     const {clock} = player;
     const title = player.directive?.title ?? "";
-    const total = player.manual ? "" : ` ${this.say("page.of")} ${+player.end.toFixed(6)} s`;
+    const {mark} = this.words;
+    const total = player.manual ? "" : ` ${this.say("page.of")} ${marked(String(+player.end.toFixed(6)), mark)} s`;
     this.controls.showClock(this.say(`page.statuses.${clock.status}`),
-      `t = ${clock.t.toFixed(2)} s${total} · ${title ? this.say(title) : ""}`);
+      `t = ${marked(clock.t.toFixed(2), mark)} s${total} · ${title ? this.say(title) : ""}`);
     this.revealEvents(force);
     if (player.run.length === 0) return;
     const run = player.run;
     const fill = run.shown > 0 ? run.now("fill") : 0;
-    this.schematic.draw(this.benchNow(), fill, player.directive?.brake_setting ?? 0, this.say);
+    this.schematic.draw(this.benchNow(), fill, player.directive?.brake_setting ?? 0, this.say, mark);
     if (force || now - this.lastCharacteristic > CHARACTERISTIC_EVERY_MS) {
       this.drawCharacteristic();
-      if (run.shown > 0) this.controls.powerLine.textContent = powerLine(powerFlow(run.columns, run.shown - 1), this.say);
+      if (run.shown > 0) {
+        this.controls.powerLine.textContent = powerLine(powerFlow(run.columns, run.shown - 1), this.say, mark);
+      }
       this.lastCharacteristic = now;
     }
   }
@@ -162,7 +173,7 @@ export class BenchPage {
   }
 
   fitRanges() {
-    this.figures.fitRanges((source) => this.shownOf(source));
+    this.figures.fitRanges((source) => this.shownOf(source), this.player.limit);
   }
 
   benchNow() {
@@ -176,8 +187,10 @@ export class BenchPage {
     const events = this.model.run_events.data;
     const count = rowsUpTo(events.time_s, Math.max(run.shownTime(), clock.t));
     if (!force && count === this.figures.events.data.time_s.length) return;
+    // A setting's changes keep their identifiers, their numbers take the page's decimal mark.
+    const {mark} = this.words;
     const labels = Array.from(events.word).slice(0, count).map((/** @type {string} */ key, index) =>
-      this.say(key, {changes: events.changes[index]}));
+      this.say(key, {changes: String(events.changes[index]).replace(/(\d)\.(\d)/g, `$1${mark}$2`)}));
     this.figures.markEvents(Array.from(events.time_s).slice(0, count), labels);
   }
 
@@ -191,7 +204,7 @@ export class BenchPage {
   }
 
   drawLegends() {
-    drawLegends(this.figures.legends, this.figures.named, this.model.present.length > 0 ? 18 : 12);
+    drawLegends(this.figures.legends, this.figures.named, this.model.present.length > 0 ? 24 : 12);
   }
 
   /**
@@ -202,11 +215,30 @@ export class BenchPage {
     this.player.setLimit(limit);
     this.controls.lessonWaits(limit !== null);
     this.controls.showNotice("");
+    this.fitRanges();
   }
 
   /** A lesson's question is about this column's line (BenchCanvas.focus; "": none). */
   setFocus() {
     this.figures.setFocus(this.model.focus || null);
+    this.fitRanges();
+  }
+
+  /**
+   * Bring the plot a lesson asks about into view, at the view's foot: the lesson's panel, docked at the top
+   * (app/lessons/view.py), holds the question above it.  After the next layout: the panel's new text, which
+   * came just before, may have moved the plot.
+   */
+  showFocus() {
+    requestAnimationFrame(() => this.bringFocusIntoView());
+  }
+
+  bringFocusIntoView() {
+    const figure = this.figures.focusedFigure();
+    const holder = figure === null ? undefined : this.rows.holder(figure);
+    if (holder === undefined) return;
+    const {bottom} = holder.getBoundingClientRect();
+    if (bottom > innerHeight || bottom < FOCUS_AT_FOOT * innerHeight) holder.scrollIntoView({block: "end"});
   }
 
   refused() {
@@ -223,6 +255,9 @@ export class BenchPage {
     this.el.classList.toggle("presenting", shown.length > 0);
     // Should the viewport not have seen them hidden, it will not report them shown again.
     for (const figure of this.figures.setPresentation(shown)) this.catchUp(figure);
+    // The marks' labels are spaced for their size.
+    this.showPhases();
+    this.revealEvents(true);
     this.drawLegends();
     this.fitRanges();
   }
@@ -247,17 +282,35 @@ export class BenchPage {
   }
 
   showPhases() {
-    this.figures.phases.data = {...this.model.phases};
+    this.figures.showPhases(this.model.phases);
   }
 
   applyWords() {
     this.words.apply(this.el);
+    this.figures.setDecimalMark(this.words.mark);
+    this.labelUpload();
     this.controls.relabel(this.say);
     this.schematic.forget();
     this.labelControls();
     this.drawLegends();
     this.setUnits();
     this.draw(performance.now(), true);
+  }
+
+  /**
+   * The upload's words in the page's language: FilePond's page-wide options (FilePond.setOptions, which also
+   * words a pond made already), which Panel's FileDropper, setting none of them, takes.  Once FilePond is in
+   * the page (loader.js), and again with each new language.
+   */
+  labelUpload() {
+    const pond = window.FilePond;
+    if (!pond?.setOptions) return;
+    // The validation plugins' labels are options only once registered: before Panel registers them (again,
+    // which FilePond ignores) as its pond is made.
+    for (const plugin of [window.FilePondPluginFileValidateType, window.FilePondPluginFileValidateSize]) {
+      if (plugin) pond.registerPlugin(plugin);
+    }
+    pond.setOptions(uploadLabels(this.model.words, this.words.mark));
   }
 
   labelControls() {
@@ -270,6 +323,7 @@ export class BenchPage {
 
   stop() {
     document.removeEventListener("keydown", this.onKey);
+    document.removeEventListener("click", this.onSkip);
     this.rows.stop();
   }
 }

@@ -25,6 +25,7 @@ const EXTEND_LEAD_S = 10;
  * @property {(now: number, force?: boolean) => void} draw  a frame at wall-clock `now` [ms]
  * @property {(time: number) => void} follow  a manual run's playback is at `time` [s]
  * @property {() => void} refused  the page was asked to play or act past a lesson's open question
+ * @property {() => void} showFocus  a lesson's question or explanation is on show: its plot is brought into view
  */
 
 export class Player {
@@ -122,6 +123,7 @@ export class Player {
     if (command.kind === "hold") this.onHold();
     else if (command.kind === "cue") this.onCue(command.until, command.restart);
     else if (command.kind === "answered" && this.held && command.id === this.holdRequest) this.release();
+    else if (command.kind === "show_focus") this.stage?.showFocus();
   }
 
   onHold() {

@@ -1,10 +1,12 @@
 // @ts-check
-// The y ranges of a figure, set once per run from every line it shows (the whole run's, shown or still to
+// The y ranges of a figure, set once per run (and at each of a lesson's stops) from every line it shows (the whole run's, shown or still to
 // come, the ghost's as it was shown, and the recording's), so that the curves grow into a still frame and no
 // frame of the playback pays for auto-ranging and new tick labels.
 
 /** The share of an axis's span left free above and below its lines. */
 export const PAD = 0.05;
+/** Lines that span less than this share of their size are flat: rounding, not a change (a lesson's start). */
+export const FLAT = 1e-6;
 
 /**
  * @typedef {object} Line
@@ -39,7 +41,8 @@ export function axisRanges(lines, fromZero) {
   for (const [axis, [lowest, max]] of bounds) {
     const min = fromZero ? Math.min(0, lowest) : lowest;
     if (!(min <= max)) continue;
-    const pad = max > min ? PAD * (max - min) : Math.max(1, Math.abs(max)) * PAD;
+    const size = Math.max(1, Math.abs(max));
+    const pad = max - min > FLAT * size ? PAD * (max - min) : size * PAD;
     ranges.set(axis, {start: min - pad, end: max + pad});
   }
   return ranges;

@@ -2,6 +2,7 @@
 // The bench of Fig. 4 drawn live (assets/bench.svg), its status line, and the power now along its line.
 
 import {rowsUpTo} from "./buffers.js";
+import {marked} from "./words.js";
 
 /** @typedef {Record<string, number>} Bench  the bench's discrete state (columns.BENCH_STATE: 1 on, 0 off) */
 /** @typedef {(key: string, values?: Record<string, string>) => string} Say */
@@ -51,22 +52,24 @@ export function powerFlow(run, row) {
  * A power in whole watts below 1 kW, else in kW: decided on the watts as written, so that 999.7 W reads
  * "1.00 kW", not "1000 W", and a power a hair below zero "0 W", not "-0 W".
  * @param {number} watts
+ * @param {string} [mark]  the decimal mark
  */
-export function powerText(watts) {
+export function powerText(watts, mark = ".") {
   const whole = Number(watts.toFixed(0));
-  return Math.abs(whole) >= 1000 ? `${(watts / 1000).toFixed(2)} kW` : `${whole === 0 ? 0 : whole} W`;
+  return Math.abs(whole) >= 1000 ? `${marked((watts / 1000).toFixed(2), mark)} kW` : `${whole === 0 ? 0 : whole} W`;
 }
 
 /**
  * The line under the schematic: the power now from motor to brake, and the coupling's efficiency.
  * @param {ReturnType<typeof powerFlow>} flow
  * @param {Say} say
+ * @param {string} [mark]  the decimal mark
  */
-export function powerLine(flow, say) {
+export function powerLine(flow, say, mark = ".") {
   const {efficiency, ...powers} = flow;
   /** @type {Record<string, string>} */
-  const values = {efficiency: efficiency === null ? "–" : `${(100 * efficiency).toFixed(1)} %`};
-  for (const [name, watts] of Object.entries(powers)) values[name] = powerText(watts);
+  const values = {efficiency: efficiency === null ? "–" : `${marked((100 * efficiency).toFixed(1), mark)} %`};
+  for (const [name, watts] of Object.entries(powers)) values[name] = powerText(watts, mark);
   return say("page.power_line", values);
 }
 
@@ -87,10 +90,11 @@ export class Schematic {
    * @param {number} fill  the oil fill now [-]
    * @param {number} brakeSetting  the released brake's torque [N·m]
    * @param {Say} say
+   * @param {string} [mark]  the decimal mark
    */
-  draw(bench, fill, brakeSetting, say) {
+  draw(bench, fill, brakeSetting, say, mark = ".") {
     const locked = bench.brake_locked === 1;
-    const brake = locked ? say("page.brake_setting_locked") : `${+brakeSetting.toFixed(6)} N·m`;
+    const brake = locked ? say("page.brake_setting_locked") : `${marked(String(+brakeSetting.toFixed(6)), mark)} N·m`;
     const key = [bench.motor_on, bench.clutch_engaged, locked, bench.plug_melted, bench.relay_tripped,
       (100 * fill).toFixed(0), brake].join("|");
     if (key === this.drawn) return;

@@ -6,6 +6,36 @@
 
 /** The prefix of the tag that holds a figure model's catalogue key (plots.WORD_TAG). */
 const WORD_TAG = "word:";
+/** The catalogue's section of FilePond's words, by its options' names (and `browse`, the link in `labelIdle`). */
+const UPLOAD = "page.upload.";
+
+/**
+ * `text`, a number as JavaScript writes it, with `mark` for its decimal point.
+ * @param {string} text
+ * @param {string} mark
+ */
+export function marked(text, mark) {
+  return mark === "." ? text : text.replace(".", mark);
+}
+
+/**
+ * FilePond's options that word the upload (Panel's FileDropper) in the page's language: each of the catalogue's
+ * `page.upload.*` by its option's name, the link of `labelIdle` as FilePond styles it, and the decimal mark of
+ * the files' sizes.
+ * @param {Record<string, string>} words  the page's words (BenchCanvas.words)
+ * @param {string} mark
+ * @returns {Record<string, string>}
+ */
+export function uploadLabels(words, mark) {
+  /** @type {Record<string, string>} */
+  const labels = {labelDecimalSeparator: mark};
+  for (const [key, text] of Object.entries(words)) {
+    if (key.startsWith(UPLOAD) && key !== `${UPLOAD}browse`) labels[key.slice(UPLOAD.length)] = text;
+  }
+  const browse = `<span class="filepond--label-action">${words[`${UPLOAD}browse`] ?? ""}</span>`;
+  if (labels.labelIdle) labels.labelIdle = labels.labelIdle.replace("{browse}", browse);
+  return labels;
+}
 
 export class Words {
   /** @param {{words: Record<string, string>, language: string}} model  the bench's component */
@@ -24,6 +54,11 @@ export class Words {
   say(key, values) {
     const words = this.model.words[key] ?? key;
     return values ? words.replace(/\{(\w+)\}/g, (_, name) => values[name]) : words;
+  }
+
+  /** The page's decimal mark (the catalogue's format.decimal_mark). */
+  get mark() {
+    return this.model.words["format.decimal_mark"] ?? ".";
   }
 
   /**
