@@ -5,7 +5,7 @@
 and returns a Result whose ``to_frame()`` follows ``schema.COLUMNS``.
 """
 
-from .errors import ModelInputError, ParameterError, ScenarioError
+from .errors import ModelInputError, ParameterError, ScenarioError, StepError
 from .parameters import BenchParameters, make_parameters
 from .results import Result
 from .scenario import BUILTIN_NAMES, Scenario, load_scenario
@@ -21,6 +21,7 @@ __all__ = [
     "Scenario",
     "ScenarioError",
     "Simulator",
+    "StepError",
     "capacity_factor",
     "characteristic",
     "load_scenario",

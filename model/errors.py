@@ -23,3 +23,7 @@ class ParameterError(ModelInputError):
 
 class ScenarioError(ModelInputError):
     """A scenario file or object is malformed."""
+
+
+class StepError(ModelInputError):
+    """The fixed step of the paper's scheme is above its stability limit on the bench (``stability``)."""

@@ -10,14 +10,15 @@ fusible plug and the drain is an event located by the integrator.
 """
 
 import dataclasses
+import functools
 import math
 
 import numpy as np
 
-from . import bench, characteristic, integrators, relay
+from . import bench, characteristic, integrators, relay, stability
 from .bench import EV, OBS, M, P, S
 from .coupling import circulating_area, fluid_kinetic_energy
-from .errors import ModelInputError, ParameterError
+from .errors import ModelInputError, ParameterError, StepError
 from .messages import message
 from .motor import synchronous_speed
 from .parameters import coerce, fill_warning, is_live, make_parameters
@@ -51,6 +52,15 @@ _EVENT_LABELS = {
     "clutch": ("event.clutch_locked", "event.clutch_slipping"),
     "brake": ("event.turbine_held", "event.turbine_turning"),
 }
+
+
+@functools.lru_cache(maxsize=256)
+def _cached_step_limit(state, values, top_speed):
+    """``stability.paper_step_limit`` [s] from the state packed in ``state`` (bytes of ``bench.STATE``) with the
+    parameters ``values`` (``BenchParameters.as_dict`` items): a class starts the same scenarios again and
+    again."""
+    params = make_parameters(**dict(values))
+    return stability.paper_step_limit(np.frombuffer(state).copy(), params, pack(params), top_speed)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -135,7 +145,8 @@ class Simulator:
     atol : float, default 1e-8
         Absolute tolerance of the adaptive method [-], in (0, 1].
     step : float, default 1e-4
-        Time step of the paper's scheme [s], in (0, 0.1].
+        Time step of the paper's scheme [s], in (0, 0.1] and at most its stability limit on the bench
+        (``stability.paper_step_limit``).
     **parameters
         Bench parameters overriding the scenario's, each in its own unit
         (``python -m model params``).
@@ -143,7 +154,9 @@ class Simulator:
     Raises
     ------
     ModelInputError
-        For a bad scenario, option or parameter, naming it and its valid range.
+        For a bad scenario, option or parameter, naming it and its valid range; a ``StepError`` for a
+        ``step`` above the paper's scheme's stability limit on the bench or on a parameter set its scenario
+        gives.
     """
 
     def __init__(
@@ -170,9 +183,34 @@ class Simulator:
         self._queue = list(self.scenario.events)
         self._y, self._m = self._initial_state()
         self._armed = np.zeros(bench.N_EVENTS, dtype=np.bool_)
+        self._check_step(self.params)
+        params = self.params
+        for event in self._queue:
+            if event.action == "set":
+                params = make_parameters(params, **event.values)
+                self._check_step(params)
         self._settle()
         self._warn_fill()
         self._rows.append(self._sample_now())
+
+    def _step_limit(self, params):
+        """The paper's scheme's stability limit [s] on the bench with ``params`` from the present state."""
+        y = self._y.copy()
+        if params.coupling != "rigid":
+            y[S.fill] = params.fill  # the fill a ``set`` gives
+        top_speed = max(
+            synchronous_speed(params.motor_frequency, params.motor_pole_pairs),
+            *np.abs(y[[S.motor_speed, S.pump_speed, S.turbine_speed]]),
+        )
+        return _cached_step_limit(y.tobytes(), tuple(params.as_dict().items()), top_speed)
+
+    def _check_step(self, params):
+        """Refuse the paper's ``step`` above its stability limit on the bench with ``params``."""
+        if self.method != "paper":
+            return
+        limit = self._step_limit(params)
+        if self.step > limit:
+            raise StepError(message("api.step_unstable", step=self.step, limit=limit))
 
     def _initial_state(self):
         initial = self.scenario.initial
@@ -326,6 +364,7 @@ class Simulator:
             if not is_live(name):
                 raise ParameterError(message("api.not_live", name=name))
         params = make_parameters(self.params, **checked)
+        self._check_step(params)
         if "fill" in checked:
             if self._m[M.plug_melted]:
                 raise ParameterError(message("run.fill_after_melt"))
@@ -435,6 +474,9 @@ class Simulator:
             status, t, h, n, event, steps = integrators.integrate_paper(
                 self.time, self._y, t_end, self.step, self._p, self._m, self._armed, times, samples
             )
+            if not np.all(np.isfinite(self._y)):
+                # Beyond the operating points the limit covers: refuse the run rather than return NaN.
+                raise StepError(message("api.step_unstable", step=self.step, limit=self._step_limit(self.params)))
         self.steps += steps
         if status == integrators.STATUS_DONE:
             t = t_end

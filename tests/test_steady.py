@@ -5,6 +5,7 @@ import pytest
 from scipy.optimize import minimize_scalar
 
 from model import capacity_factor, characteristic, make_parameters, operating_point, simulate
+from model.steady import steady_torque
 from tests.test_motor import phasor_torque
 
 P = make_parameters()
@@ -84,3 +85,18 @@ def test_empty_coupling_transmits_nothing():
     end = simulate("braking", duration=3.0, fill=0.0).row(-1)
     assert end["turbine_torque_Nm"] == 0.0
     assert end["motor_speed_rpm"] == pytest.approx(1500.0, abs=1e-6)
+
+
+@pytest.mark.parametrize("slip", [1.0, 1.2, 1.5, 1.9, 2.0, 2.5])
+def test_a_turbine_turning_backwards_carries_eq_16s_steady_torque_by_hand(slip):
+    # Eq. (16) with dc2/dt = 0: c2 = sqrt(k (w1^2 - w2^2) / L), k = r2^2 - r1^2 at full fill, and Eq. (14)'s
+    # torque rho A2 c2 (r2^2 w1 - r1^2 w2); past slip 2 the flow reverses and the radii swap.  At slip 2
+    # (w2 = -w1) both wheels' centrifugal heads are equal and opposite: no circulation, no torque.
+    p = make_parameters(fill=1.0)
+    w1 = 150.0
+    w2 = w1 * (1.0 - slip)
+    head = (p.r2**2 - p.r1**2) * (w1**2 - w2**2)
+    c2 = np.sign(head) * np.sqrt(abs(head) / p.L)
+    swirl = p.r2**2 * w1 - p.r1**2 * w2 if c2 >= 0.0 else p.r2**2 * w2 - p.r1**2 * w1
+    assert steady_torque(w1, w2, p) == pytest.approx(p.rho * p.A2 * c2 * swirl, rel=1e-12, abs=1e-9)
+    assert (steady_torque(w1, w2, p) == 0.0) == (slip == 2.0)
