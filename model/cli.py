@@ -8,6 +8,7 @@ import json
 import shlex
 import sys
 
+from . import sensors
 from .compare import align, metrics, torques_from_speeds
 from .errors import ModelInputError
 from .fit import fit
@@ -58,15 +59,26 @@ def _run(args):
     interval = _number(args.sample_interval, "--sample-interval")
     if duration is not None and not 0.0 < duration <= 1e5:
         raise ModelInputError(message("cli.duration_out_of_range", text=args.duration))
+    if args.seed is not None and args.recorder is None:
+        raise ModelInputError(message("cli.seed_without_recorder"))
+    if args.recorder is not None:
+        recorder = sensors.as_recorder(args.recorder, seed=args.seed)
+        interval = min(interval, recorder.sample_interval / sensors.OVERSAMPLING)
     result = simulate(
         args.mode or args.scenario, duration=duration, method=args.method, sample_interval=interval, **overrides
     )
-    _write(result, args.out)
+    if args.recorder is None:
+        _write(result, args.out)
+        written = f"{len(result)} rows"
+    else:
+        recording = sensors.record(result, recorder)
+        _write(recording, args.out)
+        written = f"{len(recording['time_s'])} samples of the recorder {args.recorder!r} (seed {recorder.seed})"
     for warning in result.warnings:
         print(f"warning: {warning}", file=sys.stderr)
     last = result.row(len(result) - 1)
     print(
-        f"{result.scenario}: {len(result)} rows to {args.out}; at t = {last['time_s']:g} s: "
+        f"{result.scenario}: {written} to {args.out}; at t = {last['time_s']:g} s: "
         f"pump {last['pump_speed_rpm']:.0f} rpm, turbine {last['turbine_speed_rpm']:.0f} rpm, "
         f"M_P {last['pump_torque_Nm']:.2f} N m, M_T {last['turbine_torque_Nm']:.2f} N m"
     )
@@ -147,7 +159,9 @@ def _fit(args):
     names = [name.strip() for name in args.fit.split(",") if name.strip()]
     scenario = args.mode or args.scenario
     offset = _offset(args, recording, simulate(scenario, sample_interval=0.005, **overrides))
-    result = fit(recording, scenario, names, offset=offset, fit_offset=args.fit_offset, **overrides)
+    result = fit(
+        recording, scenario, names, offset=offset, fit_offset=args.fit_offset, recorder=args.recorder, **overrides
+    )
     print("\n".join(result.lines()))
     if result.offset is not None:
         print(f"offset = {result.offset:.6g} s (fitted with them)")
@@ -198,6 +212,10 @@ def build_parser():
     run.add_argument("--sample-interval", metavar="S", default="0.01", help="output row spacing [s]")
     run.add_argument("--method", choices=METHODS, default="adaptive", help="integration method")
     run.add_argument("--out", required=True, metavar="FILE.csv", help="where to write the CSV")
+    run.add_argument(
+        "--recorder", choices=sensors.PRESETS, help="write what this recorder's sensors record instead of the run"
+    )
+    run.add_argument("--seed", type=int, metavar="N", help="the recorder's seed for its noise (default 0)")
     run.set_defaults(handler=_run)
     importer = commands.add_parser("import-csv", help="read a recorder CSV into the project's schema")
     _add_recording(importer, "input")
@@ -217,6 +235,9 @@ def build_parser():
         "--fit-offset",
         action="store_true",
         help="fit the recorder's time offset too, starting from --offset or --align",
+    )
+    fitter.add_argument(
+        "--recorder", choices=sensors.PRESETS, help="the recorder that made the recording, whose lags the fit models"
     )
     fitter.set_defaults(handler=_fit)
     return parser

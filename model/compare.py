@@ -136,14 +136,45 @@ def align(recording, result, channel="turbine_speed_rpm", max_shift=None):
 TORQUE_NOISE_NM = 0.5
 """Noise [N m] that the automatic smoothing window lets through to a torque from a speed's derivative."""
 MAX_WINDOW_S = 0.1
-"""Longest automatic smoothing window [s]: longer ones flatten the transients the bench is about."""
+"""Longest span [s] of an automatic smoothing window: longer ones flatten the transients the bench is about."""
+GRID_TOLERANCE = 1e-3
+"""How far from a whole number of steps [steps] a quantized signal's changes may be (a CSV's rounding)."""
+
+
+def resolution(values):
+    """The step a quantized signal moves in, such as a pulse tachometer's.
+
+    Parameters
+    ----------
+    values : array_like
+        A sampled signal, in any unit.
+
+    Returns
+    -------
+    float
+        The smallest change between samples when every change is a whole multiple of it (to
+        ``GRID_TOLERANCE`` of a step), in the unit of ``values``; 0 for a signal that is not
+        quantized or never changes.
+    """
+    values = np.asarray(values, dtype=float)
+    steps = np.abs(np.diff(values))
+    steps = steps[steps > 1e-12 * max(1.0, float(np.max(np.abs(values), initial=0.0)))]
+    if steps.size == 0:
+        return 0.0
+    smallest = float(steps.min())
+    multiples = steps / smallest
+    return smallest if np.all(np.abs(multiples - np.round(multiples)) < GRID_TOLERANCE) else 0.0
 
 
 def speed_noise(speed):
-    """The white-noise level of a sampled speed, from its second differences.
+    """The noise level of a sampled speed: white noise from its second differences, with its quantization.
 
-    A median absolute deviation, not a standard deviation, so that the
-    signal's own curvature at its transients hardly counts.
+    The white part is a median absolute deviation of the second differences,
+    not a standard deviation, so that the signal's own curvature at its
+    transients hardly counts.  A quantized speed (a pulse tachometer, a
+    rounding recorder) is flat between steps, so that its second differences
+    are mostly 0; its error, uniform within a step ``q``, has a standard
+    deviation ``q / sqrt(12)`` (``resolution``).  The two add in quadrature.
 
     Parameters
     ----------
@@ -155,10 +186,12 @@ def speed_noise(speed):
     float
         Standard deviation of the noise, in the unit of ``speed``; 0 for fewer than three samples.
     """
-    second = np.diff(np.asarray(speed, dtype=float), 2)
+    speed = np.asarray(speed, dtype=float)
+    second = np.diff(speed, 2)
     if second.size == 0:
         return 0.0
-    return float(1.4826 * np.median(np.abs(second - np.median(second))) / math.sqrt(6.0))
+    white = 1.4826 * np.median(np.abs(second - np.median(second))) / math.sqrt(6.0)
+    return float(math.hypot(white, resolution(speed) / math.sqrt(12.0)))
 
 
 def smoothing_window(noise, dt, inertia, torque_noise=TORQUE_NOISE_NM):
@@ -166,7 +199,8 @@ def smoothing_window(noise, dt, inertia, torque_noise=TORQUE_NOISE_NM):
 
     The slope of ``N`` points has a noise of ``noise sqrt(12 / N^3) / dt``; the
     window is the shortest whose noise times ``inertia`` stays under
-    ``torque_noise``, and at most ``MAX_WINDOW_S`` long.
+    ``torque_noise``, spanning at most ``MAX_WINDOW_S``, ``(N - 1) dt``.  Where
+    the sampling is coarser, it is the three samples of a central difference.
 
     Parameters
     ----------
@@ -182,11 +216,12 @@ def smoothing_window(noise, dt, inertia, torque_noise=TORQUE_NOISE_NM):
     Returns
     -------
     int
-        Window length [samples], odd and at least 5.
+        Window length [samples], odd and at least 3.
     """
     wanted = (12.0 * (noise * inertia / (dt * torque_noise)) ** 2) ** (1.0 / 3.0) if noise > 0.0 else 0.0
-    longest = max(5, int(MAX_WINDOW_S / dt))
-    samples = int(min(max(5.0, math.ceil(wanted)), longest))
+    longest = 1 + int(MAX_WINDOW_S / dt + 1e-9)
+    longest = max(3, longest if longest % 2 else longest - 1)
+    samples = min(max(3, math.ceil(wanted)), longest)
     return samples if samples % 2 else samples + 1
 
 

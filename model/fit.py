@@ -5,6 +5,7 @@ import dataclasses
 import numpy as np
 from scipy.optimize import least_squares
 
+from . import sensors
 from .compare import COMPARED, metrics, simulated_at
 from .errors import ModelInputError
 from .messages import message
@@ -155,6 +156,7 @@ def fit(
     progress=None,
     cancelled=None,
     max_evaluations=200,
+    recorder=None,
     **fixed,
 ):
     """Fit parameters so that a scenario reproduces a recording, by bounded least squares.
@@ -187,6 +189,9 @@ def fit(
         ``cancelled()`` returning true stops the fit with FitCancelledError.
     max_evaluations : int, default 200
         Most simulations before the fit stops.
+    recorder : str or sensors.Recorder, optional
+        The recorder that made the recording: each trial is then set against what its sensors read
+        without their noise (``sensors.expected``), so that their lags do not bias the fit.
     **fixed
         Parameters held at given values, each in its own unit.
 
@@ -227,6 +232,10 @@ def fit(
         scale, low, high = np.append(scale, 1.0), np.append(low, -reach), np.append(high, reach)
     evaluations = 0
     last_good = {}
+    interval = SAMPLE_INTERVAL
+    if recorder is not None:
+        recorder = sensors.as_recorder(recorder)
+        interval = min(interval, recorder.sample_interval / sensors.OVERSAMPLING)
 
     def unpack(x):
         values = dict(
@@ -235,7 +244,8 @@ def fit(
         return values, offset + (float(x[-1]) if fit_offset else 0.0)
 
     def run(x):
-        return simulate(scenario, duration=duration, sample_interval=SAMPLE_INTERVAL, **unpack(x)[0])
+        result = simulate(scenario, duration=duration, sample_interval=interval, **unpack(x)[0])
+        return result if recorder is None else sensors.expected(result, recorder)
 
     def residuals(x):
         nonlocal evaluations

@@ -176,7 +176,10 @@ class RecordingError(ModelInputError):
 
 @dataclasses.dataclass
 class Recording:
-    """A measured run in the schema: ``columns`` maps ``time_s`` and channels to arrays."""
+    """A measured run in the schema: ``columns`` maps ``time_s`` and channels to arrays.
+
+    ``origin``, when set, says the run was not measured (``sensors.record``); ``to_csv`` writes it first.
+    """
 
     columns: dict
     source_columns: dict
@@ -184,6 +187,7 @@ class Recording:
     skipped_rows: int = 0
     ignored_columns: list = dataclasses.field(default_factory=list)
     name: str = ""
+    origin: str = ""
 
     def __getitem__(self, channel):
         return self.columns[channel]
@@ -208,12 +212,20 @@ class Recording:
     def to_csv(self, path_or_buffer):
         """Write the recording as CSV in the project's schema, which ``import_csv`` reads back unchanged.
 
+        An ``origin`` is the file's first line, a preamble that ``import_csv`` passes over.
+
         Parameters
         ----------
         path_or_buffer : str, pathlib.Path or file
             Where to write, as for ``pandas.DataFrame.to_csv``.
         """
-        self.to_frame().to_csv(path_or_buffer, index=False, float_format=CSV_FLOAT_FORMAT)
+        table = self.to_frame().to_csv(index=False, float_format=CSV_FLOAT_FORMAT)
+        text = f"# {self.origin}\n{table}" if self.origin else table
+        if hasattr(path_or_buffer, "write"):
+            path_or_buffer.write(text)
+        else:
+            with open(path_or_buffer, "w", encoding="utf-8", newline="") as file:
+                file.write(text)
 
     def report(self):
         """Lines (Messages) telling what was mapped, converted, ignored and skipped."""

@@ -121,6 +121,7 @@ TEMPLATES = {
     "recording.time_not_increasing": "time {time_s:g} s does not increase (previous {previous_s:g} s)",
     "recording.time_not_finite": "time holds values that are not finite",
     "recording.mapped": "{source!r} -> {channel}",
+    "recording.simulated": "{scenario} simulated with the recorder {recorder!r} (seed {seed}): not a measurement",
     "recording.time_scaled": "time: {unit} -> s (x {factor:g})",
     "recording.scaled": "{channel}: {unit} -> {target} (x {factor:g})",
     "recording.converted": "{channel}: {unit} -> {target}",
@@ -210,6 +211,7 @@ TEMPLATES = {
     # model/cli.py
     "cli.expects_assignment": "{option} expects NAME=VALUE, such as {example}, not {text!r}",
     "cli.not_seconds": "{option} must be a number of seconds, not {text!r}",
+    "cli.seed_without_recorder": "--seed sets a recorder's noise; give --recorder too",
     "cli.duration_out_of_range": "--duration must be in (0, 100000] s, not {text}",
     "cli.cannot_write": "cannot write {path!r}: {reason}",
     "cli.map_option": "add --map {option}",
@@ -231,6 +233,7 @@ TEMPLATES = {
     "api.groups_need_fill": (
         "fill = {fill!r}: the groups of Eq. (17) scale with the circulating oil, so they need a fill above 0"
     ),
+    "api.unknown_recorder": "recorder must be a Recorder or one of {choices}, not {name!r}",
     "api.torques_need_samples": "torques from speeds need at least 3 samples, not {samples}",
 }
 """Id -> English template; ``{field}`` as ``str.format`` takes it."""

@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from . import bench, characteristic, integrators, relay, stability
+from . import bench, characteristic, integrators, relay, sensors, stability
 from .bench import EV, OBS, M, P, S
 from .coupling import circulating_area, fluid_kinetic_energy
 from .errors import ModelInputError, ParameterError, StepError
@@ -685,7 +685,16 @@ class Simulator:
 
 
 def simulate(
-    scenario, *, duration=None, method="adaptive", sample_interval=0.01, rtol=1e-6, atol=1e-8, step=1e-4, **parameters
+    scenario,
+    *,
+    duration=None,
+    method="adaptive",
+    sample_interval=0.01,
+    rtol=1e-6,
+    atol=1e-8,
+    step=1e-4,
+    recorder=None,
+    **parameters,
 ):
     """Run ``scenario`` to its end.
 
@@ -706,6 +715,9 @@ def simulate(
         Absolute tolerance of the adaptive method [-].
     step : float, default 1e-4
         Time step of the paper's scheme [s].
+    recorder : str or sensors.Recorder, optional
+        Sample the run as this recorder's sensors would (``sensors.PRESETS``: ``"bench"``, ...);
+        the run is then simulated at a tenth of its sample interval at most.
     **parameters
         Bench parameters overriding the scenario's, each in its own unit, such
         as ``fill=0.7`` [-] or ``brake_torque=20.0`` [N m]
@@ -713,8 +725,9 @@ def simulate(
 
     Returns
     -------
-    Result
-        The rows in the schema's columns, the events and the warnings.
+    Result or importer.Recording
+        The rows in the schema's columns, the events and the warnings; with a
+        ``recorder``, what it records (``sensors.record``), as a measured run is.
 
     Raises
     ------
@@ -726,7 +739,11 @@ def simulate(
     >>> result = simulate("braking", fill=0.7)
     >>> frame = result.to_frame()  # a pandas DataFrame in schema order
     """
+    if recorder is not None:
+        recorder = sensors.as_recorder(recorder)
+        sample_interval = min(sample_interval, recorder.sample_interval / sensors.OVERSAMPLING)
     simulator = Simulator(
         scenario, method=method, sample_interval=sample_interval, rtol=rtol, atol=atol, step=step, **parameters
     )
-    return simulator.run(duration)
+    result = simulator.run(duration)
+    return result if recorder is None else sensors.record(result, recorder)
