@@ -314,7 +314,7 @@ def test_the_card_draws_the_family_and_passes_bokehs_checks(families):
         "balayage : remplissage 70 %",
         "balayage : remplissage 90 % · trop rempli",
     ]
-    assert [str(run.label) for run in families.sweep] == ["sweep: fill 50 %", "sweep: fill 70 %", "sweep: fill 90 %"]
+    assert [str(run.label) for run in families.swept] == ["sweep: fill 50 %", "sweep: fill 70 %", "sweep: fill 90 %"]
     assert panel.summary_source.data["value"] == [50.0, 70.0, 90.0]
     assert panel.progress.object == "3 essais sur 3"
     assert panel.summary_plot.xaxis[0].axis_label == "Remplissage d'huile [%]"
