@@ -7,6 +7,7 @@ and returns a Result whose ``to_frame()`` follows ``schema.COLUMNS``.
 
 from .errors import ModelInputError, ParameterError, ScenarioError, StepError
 from .parameters import BenchParameters, make_parameters
+from .response import frequency_response
 from .results import Result
 from .scenario import BUILTIN_NAMES, Scenario, load_scenario
 from .simulator import Simulator, simulate
@@ -24,6 +25,7 @@ __all__ = [
     "StepError",
     "capacity_factor",
     "characteristic",
+    "frequency_response",
     "load_scenario",
     "make_parameters",
     "operating_point",

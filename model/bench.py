@@ -5,7 +5,8 @@ The physics stays in the small pure functions of ``coupling``, ``motor``,
 assembles the whole bench of Fig. 4 in [1] around them, so the integrators
 run at machine speed while the same functions remain callable from Python.
 
-Layout: the state vector (``STATE``), the packed parameter array
+Layout: the state vector (``STATE``; its ``clock`` is the time [s], a state so that the torque
+ripples' phase is in it and the right-hand side stays autonomous), the packed parameter array
 (``PACKED_PARAMETERS``), the discrete modes (``MODES``), the observed torques
 (``OBSERVED``) and the switching functions (``EVENTS``).  Each is indexed by
 name through its ``layout`` (``y[S.fill]``, ``p[P.Phi]``), so an index always
@@ -63,6 +64,7 @@ STATE = (
     "energy_hydraulic_loss",
     "energy_clutch_loss",
     "relay_heat",
+    "clock",
 )
 S = layout(STATE)
 N_STATE = len(STATE)
@@ -91,6 +93,10 @@ PACKED_PARAMETERS = (
     "clutch_capacity",
     "brake_torque",
     "brake_lock_torque",
+    "motor_ripple",
+    "motor_ripple_frequency",
+    "load_ripple",
+    "load_ripple_frequency",
     "heat_capacity",
     "cooling_conductance",
     "ambient_temperature",
@@ -245,6 +251,13 @@ def loss_coefficient(w1, w2, r1e_sq, area, fill, p):
 
 
 @jit
+def ripple(amplitude, frequency, time):
+    """The factor ``1 + a sin(2 pi f t)`` of a torque with a ripple of relative ``amplitude`` [-] at
+    ``frequency`` [Hz], at ``time`` [s]."""
+    return 1.0 + amplitude * np.sin(2.0 * np.pi * frequency * time)
+
+
+@jit
 def brake_capacity(p, m):
     """Friction torque the brake can exert in its present mode.
 
@@ -264,6 +277,13 @@ def brake_capacity(p, m):
 
 
 @jit
+def slipping_brake(y, p, m):
+    """The torque [N m] of the slipping brake: its capacity with the load's ripple.  A held brake's
+    reaction has none: it is whatever holds the turbine."""
+    return brake_capacity(p, m) * ripple(p[P.load_ripple], p[P.load_ripple_frequency], y[S.clock])
+
+
+@jit
 def evaluate(y, p, m, dydt, obs):
     """Fill ``dydt`` with the state derivatives and ``obs`` with the torques.
 
@@ -273,12 +293,13 @@ def evaluate(y, p, m, dydt, obs):
     ``M_b = M_fluid``.  A slipping element transmits its capacity in its
     stored direction.  Torque meter 7 sits between turbine wheel and
     flywheel, so it reads the fluid torque less the wheel's inertia torque.
+    The motor's torque and the slipping brake's carry their ripples (``ripple``).
 
     Parameters
     ----------
     y : numpy.ndarray
         The state (``STATE``, indexed by ``S``), each in its unit: speeds [rad/s], ``c2`` [m/s],
-        temperature [degC], fill [-], energies [J].
+        temperature [degC], fill [-], energies [J], clock [s].
     p : numpy.ndarray
         The packed parameters (``simulator.pack``).
     m : numpy.ndarray
@@ -294,6 +315,7 @@ def evaluate(y, p, m, dydt, obs):
     area = _circulating_area(p[P.A2], fill)
     r1e_sq = _inner_radius_sq(p[P.r1], r2, fill)
     drive, current = motor_drive(wm, p, m)
+    drive *= ripple(p[P.motor_ripple], p[P.motor_ripple_frequency], y[S.clock])
     if p[P.coupling] == COUPLING_RIGID:
         _evaluate_rigid(y, p, m, drive, current, dydt, obs)
         return
@@ -319,7 +341,7 @@ def evaluate(y, p, m, dydt, obs):
         brake = fluid
         dw2 = 0.0
     else:
-        brake = m[M.brake_slip] * brake_capacity(p, m)
+        brake = m[M.brake_slip] * slipping_brake(y, p, m)
         dw2 = (fluid - brake) / j_turbine
 
     if m[M.plug_melted] == 1 and m[M.drained] == 0:
@@ -354,6 +376,7 @@ def _shafts(y, p, drive, current, clutch, shaft, brake, dwm, dw1, dw2, loss, dyd
     dydt[S.energy_motor] = drive * wm
     dydt[S.energy_brake] = brake * w2
     dydt[S.energy_clutch_loss] = clutch * (wm - w1)
+    dydt[S.clock] = 1.0
     if relay_on(p):
         dydt[S.relay_heat] = _relay_heating_rate(y[S.relay_heat], current, p[P.relay_current], p[P.relay_time_constant])
     else:
@@ -386,7 +409,7 @@ def _evaluate_rigid(y, p, m, drive, current, dydt, obs):
             dwm = (drive - clutch) / j_motor
         shaft = brake = clutch
     else:
-        brake = m[M.brake_slip] * brake_capacity(p, m)
+        brake = m[M.brake_slip] * slipping_brake(y, p, m)
         if clutch_open:
             clutch, dwm = 0.0, drive / j_motor
             dw1 = -brake / (j_pump + j_turbine)
@@ -418,7 +441,7 @@ def event_values(y, p, m, g):
     ----------
     y : numpy.ndarray
         The state (``STATE``, indexed by ``S``), each in its unit: speeds [rad/s], ``c2`` [m/s],
-        temperature [degC], fill [-], energies [J].
+        temperature [degC], fill [-], energies [J], clock [s].
     p : numpy.ndarray
         The packed parameters (``simulator.pack``).
     m : numpy.ndarray
@@ -455,7 +478,7 @@ def record(y, p, m, row):
     ----------
     y : numpy.ndarray
         The state (``STATE``, indexed by ``S``), each in its unit: speeds [rad/s], ``c2`` [m/s],
-        temperature [degC], fill [-], energies [J].
+        temperature [degC], fill [-], energies [J], clock [s].
     p : numpy.ndarray
         The packed parameters (``simulator.pack``).
     m : numpy.ndarray

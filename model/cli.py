@@ -1,4 +1,4 @@
-"""Command line: ``python -m model params | modes | run | import-csv | compare | fit``.
+"""Command line: ``python -m model params | modes | run | response | import-csv | compare | fit``.
 
 Every error is one line on stderr, exit status 2, never a traceback.
 """
@@ -15,7 +15,9 @@ from .fit import fit
 from .importer import RecordingError, read_recording
 from .messages import message
 from .parameters import describe, make_parameters, parameter_names
+from .response import INPUTS, OUTPUTS, frequency_response
 from .scenario import BUILTIN_NAMES, load_scenario
+from .schema import CSV_FLOAT_FORMAT
 from .simulator import METHODS, simulate
 
 
@@ -84,6 +86,21 @@ def _run(args):
     )
     for event in result.events:
         print(f"  t = {event['time_s']:8.4f} s  {event['label']}")
+
+
+def _response(args):
+    overrides = dict(_parse_assignment(text) for text in args.set)
+    curve = frequency_response(args.mode or args.scenario, input=args.input, output=args.output, **overrides)
+    try:
+        curve.to_csv(args.out, index=False, float_format=CSV_FLOAT_FORMAT)
+    except OSError as error:
+        raise ModelInputError(message("cli.cannot_write", path=args.out, reason=str(error.strerror or error))) from None
+    peak = curve.loc[curve["gain"].idxmax()]
+    print(
+        f"{args.input} -> {args.output}: {len(curve)} frequencies to {args.out}; gain {curve['gain'].iloc[0]:.4g} "
+        f"at {curve['frequency_Hz'].iloc[0]:g} Hz, at most {peak['gain']:.4g} at {peak['frequency_Hz']:.3g} Hz, "
+        f"{curve['gain'].iloc[-1]:.4g} at {curve['frequency_Hz'].iloc[-1]:g} Hz"
+    )
 
 
 def _write(table, path):
@@ -217,6 +234,12 @@ def build_parser():
     )
     run.add_argument("--seed", type=int, metavar="N", help="the recorder's seed for its noise (default 0)")
     run.set_defaults(handler=_run)
+    response = commands.add_parser("response", help="gain and phase from a torque ripple to an output, linearised")
+    _add_source(response)
+    response.add_argument("--input", choices=INPUTS, default="motor_torque", help="where the ripple enters")
+    response.add_argument("--output", choices=OUTPUTS, default="turbine_speed_rpm", help="the output's column")
+    response.add_argument("--out", required=True, metavar="FILE.csv", help="where to write the curve")
+    response.set_defaults(handler=_response)
     importer = commands.add_parser("import-csv", help="read a recorder CSV into the project's schema")
     _add_recording(importer, "input")
     importer.add_argument("--out", required=True, metavar="OUT.csv", help="where to write the schema CSV")

@@ -233,6 +233,15 @@ TEMPLATES = {
     "api.groups_need_fill": (
         "fill = {fill!r}: the groups of Eq. (17) scale with the circulating oil, so they need a fill above 0"
     ),
+    "api.unknown_response_input": "input must be one of {inputs}, not {input!r}",
+    "api.unknown_response_output": "output must be one of {outputs}, not {output!r}",
+    "api.response_frequencies": "frequencies must be a list of positive, finite numbers of hertz",
+    "api.response_turbine_held": (
+        "the brake holds the turbine at brake_torque = {load_Nm:g} N m, so no ripple passes it; "
+        "lower brake_torque below the coupling's stall torque"
+    ),
+    "api.response_no_steady_point": "the motor cannot carry brake_torque = {load_Nm:g} N m below synchronism",
+    "api.response_no_torque": "the {input} ripple is a share of a torque that is 0 here; give it a torque",
     "api.unknown_recorder": "recorder must be a Recorder or one of {choices}, not {name!r}",
     "api.torques_need_samples": "torques from speeds need at least 3 samples, not {samples}",
 }

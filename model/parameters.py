@@ -169,6 +169,34 @@ class BenchParameters(param.Parameterized):
         live=True,
         doc="Holding torque of the locked brake, above any stall torque.",
     )
+    motor_ripple = Quantity(
+        0.0,
+        bounds=(0.0, 0.5),
+        unit="-",
+        live=True,
+        doc="Motor torque ripple, a share of the torque: a reciprocating engine's pulsation (0: none).",
+    )
+    motor_ripple_frequency = Quantity(
+        25.0,
+        bounds=(0.01, 500.0),
+        unit="Hz",
+        live=True,
+        doc="Frequency of the motor torque ripple; a 4-stroke engine fires cylinders/2 times a turn.",
+    )
+    load_ripple = Quantity(
+        0.0,
+        bounds=(0.0, 0.5),
+        unit="-",
+        live=True,
+        doc="Ripple of the slipping brake's torque, a share of it: a reciprocating compressor's (0: none).",
+    )
+    load_ripple_frequency = Quantity(
+        25.0,
+        bounds=(0.01, 500.0),
+        unit="Hz",
+        live=True,
+        doc="Frequency of the load torque ripple.",
+    )
     heat_capacity = Quantity(
         11000.0, bounds=(10.0, 1e7), unit="J/K", doc="Oil (1.5 kg) plus casing (9 kg) heat capacity."
     )

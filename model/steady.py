@@ -163,6 +163,25 @@ def _highest_root(function, high, points=400):
     return None
 
 
+def motor_speed_at(params, torque):
+    """The highest speed below synchronism at which the motor gives ``torque``.
+
+    Parameters
+    ----------
+    params : BenchParameters or types.SimpleNamespace
+        The bench parameters (the motor's).
+    torque : float
+        The torque [N m].
+
+    Returns
+    -------
+    float or None
+        The speed [rad/s]; None where the motor never gives ``torque`` below synchronism.
+    """
+    w_top = motor.synchronous_speed(params.motor_frequency, params.motor_pole_pairs)
+    return _highest_root(lambda w: _motor_curve(params)(w) - torque, w_top)
+
+
 def operating_point(params, brake="released"):
     """The steady operating point with the motor on and the clutch engaged.
 
@@ -208,7 +227,7 @@ def _operating_point(items, brake):
             "torque": steady_torque(w_stall, 0.0, params),
             "fluid_velocity": steady_velocity(w_stall, 0.0, params),
         }
-    w1 = _highest_root(lambda w: drive(w) - capacity, w_top)
+    w1 = motor_speed_at(params, capacity)
     if w1 is None:
         name = "brake_lock_torque" if brake == "locked" else "brake_torque"
         most = max(drive(w) for w in np.linspace(0.0, w_top, 100))
