@@ -19,7 +19,8 @@ CHARACTERISTICS = {"paper": "paper's loop (L = 2)", "example": "table 'example' 
 
 
 def modes():
-    figure, axes = plt.subplots(2, 4, figsize=(19, 8), sharex=False, constrained_layout=True)
+    rows = -(-len(BUILTIN_NAMES) // 4)
+    figure, axes = plt.subplots(rows, 4, figsize=(19, 4 * rows), sharex=False, constrained_layout=True)
     for ax in axes.flat[len(BUILTIN_NAMES) :]:
         ax.set_visible(False)
     for ax, name in zip(axes.flat, BUILTIN_NAMES, strict=False):

@@ -20,10 +20,24 @@ energy balance stays closed.  Reverse flow mirrors the table, the faster
 shaft driving.  Below ``SLIP_FLOOR`` the coefficient is held at its value
 there, so that it stays finite at synchronism.
 
-A table file (``characteristics/*.toml``) holds ``slip`` from 0 to 1,
-``capacity_factor`` at ``service_fill`` (0 at no slip, positive beyond), the
-``fill_exponent`` of the fill scaling ``lambda (fill / service_fill)^n`` and
-its ``source``.
+Counter-rotation
+----------------
+The slip is the faster shaft's, ``s = 1 - w_slow / w_fast`` with the ratio's
+sign: from 0 to 1 while both turn the same way, from 1 to 2 when the slower
+turns backwards (a coupling driven backwards, the hydrodynamic brake), 2 at
+``w2 = -w1``.  A table may give points up to slip 2; beyond its last point
+it holds its last capacity factor, so a table that ends at stall brakes a
+counter-rotating turbine with its stall torque.  Eq. (16)'s head,
+``(r2^2 - r1e^2)(w1^2 - w2^2)``, vanishes at slip 2 whatever ``L`` is: the
+coefficient is held at its value ``SLIP_FLOOR`` short of 2, and the torque
+falls to 0 only within that last ``SLIP_FLOOR``.  The paper's own loop,
+with its constant ``L``, rises 5 % above its stall torque near slip 1.2 and
+then falls to 0 at slip 2 (58 % of stall at 1.9, 19 % at 1.99).
+
+A table file (``characteristics/*.toml``) holds ``slip`` from 0 to at least
+1 and at most 2, ``capacity_factor`` at ``service_fill`` (0 at no slip,
+positive beyond), the ``fill_exponent`` of the fill scaling
+``lambda (fill / service_fill)^n`` and its ``source``.
 
 [1] T. Khatir, M. Bouchetara, D. Boutchicha, Mechanika 20(4), 2014.
 """
@@ -59,8 +73,9 @@ class Table(NamedTuple):
 def table_loss_coefficient(w1, w2, r1e_sq, r2, area, fill, slips, factors, service_fill, fill_exponent, empty):
     """Loss coefficient with which Eq. (16)'s steady torque is the table's (module docstring).
 
-    The slip is the faster shaft's, at least ``SLIP_FLOOR``; the capacity factor is ``factors``
-    interpolated at it in ``slips``, scaled by ``(fill / service_fill) ** fill_exponent``.
+    The slip is the faster shaft's, signed (module docstring), within ``SLIP_FLOOR`` of 0 and of 2; the
+    capacity factor is ``factors`` interpolated at it in ``slips``, held beyond their last, and scaled by
+    ``(fill / service_fill) ** fill_exponent``.
 
     Parameters
     ----------
@@ -75,7 +90,7 @@ def table_loss_coefficient(w1, w2, r1e_sq, r2, area, fill, slips, factors, servi
     fill : float
         Oil fill [-].
     slips : numpy.ndarray
-        The table's slips, rising from 0 to 1 [-].
+        The table's slips, rising from 0 to 1 or up to 2 [-].
     factors : numpy.ndarray
         The table's capacity factors at ``slips`` [-].
     service_fill : float
@@ -90,8 +105,11 @@ def table_loss_coefficient(w1, w2, r1e_sq, r2, area, fill, slips, factors, servi
     float
         Loss coefficient ``L`` [-], positive and finite.
     """
-    fast = max(abs(w1), abs(w2))
-    slip = max(1.0 - min(abs(w1), abs(w2)) / fast if fast > 0.0 else 0.0, SLIP_FLOOR)
+    if abs(w1) >= abs(w2):
+        ratio = w2 / w1 if w1 != 0.0 else 1.0
+    else:
+        ratio = w1 / w2
+    slip = min(max(1.0 - ratio, SLIP_FLOOR), 2.0 - SLIP_FLOOR)
     capacity = np.interp(slip, slips, factors) * (fill / service_fill) ** fill_exponent
     if not capacity > 0.0 or not area > 0.0:
         return empty
@@ -110,7 +128,7 @@ def read_table(path):
     ----------
     path : str or pathlib.Path
         A file with ``source``, ``service_fill`` [-], ``fill_exponent`` [-],
-        ``slip`` [-] and ``capacity_factor`` [-].
+        ``slip`` [-] (from 0, through 1, up to at most 2) and ``capacity_factor`` [-].
 
     Returns
     -------
@@ -133,7 +151,7 @@ def read_table(path):
     problems = []
     if slip.ndim != 1 or slip.shape != factors.shape or not 3 <= slip.size <= MAX_POINTS:
         problems.append(message("table.lengths", most=MAX_POINTS))
-    elif not (slip[0] == 0.0 and slip[-1] == 1.0 and np.all(np.diff(slip) > 0.0)):
+    elif not (slip[0] == 0.0 and 1.0 <= slip[-1] <= 2.0 and 1.0 in slip and np.all(np.diff(slip) > 0.0)):
         problems.append(message("table.slip_not_rising"))
     elif not (factors[0] == 0.0 and np.all(factors[1:] > 0.0) and np.all(np.isfinite(factors))):
         problems.append(message("table.factor_sign"))

@@ -204,7 +204,7 @@ TEMPLATES = {
     ),
     "table.problems": "characteristic table {file}: {problems}",
     "table.lengths": "slip and capacity_factor must be two lists of 3 to {most} numbers",
-    "table.slip_not_rising": "slip must rise strictly from 0 to 1",
+    "table.slip_not_rising": "slip must rise strictly from 0 through 1, and end at 2 at most",
     "table.factor_sign": "capacity_factor must be 0 at no slip and positive beyond",
     "table.service_fill": "service_fill must be in (0, 1]",
     "table.fill_exponent": "fill_exponent must be in [0, 5]",

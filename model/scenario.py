@@ -39,7 +39,7 @@ from .parameters import coerce, is_live, make_parameters, parameter_names
 
 ACTIONS = ("motor_on", "motor_off", "clutch_engage", "clutch_release", "brake_lock", "brake_release", "set")
 BUILTIN_DIR = Path(__file__).with_name("scenarios")
-BUILTIN_NAMES = ("mode1", "mode2", "mode3", "mode4", "braking", "runup", "locked_start", "vibration")
+BUILTIN_NAMES = ("mode1", "mode2", "mode3", "mode4", "braking", "runup", "locked_start", "vibration", "backwards")
 MAX_DURATION = 3600.0
 MAX_SPEED_RPM = 20000.0
 NO_LOAD = "no_load"

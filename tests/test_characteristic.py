@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from model import make_parameters, simulate
-from model.characteristic import SLIP_FLOOR, TABLES, read_table
+from model import coupling, make_parameters, simulate
+from model.characteristic import SLIP_FLOOR, TABLES, read_table, table_loss_coefficient
 from model.errors import ModelInputError
 from model.fit import fit
 from model.steady import characteristic, steady_torque
@@ -103,7 +103,15 @@ def test_the_table_keeps_the_motor_off_its_stall_current():
     [
         (
             "slip = [0.0, 0.5, 0.4, 1.0]\ncapacity_factor = [0.0, 1e-3, 2e-3, 3e-3]",
-            "slip must rise strictly from 0 to 1",
+            "slip must rise strictly from 0 through 1, and end at 2 at most",
+        ),
+        (
+            "slip = [0.0, 0.5, 1.5, 2.5]\ncapacity_factor = [0.0, 1e-3, 2e-3, 3e-3]",
+            "slip must rise strictly from 0 through 1, and end at 2 at most",
+        ),
+        (
+            "slip = [0.0, 0.5, 1.5]\ncapacity_factor = [0.0, 1e-3, 2e-3]",
+            "slip must rise strictly from 0 through 1, and end at 2 at most",
         ),
         ("slip = [0.0, 0.5, 1.0]\ncapacity_factor = [1e-4, 1e-3, 2e-3]", "capacity_factor must be 0 at no slip"),
         ("slip = [0.0, 1.0]\ncapacity_factor = [0.0, 1e-3]", "two lists of 3 to 32 numbers"),
@@ -116,6 +124,40 @@ def test_a_bad_table_is_refused_by_name(tmp_path, text, problem):
     with pytest.raises(ModelInputError, match="bad.toml") as refused:
         read_table(path)
     assert problem in str(refused.value)
+
+
+@pytest.mark.parametrize("slip", [1.0, 1.2, 1.5, 1.9, 1.99])
+def test_a_counter_rotating_turbine_is_braked_with_the_tables_stall_torque(slip):
+    """Driven backwards (slip past 1) the coupling brakes: the table's last factor, its stall, holds beyond it;
+    it used to read slip 1 - |w2|/|w1| and gave nothing at w2 = -w1."""
+    w1 = 1436.0 * math.pi / 30
+    stall = table_torque(1.0, w1, SERVICE.fill)
+    assert steady_torque(w1, w1 * (1.0 - slip), SERVICE) == pytest.approx(stall, rel=1e-12)
+    # The turbine the faster, backwards: the stall torque at its speed, still against the relative motion.
+    if slip != 1.0:
+        w2 = w1 / (1.0 - slip)
+        assert steady_torque(w1, w2, SERVICE) == pytest.approx(table_torque(1.0, abs(w2), SERVICE.fill), rel=1e-12)
+
+
+def test_a_table_that_goes_on_to_slip_2_is_read_and_followed_there(tmp_path):
+    path = tmp_path / "brake.toml"
+    path.write_text(
+        'source = "test"\nservice_fill = 0.8\nfill_exponent = 2.0\n'
+        "slip = [0.0, 0.5, 1.0, 1.5, 2.0]\ncapacity_factor = [0.0, 2e-3, 2.5e-3, 4e-3, 6e-3]\n"
+    )
+    table = read_table(path)
+    p = SERVICE
+    r1e_sq = coupling.inner_radius_sq(p.r1, p.r2, p.fill)
+    area = coupling.circulating_area(p.A2, p.fill)
+    w1 = 150.0
+    for slip, factor in ((1.25, 3.25e-3), (1.5, 4e-3), (1.8, 5.2e-3)):
+        w2 = w1 * (1.0 - slip)
+        loss = table_loss_coefficient(
+            w1, w2, r1e_sq, p.r2, area, p.fill, table.slip, table.capacity_factor, 0.8, 2.0, p.L
+        )
+        c2 = coupling.steady_fluid_velocity(w1, w2, r1e_sq, p.r2, loss)
+        torque = coupling.fluid_torque(c2, w1, w2, p.rho, area, r1e_sq, p.r2)
+        assert torque == pytest.approx(factor * p.rho * w1**2 * (2.0 * p.r2) ** 5, rel=1e-12)
 
 
 def test_fitting_l_with_a_table_is_refused():

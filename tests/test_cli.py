@@ -42,7 +42,7 @@ def test_params_json_lists_every_parameter():
 def test_modes_lists_the_builtins():
     done = cli("modes")
     names = [line.split()[0] for line in done.stdout.splitlines()]
-    assert names == ["mode1", "mode2", "mode3", "mode4", "braking", "runup", "locked_start", "vibration"]
+    assert names == ["mode1", "mode2", "mode3", "mode4", "braking", "runup", "locked_start", "vibration", "backwards"]
 
 
 def test_run_writes_the_schema(tmp_path):

@@ -3,7 +3,9 @@
 A column's error is its largest deviation from the reference, relative to the column's largest magnitude; the
 oil temperature's is relative to its largest rise above the start, which is all a run changes of it.  Each
 tolerance is ten times the largest error of the default adaptive method (rtol 1e-6) over the cases, rounded
-up; the comments give that error and its case, as printed by
+up when they were set; the comments give the present error and its case (the clock state that the
+torque ripples added in issue 21 moved the adaptive steps, and with them the errors, by up to 2.6 times), as
+printed by
 
     python3 -c "from tests.test_reference import report; report()"
 """
@@ -18,18 +20,18 @@ from tests.reference import make_reference
 SCENARIOS = reference_table("scenarios")
 SAMPLE = 0.05
 TOLERANCES = {
-    "motor_speed_rpm": 3e-5,  # 3.0e-6 clutch
-    "pump_speed_rpm": 2e-5,  # 1.7e-6 reverse_flow
-    "turbine_speed_rpm": 4e-6,  # 3.1e-7 reverse_flow
-    "fluid_velocity_m_s": 4e-5,  # 3.8e-6 reverse_flow
-    "pump_torque_Nm": 8e-5,  # 7.2e-6 drain
-    "turbine_torque_Nm": 4e-5,  # 3.3e-6 reverse_flow
-    "oil_temperature_C": 2e-5,  # 1.6e-6 reverse_flow
-    "fill": 5e-9,  # 4.4e-10 drain
-    "energy_motor_J": 5e-7,  # 4.4e-8 drain
-    "energy_brake_J": 2e-7,  # 1.3e-8 brake
-    "energy_hydraulic_loss_J": 2e-5,  # 1.6e-6 reverse_flow
-    "energy_clutch_loss_J": 4e-7,  # 3.2e-8 clutch
+    "motor_speed_rpm": 3e-5,  # 3.3e-6 reverse_flow
+    "pump_speed_rpm": 2e-5,  # 3.3e-6 reverse_flow
+    "turbine_speed_rpm": 4e-6,  # 6.3e-7 reverse_flow
+    "fluid_velocity_m_s": 4e-5,  # 9.8e-6 reverse_flow
+    "pump_torque_Nm": 8e-5,  # 7.2e-6 reverse_flow
+    "turbine_torque_Nm": 4e-5,  # 7.2e-6 reverse_flow
+    "oil_temperature_C": 2e-5,  # 1.7e-6 reverse_flow
+    "fill": 5e-9,  # 4.7e-10 drain
+    "energy_motor_J": 5e-7,  # 1.6e-7 backwards
+    "energy_brake_J": 2e-7,  # 2.0e-8 clutch
+    "energy_hydraulic_loss_J": 2e-5,  # 1.7e-6 reverse_flow
+    "energy_clutch_loss_J": 4e-7,  # 2.0e-8 clutch
 }
 SWITCH_TOLERANCE = 5e-5
 """Largest difference [s] of a switch's time: ten times the 4.8e-6 s of a clutch locking (case clutch)."""

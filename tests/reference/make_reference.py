@@ -67,6 +67,21 @@ CASES = {
         "initial": {"motor": "off", "clutch": "engaged", "brake": "released", "turbine_speed_rpm": 1400.0},
         "events": [],
     },
+    # The flywheel spun backwards faster than the pump turns: the coupling brakes it through slip 2, where
+    # the heads of Eq. (16) cancel, and slip 1, where it stops, then drives it forwards (issue 21, D3).
+    "backwards": {
+        "duration": 4.0,
+        "parameters": {"brake_torque": 10.0},
+        "initial": {
+            "motor": "on",
+            "clutch": "engaged",
+            "brake": "released",
+            "motor_speed_rpm": 1436.0,
+            "pump_speed_rpm": 1436.0,
+            "turbine_speed_rpm": -1800.0,
+        },
+        "events": [],
+    },
     # Engaged onto a running motor the clutch slips, then locks; the brake locks and the stalled coupling's
     # torque breaks the clutch away; released, the turbine runs up and the clutch locks again.
     "clutch": {
