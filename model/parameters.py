@@ -242,9 +242,12 @@ def is_live(name):
     Returns
     -------
     bool
-        True for the live parameters (fill, torques, motor supply, thermal); geometry, density and inertias are not.
+        True for the live parameters (fill, torques, motor supply, thermal, motor model, relay class); geometry,
+        density, inertias, the characteristic and the coupling are not.
     """
-    return name in ("motor_model", "relay_class") or BenchParameters.param[name].live
+    # Of the choices, only a Quantity carries ``live``: the characteristic and the coupling are set once.
+    spec = BenchParameters.param[name]
+    return name in ("motor_model", "relay_class") or isinstance(spec, Quantity) and spec.live
 
 
 def valid_range(name):

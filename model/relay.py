@@ -9,7 +9,8 @@ so that it settles at ``(I / I_set)^2``: 1 at the setting current.  The relay
 trips when ``theta`` reaches ``TRIP_LEVEL = 1.125^2``, between the 1.05 and 1.2
 multiples of the setting at which the standard's Table 3 [1] asks it not to
 trip and to trip.  From cold, at a multiple ``m`` of the setting, the trip time
-is ``tau ln(m^2 / (m^2 - TRIP_LEVEL))`` (``trip_time``).
+is ``tau ln(m^2 / (m^2 - TRIP_LEVEL))`` (``trip_time``); a steady current above
+``sqrt(TRIP_LEVEL)`` times the setting trips it in the end (``trip_current``).
 
 The time constant of each trip class places the cold trip at 7.2 times the
 setting at 80 % of the class's limit (Table 2 of [1]: class 10 trips within
@@ -73,6 +74,22 @@ def heating_rate(theta, current, setting, tau):
     """
     ratio = current / setting
     return (ratio * ratio - theta) / tau
+
+
+def trip_current(setting):
+    """The least steady current that trips the relay in the end, however long it takes.
+
+    Parameters
+    ----------
+    setting : float
+        Setting current of the relay [A].
+
+    Returns
+    -------
+    float
+        ``sqrt(TRIP_LEVEL)`` times the setting [A]: the current at which the thermal state settles at the trip level.
+    """
+    return math.sqrt(TRIP_LEVEL) * setting
 
 
 def trip_time(multiple, trip_class, theta=0.0):

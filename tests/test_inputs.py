@@ -105,6 +105,9 @@ def test_bad_action_at_run_time_leaves_the_bench_unchanged():
         simulator.apply("explode")
     with pytest.raises(ModelInputError, match="rho cannot change during a run"):
         simulator.apply("set", rho=900.0)
+    for choice in ({"coupling": "rigid"}, {"characteristic": "example"}):
+        with pytest.raises(ModelInputError, match=f"{next(iter(choice))} cannot change during a run"):
+            simulator.apply("set", **choice)
     with pytest.raises(ModelInputError, match="brake_torque = -5 is outside"):
         simulator.apply("set", brake_torque=-5)
     assert simulator.state == before

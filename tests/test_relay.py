@@ -53,6 +53,13 @@ def test_trip_times_fall_in_the_standards_bands(trip_class):
     assert relay.trip_time(1.2, trip_class, theta=1.0) < 2 * 3600, "a trip within 2 h at 1.2 times"
 
 
+def test_the_trip_current_divides_the_currents_that_trip_from_those_that_never_do():
+    level = relay.trip_current(7.8)
+    assert 1.05 * 7.8 < level < 1.2 * 7.8, "between the standard's no-trip and trip multiples (Table 3)"
+    assert math.isinf(relay.trip_time(0.999 * level / 7.8, 10, theta=1.0))
+    assert math.isfinite(relay.trip_time(1.001 * level / 7.8, 10, theta=1.0))
+
+
 def test_the_coupling_saves_the_motor_from_stalling_but_not_from_its_relay():
     """Started against a blocked turbine: through the coupling the motor runs at about 4 times its current;
     on a rigid shaft it stands at its locked-rotor current.  Each relay trips at the closed-form time."""
