@@ -14,7 +14,8 @@ from collections.abc import Mapping
 from model import ModelInputError
 from model.characteristic import CHOICES as CHARACTERISTICS
 from model.characteristic import PAPER
-from model.parameters import describe
+from model.parameters import COUPLINGS, describe
+from model.relay import TRIP_CLASSES
 
 from .i18n import ENGLISH, LANGUAGE_NAMES, Word, catalogue, message
 from .lessons.state import NO_LESSON, check_settings, lesson_choices
@@ -201,6 +202,7 @@ INPUTS = (
         parameter="characteristic",
         choices={name: characteristic_label(name) for name in CHARACTERISTICS},
     ),
+    Input("coupling", parameter="coupling", choices=catalogued("coupling", COUPLINGS)),
     Input(
         "motor_model",
         parameter="motor_model",
@@ -214,6 +216,14 @@ INPUTS = (
         step=1.0,
         slider=(0.0, 100.0),
         active_when=("motor_model", "constant"),
+    ),
+    Input(
+        "relay_class",
+        parameter="relay_class",
+        url="relay",
+        choices=catalogued("relay_class", TRIP_CLASSES),
+        # The relay heats with the stator current, which the constant-torque motor has none of (model/bench.py).
+        active_when=("motor_model", "induction"),
     ),
     Input(
         "brake_torque",

@@ -11,8 +11,9 @@ import pytest
 from scipy.integrate import cumulative_trapezoid
 
 from app.bench.state import CHECKPOINT_INTERVAL, MANUAL_HORIZON, BenchSession, scenario_for
+from app.i18n import render
 from app.widgets import Controls
-from model import characteristic, simulate
+from model import characteristic, relay, simulate
 from model.scenario import Event
 from model.schema import REQUIRED_COLUMNS, RPM
 
@@ -344,3 +345,82 @@ def test_the_loss_coefficient_is_disabled_under_a_table_which_truly_ignores_it()
     # What makes it right: under the table, L changes nothing in the run.
     runs = [simulate("braking", characteristic="example", L=value) for value in (1.0, 4.0)]
     np.testing.assert_array_equal(runs[0]["turbine_torque_Nm"], runs[1]["turbine_torque_Nm"])
+
+
+def test_a_rigid_shaft_turns_pump_and_turbine_as_one():
+    session = BenchSession(mode="runup")
+    fluid = session.run
+    assert np.max(np.abs(fluid["pump_speed_rpm"] - fluid["turbine_speed_rpm"])) > 100.0, "the coupling slips"
+    session.coupling = "rigid"
+    run = session.run
+    assert session.error == "" and run.parameters["coupling"] == "rigid"
+    np.testing.assert_allclose(run["turbine_speed_rpm"], run["pump_speed_rpm"], rtol=0, atol=1e-6)
+    assert run["pump_speed_rpm"].max() > 1000.0, "and they run up"
+    expected = simulate("runup", coupling="rigid", sample_interval=0.01)
+    for name in ("pump_speed_rpm", "turbine_speed_rpm", "motor_current_A"):
+        np.testing.assert_array_equal(run[name], expected[name])
+
+
+def test_the_coupling_chosen_while_playing_recomputes_the_whole_run():
+    """The coupling is not live (model.parameters.is_live): the whole run is computed anew with it."""
+    session = BenchSession(mode="runup")
+    session.play(0.0)
+    session.coupling = "rigid"
+    session.held("playing", 3.0)
+    assert session.error == "" and session.status == "finished" and session.keep_until is None
+    np.testing.assert_array_equal(
+        session.run["turbine_speed_rpm"], simulate("runup", coupling="rigid")["turbine_speed_rpm"]
+    )
+
+
+def test_a_rigid_shaft_under_a_steady_start_is_refused_saying_why():
+    """Braking starts in steady running, the coupling slipping, which no rigid shaft can: the model refuses it,
+    and the dashboard says so in its own words, in the page's language."""
+    session = BenchSession()
+    before = session.run
+    session.coupling = "rigid"
+    assert session.coupling == "fluid" and session.run is before, "the last good run stays"
+    assert session.error.startswith("Braking starts the bench in steady running")
+    assert "arbre rigide" in render(session.error, "fr")
+    session.mode = "runup"
+    session.coupling = "rigid"
+    session.mode = "braking"
+    assert session.mode == "runup" and session.coupling == "rigid" and "rigid shaft" in session.error
+    assert session.run.parameters["coupling"] == "rigid"
+    linked = BenchSession.from_link({"mode": "braking", "coupling": "rigid"})
+    assert linked.mode == "braking" and linked.coupling == "fluid" and "rigid shaft" in linked.error
+
+
+def relay_trips(run):
+    return "event.relay_tripped" in [event["label"].id for event in run.events]
+
+
+def test_the_relay_class_decides_whether_a_long_overload_trips():
+    """The locked start holds the turbine for 40 s: the motor draws several times its rated current."""
+    session = BenchSession(mode="locked_start")
+    assert session.relay_class == "10" and session.trip_current == relay.trip_current(7.8)
+    expected = simulate("locked_start", relay_class="10", sample_interval=0.01)
+    assert relay_trips(session.run) and relay_trips(expected)
+    np.testing.assert_array_equal(session.run["motor_current_A"], expected["motor_current_A"])
+    assert np.nanmax(expected["motor_current_A"]) > 2 * session.trip_current, "overloaded"
+    session.relay_class = "off"
+    assert session.error == "" and session.trip_current is None
+    expected = simulate("locked_start", relay_class="off", sample_interval=0.01)
+    assert not relay_trips(session.run) and not relay_trips(expected)
+    np.testing.assert_array_equal(session.run["motor_current_A"], expected["motor_current_A"])
+    assert np.all(expected["motor_current_A"][expected["time_s"] > 30.0] > session.run.parameters["relay_current"])
+
+
+def test_the_relay_class_is_disabled_with_the_constant_torque_motor_which_truly_ignores_it():
+    state = BenchSession(mode="locked_start")
+    controls = Controls(state=state)
+    (choice,) = controls.widgets["relay_class"]
+    assert not choice.disabled and choice.description is None
+    state.motor_model = "constant"
+    assert choice.disabled and "no current" in choice.description
+    assert not state.has_current and state.trip_current is None
+    running = state.run["motor_speed_rpm"] > 0.0
+    assert running.any() and np.all(np.isnan(state.run["motor_current_A"][running])), "no current to draw"
+    runs = [simulate("locked_start", motor_model="constant", relay_class=name) for name in ("10", "off")]
+    np.testing.assert_array_equal(runs[0]["motor_speed_rpm"], runs[1]["motor_speed_rpm"])
+    assert not relay_trips(runs[0])

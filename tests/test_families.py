@@ -130,8 +130,10 @@ def test_pin_labels_name_the_mode_where_modes_differ():
         "L": 2.0,
         "Phi": 0.3,
         "characteristic": "paper",
+        "coupling": "fluid",
         "motor_model": "induction",
         "motor_torque": 26.6,
+        "relay_class": "10",
         "brake_torque": 26.6,
     }
     assert pin_labels([{**defaults, "mode": "mode2"}]) == ["mode2"]

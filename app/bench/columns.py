@@ -5,8 +5,8 @@ tests."""
 from model.compare import COMPARED
 from model.schema import RPM
 
-PLOTTED = ("time_s", *COMPARED, "slip")
-"""The columns the run plots draw: every channel a recording is compared on, and the slip."""
+PLOTTED = ("time_s", *COMPARED, "slip", "motor_current_A")
+"""The columns the run plots draw: every channel a recording is compared on, the slip and the motor's current."""
 ENERGY_SPLIT = (
     ("energy_brake_J", "figures.brake_work", "#8c564b"),
     ("energy_hydraulic_loss_J", "figures.hydraulic_loss", "#9467bd"),

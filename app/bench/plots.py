@@ -26,7 +26,8 @@ browser fills a plot's sources only while the plot is in view
 on screen, not all of them.
 
 Names are the browser's handles: sources ``live-<plot>``, ``ghost-<plot>``, ``energy_live``, ``measured``,
-``events``, ``phases`` (a lesson's, shaded), ``plug_limit``, ``characteristic_curve``, ``operating_point``;
+``events``, ``phases`` (a lesson's, shaded), ``plug_limit``, ``trip_level``, ``current_note``,
+``characteristic_curve``, ``operating_point``;
 the formatters of a decimal mark other than the point, ``decimal_ticks`` and ``hover_numbers``;
 the live renderers carry their column's name; scaled renderers carry the
 tag of their unit kind; transforms are named ``kind:unit``.
@@ -48,6 +49,7 @@ from bokeh.models import (
     GlyphRenderer,
     HoverTool,
     InlineStyleSheet,
+    Label,
     LabelSet,
     Legend,
     LegendItem,
@@ -127,6 +129,13 @@ RUN_PLOTS = (
             ("motor_torque_Nm", "figures.motor", "#1f77b4"),
             ("brake_torque_Nm", "figures.brake", "#8c564b"),
         ),
+    ),
+    RunPlot(
+        "current",
+        "figures.current",
+        "figures.current_axis",
+        None,
+        (("motor_current_A", "figures.stator_current", "#1f77b4"),),
     ),
     RunPlot(
         "temperature",
@@ -378,6 +387,27 @@ class _Builder:
             plug, Line(x="time_s", y="oil_temperature_C", line_color="#d62728", line_dash="dashed", line_width=2)
         )
         temperature.legend.items.insert(-1, LegendItem(label="figures.fusible_plug", renderers=[limit]))
+        # The relay's trip level likewise, which the browser sets (js/figures.js, setTripLevel): none till then.
+        trip = ColumnDataSource({"time_s": [], "motor_current_A": []}, name="trip_level")
+        current = figures["current"]
+        level = current.add_glyph(
+            trip, Line(x="time_s", y="motor_current_A", line_color="#d62728", line_dash="dashed", line_width=2)
+        )
+        current.legend.items.insert(-1, LegendItem(label="figures.relay_trip", renderers=[level], visible=False))
+        # What the plot says when it has no line to draw: the constant-torque motor has no current.
+        current.add_layout(
+            Label(
+                x=10,
+                y=10,
+                x_units="screen",
+                y_units="screen",
+                text="figures.current_undefined",
+                text_font_size="13px",
+                text_color="#555555",
+                visible=False,
+                name="current_note",
+            )
+        )
         # Every transform is in the document, so that the browser can swap them, and the ticks of a language
         # whose decimal mark is not the point, which the browser gives every axis of such a page.
         figures["speeds"].tags = [
@@ -411,7 +441,7 @@ class _Builder:
 
 WORD_TAG = "word:"
 """The prefix of the tag that holds a figure model's catalogue key."""
-WORDED = {Title: "text", Axis: "axis_label", LegendItem: "label"}
+WORDED = {Title: "text", Label: "text", Axis: "axis_label", LegendItem: "label"}
 """The models whose words the builder writes as catalogue keys, and the attribute that holds them."""
 
 

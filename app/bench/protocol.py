@@ -166,6 +166,10 @@ class RunDirective:
     """The catalogue key of the run's title (``scenario_titles.MODE``), which the page says in its language."""
     user_actions: int
     plug_temperature: float
+    trip_current: float | None
+    """The least steady motor current [A] that trips the overload relay; None: the relay watches none."""
+    current_defined: bool
+    """Whether the run has a motor current (the constant-torque motor has none)."""
     brake_setting: float
     characteristic_speed: float
     """The pump speed of the characteristic's curve [rpm], which the page scales to the pump's speed now."""

@@ -14,7 +14,9 @@ publishes the continuation (``keep_until`` is the time up to which the
 browser keeps what it has).  For a live change it first asks the browser for
 that time (``hold``; the browser stops revealing and answers ``held``).
 Every parameter a user types is checked by the model first: a bad one gets a
-message and is put back, and the last good run stays.
+message and is put back, and the last good run stays.  So is a mode or a
+parameter the model refuses with the other choices (a rigid shaft under a mode
+that starts in steady running).
 """
 
 import bisect
@@ -25,11 +27,11 @@ import math
 
 import param
 
-from model import ModelInputError, Simulator, simulate
+from model import ModelInputError, Simulator, relay, simulate
 from model.characteristic import CHOICES as CHARACTERISTICS
 from model.characteristic import PAPER
 from model.messages import joined
-from model.parameters import check_parameters, is_live, make_parameters
+from model.parameters import is_live, make_parameters
 from model.scenario import Event, InitialState, Scenario, load_scenario
 from model.steady import characteristic
 
@@ -72,6 +74,15 @@ def check_input(field, value):
     if spec.is_choice or spec.accepts(value):
         return None
     return message("input.out_of_range", input=spec.label.message(), value=value, range=spec.range_message())
+
+
+def refusal(error, mode):
+    """What the model's refusal ``error`` of a set-up on ``mode`` tells a dashboard user: its message, but the
+    refusal of a rigid shaft under a steady start in the dashboard's words, which the model's (English-only, to
+    a scenario file's author) are not."""
+    if error.message.id == "scenario.rigid_start":
+        return message("input.rigid_steady_start", mode=BY_KEY["mode"].choices[mode].message())
+    return error.message
 
 
 def model_values(fields):
@@ -122,7 +133,7 @@ class BenchSession(_Inputs):
 
     def __init__(self, **params):
         super().__init__(**params)
-        self._good = {field: getattr(self, field) for field in (*PARAMETER_INPUTS, "playback")}
+        self._good = {field: getattr(self, field) for field in (*PARAMETER_INPUTS, "playback", "mode")}
         self._user_events = []
         self._pending = set()
         self._result = (None, None)
@@ -165,6 +176,21 @@ class BenchSession(_Inputs):
     @property
     def plug_temperature(self):
         return self._simulator.params.plug_temperature
+
+    @property
+    def has_current(self):
+        """Whether the motor has a stator current: the constant-torque motor has no circuit (``motor_current_A``
+        is NaN while it runs)."""
+        return self._simulator.params.motor_model != "constant"
+
+    @property
+    def trip_current(self):
+        """The least steady motor current [A] that trips the overload relay; None while the relay watches none
+        (off, or no current to watch)."""
+        params = self._simulator.params
+        if params.relay_class == "off" or not self.has_current:
+            return None
+        return relay.trip_current(params.relay_current)
 
     def model_parameters(self):
         """The chosen values as model parameters (fill as a fraction)."""
@@ -223,15 +249,21 @@ class BenchSession(_Inputs):
             simulator.advance(stop)
             self._checkpoints.append(simulator.checkpoint())
 
-    def _recompute(self, keep_ghost=True, status=None, time=None):
-        """Run the scenario, with this session's actions, anew; publish it whole.
+    def _new_simulator(self):
+        """The mode's scenario, with this session's actions, at the chosen parameters, not yet run; a
+        ModelInputError says why the model refuses them."""
+        interval = SAMPLE_INTERVAL[MANUAL] if self.is_manual else SAMPLE_INTERVAL["scripted"]
+        return Simulator(self.scenario_with_actions(), sample_interval=interval, **self.model_parameters())
+
+    def _recompute(self, keep_ghost=True, status=None, time=None, simulator=None):
+        """Run the scenario, with this session's actions, anew (on ``simulator``, a ``_new_simulator`` made
+        already); publish it whole.
 
         ``status`` and ``time`` are where the browser is to show it: a scripted
         run finished (time None), a manual one paused at its present time.
         """
-        interval = SAMPLE_INTERVAL[MANUAL] if self.is_manual else SAMPLE_INTERVAL["scripted"]
+        simulator = simulator or self._new_simulator()
         self.ghost = keep_ghost and (self.status == "finished" or self.time > 0.0)
-        simulator = Simulator(self.scenario_with_actions(), sample_interval=interval, **self.model_parameters())
         self._simulator = simulator
         self.initial_bench = simulator.modes
         self._checkpoints = [simulator.checkpoint()]
@@ -378,9 +410,9 @@ class BenchSession(_Inputs):
         problems = [message for field, value in changed.items() if (message := check_input(field, value))]
         if not problems:
             try:
-                check_parameters(**self.model_parameters())
+                simulator = self._new_simulator()
             except ModelInputError as error:
-                problems = [error.message]
+                problems = [refusal(error, self.mode)]
         if problems:
             self.error = joined(problems)
             self.param.update(**{field: self._good[field] for field in changed})
@@ -392,7 +424,7 @@ class BenchSession(_Inputs):
             self._pending.update(BY_KEY[field].parameter for field in changed)
             self.hold += 1
         else:
-            self._recompute(status="finished", time=None)
+            self._recompute(status="finished", time=None, simulator=simulator)
 
     @param.depends("playback", watch=True)
     def _on_playback(self):
@@ -405,10 +437,20 @@ class BenchSession(_Inputs):
 
     @param.depends("mode", watch=True)
     def _on_mode(self):
-        self._user_events = []
+        if self.mode == self._good["mode"]:
+            return  # put back, below
+        kept, self._user_events = self._user_events, []
+        try:
+            simulator = self._new_simulator()
+        except ModelInputError as error:
+            self._user_events = kept
+            self.error = refusal(error, self.mode)
+            self.mode = self._good["mode"]
+            return
+        self._good["mode"] = self.mode
         self.error = ""
         self.time = 0.0
-        self._recompute(status="finished", time=None)
+        self._recompute(status="finished", time=None, simulator=simulator)
 
     @classmethod
     def from_link(cls, texts, names=None):
@@ -425,10 +467,11 @@ class BenchSession(_Inputs):
             except ModelInputError as error:
                 problems.append(error.message)
         inputs = {field: values.get(field, BY_KEY[field].initial) for field in PARAMETER_INPUTS}
+        mode = values.get("mode", BY_KEY["mode"].initial)
         try:
-            check_parameters(**model_values(inputs))
+            Simulator(scenario_for(mode), **model_values(inputs))
         except ModelInputError as error:
-            problems.append(error.message)
+            problems.append(refusal(error, mode))
             values = {field: value for field, value in values.items() if field not in PARAMETER_INPUTS}
         session = cls(**values)
         if problems:

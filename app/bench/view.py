@@ -144,6 +144,8 @@ class BenchView(pn.viewable.Viewer):
             title=f"scenario_titles.{s.mode}",
             user_actions=s.user_actions,
             plug_temperature=s.plug_temperature,
+            trip_current=s.trip_current,
+            current_defined=s.has_current,
             brake_setting=params["brake_torque"],
             characteristic_speed=CHARACTERISTIC_SPEED_RPM,
             characteristic_names=self._named_characteristics(),

@@ -56,6 +56,8 @@ def fixture():
                 title="fixture",
                 user_actions=1,
                 plug_temperature=140.0,
+                trip_current=8.775,
+                current_defined=True,
                 brake_setting=10.0,
                 characteristic_speed=1500.0,
                 characteristic_names=["chosen", "compared"],

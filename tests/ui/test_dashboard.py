@@ -8,7 +8,8 @@ import pandas as pd
 import pytest
 from playwright.sync_api import expect
 
-from model import simulate
+from model import relay, simulate
+from model.parameters import describe
 from model.schema import REQUIRED_COLUMNS
 from tests.ui.conftest import ALL_MODELS, LIVE, column, ghost_column, live, named, wait_for_data
 
@@ -282,3 +283,47 @@ def test_a_legend_button_hides_and_shows_its_line(dashboard):
     button.click()
     expect(button).to_have_attribute("aria-pressed", "true")
     assert dashboard.evaluate(visible) is True
+
+
+def test_the_rigid_shaft_chosen_in_the_sidebar_turns_pump_and_turbine_as_one(page, server):
+    page.goto(server + "?mode=runup")
+    wait_for_data(page)
+    page.wait_for_function(f"() => {LIVE}.data.time_s.length === 1001")
+    before = column(page, "turbine_speed_rpm")
+    slip = np.array(column(page, "pump_speed_rpm")) - np.array(before)
+    assert slip.max() > 100.0, "on the fluid coupling the turbine lags the pump"
+    page.get_by_label("Between pump and turbine", exact=True).select_option("Rigid shaft")
+    page.wait_for_function(f"() => {LIVE}.data.turbine_speed_rpm[500] !== {before[500]}")
+    expected = simulate("runup", coupling="rigid")
+    turbine, pump = column(page, "turbine_speed_rpm"), column(page, "pump_speed_rpm")
+    np.testing.assert_allclose(turbine, expected["turbine_speed_rpm"], rtol=1e-12)
+    np.testing.assert_allclose(pump, turbine, rtol=0, atol=1e-6)
+    page.wait_for_function("() => new URLSearchParams(window.location.search).get('coupling') === 'rigid'")
+
+
+TRIP = named("trip_level")
+
+
+def test_the_current_plot_draws_the_relays_trip_level_and_says_when_there_is_no_current(page, server):
+    page.goto(server + "?mode=locked_start")
+    wait_for_data(page)
+    page.wait_for_function(f"() => {live('motor_current_A')}.data.time_s.length === 4001")
+    current = np.array(column(page, "motor_current_A"))
+    np.testing.assert_allclose(current, simulate("locked_start")["motor_current_A"], rtol=1e-12)
+    level = relay.trip_current(describe("relay_current")["value"])
+    drawn = page.evaluate(f"() => Array.from({TRIP}.data.motor_current_A)")
+    assert drawn == [pytest.approx(level, rel=1e-12)] * 2
+    plot = page.evaluate(f"""() => {{ const renderer = {ALL_MODELS}.find((m) => m.type === 'GlyphRenderer' &&
+      m.data_source === {TRIP}); const figure = {ALL_MODELS}.find((m) => m.type === 'Figure' &&
+      m.renderers.includes(renderer)); return [figure.name, figure.y_range.start, figure.y_range.end]; }}""")
+    assert plot[0] == "current" and plot[1] < level < plot[2]
+    expect(page.get_by_role("button", name="relay trip level", exact=True)).to_be_visible()
+    note = f"{named('current_note')}.visible"
+    assert page.evaluate(f"() => {note}") is False
+    page.get_by_label("Overload relay trip class", exact=True).select_option("Off (no relay)")
+    page.wait_for_function(f"() => {TRIP}.data.motor_current_A.length === 0")
+    expect(page.get_by_role("button", name="relay trip level", exact=True)).to_have_count(0)
+    page.get_by_label("Motor", exact=True).select_option("Constant torque")
+    page.wait_for_function(f"() => {note}")
+    assert page.evaluate(f"() => {named('current_note')}.text").startswith("The constant-torque motor has no")
+    expect(page.get_by_label("Overload relay trip class", exact=True)).to_be_disabled()

@@ -393,6 +393,9 @@ var Figures = class {
     this.measured = named("measured");
     this.events = named("events");
     this.plug = named("plug_limit");
+    this.trip = named("trip_level");
+    this.tripLegend = models.find((m) => m.type === "LegendItem" && m.renderers[0]?.data_source === this.trip);
+    this.currentNote = named("current_note");
     this.curve = named("characteristic_curve");
     this.point = named("operating_point");
     this.phases = named("phases");
@@ -451,7 +454,7 @@ var Figures = class {
   setPresentation(shown) {
     const on = shown.length > 0;
     const [title, label, ticks, marks] = Object.values(PRESENTED_FONTS).map(([big, small]) => on ? big : small);
-    for (const labels of this.markLabels) labels.text_font_size = marks;
+    for (const labels of [...this.markLabels, this.currentNote]) labels.text_font_size = marks;
     const shownAgain = [];
     for (const figure of [...this.runFigures, this.characteristic]) {
       if (figure === this.energy) continue;
@@ -601,6 +604,28 @@ var Figures = class {
     if (this.plug.data.oil_temperature_C[0] !== temperature) {
       this.plug.data = { time_s: [0, 1e6], oil_temperature_C: [temperature, temperature] };
     }
+  }
+  /**
+   * Draw the overload relay's trip level on the current's plot, with its legend item; null: no relay watches
+   * the current, no line.  Returns whether the legend changed.
+   * @param {number | null} current  [A]
+   */
+  setTripLevel(current) {
+    const shown = current !== null;
+    const now = this.trip.data.motor_current_A;
+    if (shown ? now[0] !== current : now.length > 0) {
+      this.trip.data = shown ? { time_s: [0, 1e6], motor_current_A: [current, current] } : { time_s: [], motor_current_A: [] };
+    }
+    if (this.tripLegend.visible === shown) return false;
+    this.tripLegend.visible = shown;
+    return true;
+  }
+  /**
+   * Say on the current's plot that the run has no current to draw (the constant-torque motor's), or not.
+   * @param {boolean} defined
+   */
+  setCurrentDefined(defined) {
+    if (this.currentNote.visible === defined) this.currentNote.visible = !defined;
   }
   /**
    * The energy plot has a time axis of its own, which follows the others only while it is shown, so that a
@@ -849,7 +874,7 @@ var Words = class {
     for (const model of models) {
       const tag = (model.tags ?? []).find((tag2) => typeof tag2 === "string" && tag2.startsWith(WORD_TAG));
       if (tag === void 0 || unitAxes.includes(model.name)) continue;
-      const attribute = model.type === "LegendItem" ? "label" : model.type === "Title" ? "text" : model.type.endsWith("Tool") ? "description" : "axis_label";
+      const attribute = model.type === "LegendItem" ? "label" : ["Title", "Label"].includes(model.type) ? "text" : model.type.endsWith("Tool") ? "description" : "axis_label";
       this.keys.set(model, [attribute, tag.slice(WORD_TAG.length)]);
     }
     for (const node of schematic.querySelectorAll("[data-word]")) {
@@ -1091,6 +1116,8 @@ var BenchPage = class {
       player.directive
     );
     figures.setPlugLimit(directive.plug_temperature);
+    if (figures.setTripLevel(directive.trip_current)) this.drawLegends();
+    figures.setCurrentDefined(directive.current_defined);
     figures.timeRange.end = player.manual ? Math.max(30, player.clock.t + 30) : player.end;
     this.fitRanges();
     this.draw(performance.now(), true);

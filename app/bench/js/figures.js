@@ -76,6 +76,9 @@ export class Figures {
     this.measured = named("measured");
     this.events = named("events");
     this.plug = named("plug_limit");
+    this.trip = named("trip_level");
+    this.tripLegend = models.find((m) => m.type === "LegendItem" && m.renderers[0]?.data_source === this.trip);
+    this.currentNote = named("current_note");
     this.curve = named("characteristic_curve");
     this.point = named("operating_point");
     this.phases = named("phases");
@@ -141,7 +144,7 @@ export class Figures {
   setPresentation(shown) {
     const on = shown.length > 0;
     const [title, label, ticks, marks] = Object.values(PRESENTED_FONTS).map(([big, small]) => (on ? big : small));
-    for (const labels of this.markLabels) labels.text_font_size = marks;
+    for (const labels of [...this.markLabels, this.currentNote]) labels.text_font_size = marks;
     const shownAgain = [];
     for (const figure of [...this.runFigures, this.characteristic]) {
       if (figure === this.energy) continue;  // its own button
@@ -302,6 +305,31 @@ export class Figures {
     if (this.plug.data.oil_temperature_C[0] !== temperature) {
       this.plug.data = {time_s: [0, 1e6], oil_temperature_C: [temperature, temperature]};
     }
+  }
+
+  /**
+   * Draw the overload relay's trip level on the current's plot, with its legend item; null: no relay watches
+   * the current, no line.  Returns whether the legend changed.
+   * @param {number | null} current  [A]
+   */
+  setTripLevel(current) {
+    const shown = current !== null;
+    const now = this.trip.data.motor_current_A;
+    if (shown ? now[0] !== current : now.length > 0) {
+      this.trip.data = shown ? {time_s: [0, 1e6], motor_current_A: [current, current]} :
+        {time_s: [], motor_current_A: []};
+    }
+    if (this.tripLegend.visible === shown) return false;
+    this.tripLegend.visible = shown;
+    return true;
+  }
+
+  /**
+   * Say on the current's plot that the run has no current to draw (the constant-torque motor's), or not.
+   * @param {boolean} defined
+   */
+  setCurrentDefined(defined) {
+    if (this.currentNote.visible === defined) this.currentNote.visible = !defined;
   }
 
   /**

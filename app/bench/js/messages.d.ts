@@ -92,6 +92,8 @@ export interface RunDirective {
   title: string;
   user_actions: number;
   plug_temperature: number;
+  trip_current: number | null;
+  current_defined: boolean;
   brake_setting: number;
   characteristic_speed: number;
   characteristic_names: string[];

@@ -100,6 +100,8 @@ export class BenchPage {
     const {player, figures} = this;
     const directive = /** @type {import("./messages").RunDirective} */ (player.directive);
     figures.setPlugLimit(directive.plug_temperature);
+    if (figures.setTripLevel(directive.trip_current)) this.drawLegends();
+    figures.setCurrentDefined(directive.current_defined);
     figures.timeRange.end = player.manual ? Math.max(30, player.clock.t + 30) : player.end;
     this.fitRanges();
     this.draw(performance.now(), true);

@@ -74,7 +74,7 @@ export class Words {
       const tag = (model.tags ?? []).find((/** @type {unknown} */ tag) => typeof tag === "string" &&
         tag.startsWith(WORD_TAG));
       if (tag === undefined || unitAxes.includes(model.name)) continue;
-      const attribute = model.type === "LegendItem" ? "label" : model.type === "Title" ? "text" :
+      const attribute = model.type === "LegendItem" ? "label" : ["Title", "Label"].includes(model.type) ? "text" :
         model.type.endsWith("Tool") ? "description" : "axis_label";
       this.keys.set(model, [attribute, tag.slice(WORD_TAG.length)]);
     }
