@@ -31,7 +31,7 @@ from model import ModelInputError, Simulator, relay, simulate
 from model.characteristic import CHOICES as CHARACTERISTICS
 from model.characteristic import PAPER
 from model.messages import joined
-from model.parameters import is_live, make_parameters
+from model.parameters import check_parameters, is_live, make_parameters
 from model.scenario import Event, InitialState, Scenario, load_scenario
 from model.steady import characteristic
 
@@ -408,9 +408,14 @@ class BenchSession(_Inputs):
         if not changed:
             return
         problems = [message for field, value in changed.items() if (message := check_input(field, value))]
+        simulator = None
         if not problems:
             try:
-                simulator = self._new_simulator()
+                if self.status == "playing" and all(is_live(BY_KEY[field].parameter) for field in changed):
+                    # Only the coupling, set once, makes a set-up refusable: a live change needs no Simulator.
+                    check_parameters(**self.model_parameters())
+                else:
+                    simulator = self._new_simulator()
             except ModelInputError as error:
                 problems = [refusal(error, self.mode)]
         if problems:

@@ -24,7 +24,18 @@ def rows(page):
 def test_page_loads_on_a_ready_default(dashboard):
     expect(dashboard.get_by_label("Mode")).to_have_value("Braking")
     options = dashboard.get_by_label("Mode").locator("option").all_inner_texts()
-    assert options == ["Mode 1", "Mode 2", "Mode 3", "Mode 4", "Braking", "Run-up", "Locked start", "Manual bench"]
+    assert options == [
+        "Mode 1",
+        "Mode 2",
+        "Mode 3",
+        "Mode 4",
+        "Braking",
+        "Run-up",
+        "Locked start",
+        "Vibration",
+        "Backwards",
+        "Manual bench",
+    ]
     for label in (
         "Oil fill [%]",
         "J1, pump side [kg·m²]",
