@@ -380,7 +380,7 @@ def test_a_rigid_shaft_under_a_steady_start_is_refused_saying_why():
     before = session.run
     session.coupling = "rigid"
     assert session.coupling == "fluid" and session.run is before, "the last good run stays"
-    assert session.error.startswith("Braking starts the bench in steady running")
+    assert session.error.startswith("Braking starts the pump and the turbine at different speeds (or in steady running")
     assert "arbre rigide" in render(session.error, "fr")
     session.mode = "runup"
     session.coupling = "rigid"
