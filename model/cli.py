@@ -91,10 +91,7 @@ def _run(args):
 def _response(args):
     overrides = dict(_parse_assignment(text) for text in args.set)
     curve = frequency_response(args.mode or args.scenario, input=args.input, output=args.output, **overrides)
-    try:
-        curve.to_csv(args.out, index=False, float_format=CSV_FLOAT_FORMAT)
-    except OSError as error:
-        raise ModelInputError(message("cli.cannot_write", path=args.out, reason=str(error.strerror or error))) from None
+    _write(curve, args.out, index=False, float_format=CSV_FLOAT_FORMAT)
     peak = curve.loc[curve["gain"].idxmax()]
     print(
         f"{args.input} -> {args.output}: {len(curve)} frequencies to {args.out}; gain {curve['gain'].iloc[0]:.4g} "
@@ -103,10 +100,11 @@ def _response(args):
     )
 
 
-def _write(table, path):
-    """Write a Result's or a Recording's ``table`` as CSV to ``path``; a ModelInputError says why it cannot."""
+def _write(table, path, **options):
+    """Write ``table`` (a Result, a Recording or a DataFrame, with its ``to_csv`` ``options``) as CSV to
+    ``path``; a ModelInputError says why it cannot."""
     try:
-        table.to_csv(path)
+        table.to_csv(path, **options)
     except OSError as error:
         raise ModelInputError(message("cli.cannot_write", path=path, reason=str(error.strerror or error))) from None
 
