@@ -20,8 +20,9 @@ import collections
 
 import numpy as np
 
-from . import characteristic, coupling, motor, relay, thermal
+from . import characteristic, coupling, drivetrain, motor, relay, thermal
 from .compiled import jit
+from .parameters import FRICTION_PARAMETERS
 
 _circulating_area = jit(coupling.circulating_area)
 _inner_radius_sq = jit(coupling.inner_radius_sq)
@@ -34,6 +35,8 @@ _relay_heating_rate = jit(relay.heating_rate)
 _oil_temperature_rate = jit(thermal.oil_temperature_rate)
 _drain_rate = jit(thermal.drain_rate)
 _table_loss_coefficient = jit(characteristic.table_loss_coefficient)
+_friction_torque = jit(drivetrain.friction_torque)
+_shaft_torque = jit(drivetrain.shaft_torque)
 
 
 def layout(names):
@@ -65,6 +68,12 @@ STATE = (
     "energy_clutch_loss",
     "relay_heat",
     "clock",
+    "armature_speed",
+    "flywheel_speed",
+    "drive_twist",
+    "driven_twist",
+    "energy_friction_loss",
+    "energy_damping_loss",
 )
 S = layout(STATE)
 N_STATE = len(STATE)
@@ -80,6 +89,7 @@ PACKED_PARAMETERS = (
     "J2",
     "J_flywheel",
     "J_motor",
+    "J_armature",
     "motor_model",
     "motor_torque",
     "motor_voltage",
@@ -97,6 +107,12 @@ PACKED_PARAMETERS = (
     "motor_ripple_frequency",
     "load_ripple",
     "load_ripple_frequency",
+    "shafts",
+    "drive_stiffness",
+    "drive_damping",
+    "driven_stiffness",
+    "driven_damping",
+    *FRICTION_PARAMETERS,
     "heat_capacity",
     "cooling_conductance",
     "ambient_temperature",
@@ -119,6 +135,8 @@ CHARACTERISTIC_TABLE = 1.0
 """``characteristic`` packed: 1 for a capacity-factor table, 0 for the paper's loop."""
 COUPLING_RIGID = 1.0
 """``coupling`` packed: 1 for a rigid shaft in place of the fluid coupling, 0 for the fluid."""
+SHAFTS_COMPLIANT = 1.0
+"""``shafts`` packed: 1 for compliant shafts either side of the coupling, 0 for rigid ones."""
 RELAY_OFF = 0.0
 """``relay_time_constant`` packed, from ``relay_class`` (``relay.time_constant``) [s]: 0 when the relay is off."""
 MOTOR_CONSTANT = 1.0
@@ -143,6 +161,7 @@ OBSERVED = (
     "turbine_torque",
     "loss_power",
     "motor_current",
+    "clutch_torque",
 )
 OBS = layout(OBSERVED)
 N_OBS = len(OBSERVED)
@@ -284,22 +303,38 @@ def slipping_brake(y, p, m):
 
 
 @jit
+def compliant(p):
+    """Whether the shafts either side of the coupling are compliant (``shafts``)."""
+    return p[P.shafts] == SHAFTS_COMPLIANT
+
+
+BODIES = 5
+"""The bodies of the line, in order: motor rotor, clutch armature, pump side, turbine wheel, flywheel (with the
+brake disc).  On rigid shafts the armature turns with the pump and the flywheel with the turbine wheel."""
+
+
+@jit
 def evaluate(y, p, m, dydt, obs):
     """Fill ``dydt`` with the state derivatives and ``obs`` with the torques.
 
-    Pump and turbine follow Eqs. (14)-(15) of [1], the fluid Eq. (16).  A
-    stuck clutch makes motor and pump one body; its torque is then the
-    constraint reaction.  A stuck brake holds the turbine with the reaction
-    ``M_b = M_fluid``.  A slipping element transmits its capacity in its
-    stored direction.  Torque meter 7 sits between turbine wheel and
-    flywheel, so it reads the fluid torque less the wheel's inertia torque.
-    The motor's torque and the slipping brake's carry their ripples (``ripple``).
+    The line is a chain of ``BODIES`` joined by links: the clutch, the drive shaft, the coupling, the driven
+    shaft, and the brake to the frame.  The pump and the turbine follow Eqs. (14)-(15) of [1], the fluid
+    Eq. (16).  A link is rigid (a stuck clutch, a rigid shaft or coupling) or carries a known torque: a
+    slipping element its capacity in its stored direction, the fluid its torque, a compliant shaft its
+    spring and damper (``drivetrain``).  Rigidly joined bodies move as one, the torque in a rigid link
+    being its reaction; a held brake holds its group still.  Each of motor, pump and turbine loses its
+    bearings' friction.  The motor's torque and the slipping brake's carry their ripples.
+
+    Torque meter 4 sits between the clutch and the pump, meter 7 between the turbine wheel and the
+    flywheel.  A compliant shaft's meter reads its twist.  On rigid shafts meter 4 reads the clutch's torque,
+    the armature counted with the pump as in [1]; meter 7 reads the fluid's torque less the wheel's inertia
+    torque and friction.
 
     Parameters
     ----------
     y : numpy.ndarray
         The state (``STATE``, indexed by ``S``), each in its unit: speeds [rad/s], ``c2`` [m/s],
-        temperature [degC], fill [-], energies [J], clock [s].
+        temperature [degC], fill [-], energies [J], clock [s], twists [rad].
     p : numpy.ndarray
         The packed parameters (``simulator.pack``).
     m : numpy.ndarray
@@ -310,124 +345,120 @@ def evaluate(y, p, m, dydt, obs):
         Receives the observed quantities (``OBSERVED``, indexed by ``OBS``): torques [N m],
         loss power [W], motor current [A].
     """
-    c2, wm, w1, w2, fill = y[S.fluid_velocity], y[S.motor_speed], y[S.pump_speed], y[S.turbine_speed], y[S.fill]
+    c2, fill = y[S.fluid_velocity], y[S.fill]
+    springs = compliant(p)
+    speed = np.empty(BODIES)
+    speed[0], speed[2], speed[3] = y[S.motor_speed], y[S.pump_speed], y[S.turbine_speed]
+    speed[1] = y[S.armature_speed] if springs else speed[2]
+    speed[4] = y[S.flywheel_speed] if springs else speed[3]
     rho, r2 = p[P.rho], p[P.r2]
     area = _circulating_area(p[P.A2], fill)
     r1e_sq = _inner_radius_sq(p[P.r1], r2, fill)
-    drive, current = motor_drive(wm, p, m)
+    drive, current = motor_drive(speed[0], p, m)
     drive *= ripple(p[P.motor_ripple], p[P.motor_ripple_frequency], y[S.clock])
-    if p[P.coupling] == COUPLING_RIGID:
-        _evaluate_rigid(y, p, m, drive, current, dydt, obs)
-        return
-    fluid = _fluid_torque(c2, w1, w2, rho, area, r1e_sq, r2)
-    loss_coefficient_now = loss_coefficient(w1, w2, r1e_sq, area, fill, p)
-    loss = _loss_power(c2, w1, w2, rho, area, r1e_sq, r2, loss_coefficient_now)
-    j_motor, j_pump, j_turbine = p[P.J_motor], p[P.J1], p[P.J2]
+    fluid_link = p[P.coupling] != COUPLING_RIGID
+    fluid = loss = loss_coefficient_now = 0.0
+    if fluid_link:
+        fluid = _fluid_torque(c2, speed[2], speed[3], rho, area, r1e_sq, r2)
+        loss_coefficient_now = loss_coefficient(speed[2], speed[3], r1e_sq, area, fill, p)
+        loss = _loss_power(c2, speed[2], speed[3], rho, area, r1e_sq, r2, loss_coefficient_now)
 
+    inertia = np.empty(BODIES)
+    inertia[0], inertia[1], inertia[2] = p[P.J_motor], p[P.J_armature], p[P.J1] - p[P.J_armature]
+    inertia[3], inertia[4] = p[P.J2] - p[P.J_flywheel], p[P.J_flywheel]
+    friction = np.zeros(BODIES)
+    friction[0] = _friction_torque(speed[0], p[P.motor_friction], p[P.motor_viscous])
+    friction[2] = _friction_torque(speed[2], p[P.pump_friction], p[P.pump_viscous])
+    friction[3] = _friction_torque(speed[3], p[P.turbine_friction], p[P.turbine_viscous])
+    net = -friction
+    net[0] += drive
+
+    # The links between bodies i and i + 1: rigid, or carrying ``link[i]`` from i to i + 1.
+    rigid = np.zeros(BODIES - 1, dtype=np.bool_)
+    link = np.zeros(BODIES - 1)
     if m[M.clutch_engaged] == 0:
-        clutch = 0.0
-        dwm = drive / j_motor
-        dw1 = -fluid / j_pump
-    elif m[M.clutch_slip] == 0:
-        dwm = (drive - fluid) / (j_motor + j_pump)
-        dw1 = dwm
-        clutch = drive - j_motor * dwm
+        link[0] = 0.0
+    elif m[M.clutch_slip] != 0:
+        link[0] = m[M.clutch_slip] * p[P.clutch_capacity]
     else:
-        clutch = m[M.clutch_slip] * p[P.clutch_capacity]
-        dwm = (drive - clutch) / j_motor
-        dw1 = (clutch - fluid) / j_pump
-
-    if m[M.brake_slip] == 0:
-        brake = fluid
-        dw2 = 0.0
+        rigid[0] = True
+    if springs:
+        link[1] = _shaft_torque(y[S.drive_twist], speed[1] - speed[2], p[P.drive_stiffness], p[P.drive_damping])
+        link[3] = _shaft_torque(y[S.driven_twist], speed[3] - speed[4], p[P.driven_stiffness], p[P.driven_damping])
     else:
+        rigid[1] = rigid[3] = True
+    if fluid_link:
+        link[2] = fluid
+    else:
+        rigid[2] = True
+    for i in range(BODIES - 1):
+        if not rigid[i]:
+            net[i] -= link[i]
+            net[i + 1] += link[i]
+    held = m[M.brake_slip] == 0
+    brake = 0.0
+    if not held:
         brake = m[M.brake_slip] * slipping_brake(y, p, m)
-        dw2 = (fluid - brake) / j_turbine
+        net[BODIES - 1] -= brake
 
-    if m[M.plug_melted] == 1 and m[M.drained] == 0:
+    acceleration = np.empty(BODIES)
+    first = 0
+    for last in range(BODIES):
+        if last < BODIES - 1 and rigid[last]:
+            continue
+        if last == BODIES - 1 and held:
+            group = 0.0
+            brake = net[first : last + 1].sum()
+        else:
+            group = net[first : last + 1].sum() / inertia[first : last + 1].sum()
+        passed = 0.0
+        for i in range(first, last + 1):
+            acceleration[i] = group
+            if i < last:
+                passed += net[i] - inertia[i] * group
+                link[i] = passed
+        first = last + 1
+
+    if m[M.plug_melted] == 1 and m[M.drained] == 0 and fluid_link:
         dfill = _drain_rate(fill, p[P.drain_time])
     else:
         dfill = 0.0
-
-    dydt[S.fluid_velocity] = _fluid_acceleration(c2, w1, w2, r1e_sq, r2, p[P.Phi], loss_coefficient_now)
-    dydt[S.oil_temperature] = _oil_rate(y, loss, p)
+    dydt[S.fluid_velocity] = (
+        _fluid_acceleration(c2, speed[2], speed[3], r1e_sq, r2, p[P.Phi], loss_coefficient_now) if fluid_link else 0.0
+    )
+    dydt[S.oil_temperature] = _oil_temperature_rate(
+        y[S.oil_temperature], loss, p[P.heat_capacity], p[P.cooling_conductance], p[P.ambient_temperature]
+    )
     dydt[S.fill] = dfill
     # Oil leaving through the plug carries its share of the circulation's kinetic energy.
     dydt[S.energy_hydraulic_loss] = loss - 0.5 * rho * p[P.A2] * p[P.Phi] * c2 * c2 * dfill
-    _shafts(y, p, drive, current, clutch, fluid, brake, dwm, dw1, dw2, loss, dydt, obs)
-
-
-@jit
-def _oil_rate(y, loss, p):
-    """The oil temperature's rate [K/s] with ``loss`` [W] dissipated in it."""
-    return _oil_temperature_rate(
-        y[S.oil_temperature], loss, p[P.heat_capacity], p[P.cooling_conductance], p[P.ambient_temperature]
+    dydt[S.motor_speed] = acceleration[0]
+    dydt[S.armature_speed] = acceleration[1]
+    dydt[S.pump_speed] = acceleration[2]
+    dydt[S.turbine_speed] = acceleration[3]
+    dydt[S.flywheel_speed] = acceleration[4]
+    dydt[S.drive_twist] = speed[1] - speed[2]
+    dydt[S.driven_twist] = speed[3] - speed[4]
+    dydt[S.energy_motor] = drive * speed[0]
+    dydt[S.energy_brake] = brake * speed[4]
+    dydt[S.energy_clutch_loss] = link[0] * (speed[0] - speed[1])
+    dydt[S.energy_friction_loss] = (friction * speed).sum()
+    dydt[S.energy_damping_loss] = (
+        p[P.drive_damping] * dydt[S.drive_twist] ** 2 + p[P.driven_damping] * dydt[S.driven_twist] ** 2
     )
-
-
-@jit
-def _shafts(y, p, drive, current, clutch, shaft, brake, dwm, dw1, dw2, loss, dydt, obs):
-    """The shafts' and the relay's derivatives and the observed torques, the pump-to-turbine torque
-    being ``shaft``."""
-    wm, w1, w2 = y[S.motor_speed], y[S.pump_speed], y[S.turbine_speed]
-    dydt[S.motor_speed] = dwm
-    dydt[S.pump_speed] = dw1
-    dydt[S.turbine_speed] = dw2
-    dydt[S.energy_motor] = drive * wm
-    dydt[S.energy_brake] = brake * w2
-    dydt[S.energy_clutch_loss] = clutch * (wm - w1)
     dydt[S.clock] = 1.0
     if relay_on(p):
         dydt[S.relay_heat] = _relay_heating_rate(y[S.relay_heat], current, p[P.relay_current], p[P.relay_time_constant])
     else:
         dydt[S.relay_heat] = 0.0
     obs[OBS.motor_torque] = drive
-    obs[OBS.pump_torque] = clutch
-    obs[OBS.fluid_torque] = shaft
+    obs[OBS.clutch_torque] = link[0]
+    obs[OBS.pump_torque] = p[P.drive_stiffness] * y[S.drive_twist] if springs else link[0]
+    obs[OBS.fluid_torque] = link[2]
     obs[OBS.brake_torque] = brake
-    obs[OBS.turbine_torque] = shaft - (p[P.J2] - p[P.J_flywheel]) * dw2
+    obs[OBS.turbine_torque] = p[P.driven_stiffness] * y[S.driven_twist] if springs else link[3]
     obs[OBS.loss_power] = loss
     obs[OBS.motor_current] = current
-
-
-@jit
-def _evaluate_rigid(y, p, m, drive, current, dydt, obs):
-    """``evaluate`` with a rigid shaft in place of the coupling: pump and turbine turn as one body, and
-    the torque between them (reported as the fluid torque) is the shaft's reaction.  No oil moves."""
-    j_motor, j_pump, j_turbine = p[P.J_motor], p[P.J1], p[P.J2]
-    clutch_open = m[M.clutch_engaged] == 0
-    clutch_stuck = m[M.clutch_engaged] == 1 and m[M.clutch_slip] == 0
-    if m[M.brake_slip] == 0:
-        # The brake holds the whole line: the pump stands with the turbine, and with it a stuck clutch's motor.
-        dw1 = dw2 = 0.0
-        if clutch_open:
-            clutch, dwm = 0.0, drive / j_motor
-        elif clutch_stuck:
-            clutch, dwm = drive, 0.0
-        else:
-            clutch = m[M.clutch_slip] * p[P.clutch_capacity]
-            dwm = (drive - clutch) / j_motor
-        shaft = brake = clutch
-    else:
-        brake = m[M.brake_slip] * slipping_brake(y, p, m)
-        if clutch_open:
-            clutch, dwm = 0.0, drive / j_motor
-            dw1 = -brake / (j_pump + j_turbine)
-        elif clutch_stuck:
-            dwm = (drive - brake) / (j_motor + j_pump + j_turbine)
-            dw1 = dwm
-            clutch = drive - j_motor * dwm
-        else:
-            clutch = m[M.clutch_slip] * p[P.clutch_capacity]
-            dwm = (drive - clutch) / j_motor
-            dw1 = (clutch - brake) / (j_pump + j_turbine)
-        dw2 = dw1
-        shaft = clutch - j_pump * dw1
-    dydt[S.fluid_velocity] = 0.0
-    dydt[S.oil_temperature] = _oil_rate(y, 0.0, p)
-    dydt[S.fill] = 0.0
-    dydt[S.energy_hydraulic_loss] = 0.0
-    _shafts(y, p, drive, current, clutch, shaft, brake, dwm, dw1, dw2, 0.0, dydt, obs)
 
 
 @jit
@@ -455,13 +486,13 @@ def event_values(y, p, m, g):
     g[:] = 1.0
     if m[M.clutch_engaged] == 1:
         if m[M.clutch_slip] == 0:
-            g[EV.clutch] = p[P.clutch_capacity] - abs(obs[OBS.pump_torque])
+            g[EV.clutch] = p[P.clutch_capacity] - abs(obs[OBS.clutch_torque])
         else:
-            g[EV.clutch] = m[M.clutch_slip] * (y[S.motor_speed] - y[S.pump_speed])
+            g[EV.clutch] = m[M.clutch_slip] * (y[S.motor_speed] - y[S.armature_speed])
     if m[M.brake_slip] == 0:
-        g[EV.brake] = brake_capacity(p, m) - abs(obs[OBS.fluid_torque])
+        g[EV.brake] = brake_capacity(p, m) - abs(obs[OBS.brake_torque])
     else:
-        g[EV.brake] = m[M.brake_slip] * y[S.turbine_speed]
+        g[EV.brake] = m[M.brake_slip] * y[S.flywheel_speed]
     if m[M.plug_melted] == 0:
         g[EV.plug] = p[P.plug_temperature] - y[S.oil_temperature]
     elif m[M.drained] == 0:

@@ -12,7 +12,17 @@ import pathlib
 
 import numba
 
-COMPILED_MODULES = ("characteristic", "coupling", "motor", "relay", "thermal", "bench", "integrators", "compiled")
+COMPILED_MODULES = (
+    "characteristic",
+    "coupling",
+    "drivetrain",
+    "motor",
+    "relay",
+    "thermal",
+    "bench",
+    "integrators",
+    "compiled",
+)
 """The modules of this package whose functions are compiled, directly or as callees."""
 
 

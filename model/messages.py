@@ -35,6 +35,14 @@ TEMPLATES = {
         "J_flywheel = {J_flywheel:g} kg m^2 must be smaller than J2 = {J2:g} kg m^2 "
         "(J2 includes the flywheel and the turbine wheel)"
     ),
+    "parameter.compliant_without_flywheel": (
+        "shafts = 'compliant' needs a flywheel of J_flywheel >= 0.0001 kg m^2 beyond meter 7 for the driven "
+        "shaft to turn; J_flywheel is {J_flywheel:g} kg m^2"
+    ),
+    "parameter.armature_not_below_J1": (
+        "J_armature = {J_armature:g} kg m^2 must be smaller than J1 = {J1:g} kg m^2 "
+        "(J1 includes the clutch armature and the pump)"
+    ),
     "parameter.Lm_not_below_Ls_Lr": "Lm = {Lm:g} H must be smaller than Ls and Lr (leakage must be positive)",
     "parameter.over_fill": (
         "fill {fill_percent:.0f} % is above the {limit_percent:.0f} % maximum: "

@@ -20,6 +20,7 @@ import math
 import param
 
 from .characteristic import CHOICES as CHARACTERISTICS
+from .drivetrain import torsion_stiffness
 from .errors import ParameterError
 from .messages import message
 from .relay import TRIP_CLASSES
@@ -32,9 +33,22 @@ MAX_RECOMMENDED_FILL = 0.8
 
 MOTOR_MODELS = ("induction", "constant")
 COUPLINGS = ("fluid", "rigid")
-SELECTORS = ("motor_model", "coupling", "relay_class", "characteristic")
+SHAFTS = ("rigid", "compliant")
+SELECTORS = ("motor_model", "coupling", "shafts", "relay_class", "characteristic")
 """Parameters that take one of a few names."""
 WHOLE_NUMBERS = ("motor_pole_pairs",)
+FRICTION_PARAMETERS = (
+    "motor_friction",
+    "motor_viscous",
+    "pump_friction",
+    "pump_viscous",
+    "turbine_friction",
+    "turbine_viscous",
+)
+FRICTIONLESS = dict.fromkeys(FRICTION_PARAMETERS, 0.0)
+"""The paper's frictionless bearings [1]: the parameters that take every shaft's friction away."""
+MIN_SHAFT_INERTIA = 1e-4
+"""Least flywheel inertia [kg m^2] a compliant driven shaft can spin: with none the spring would turn nothing."""
 """Parameters that count something."""
 
 
@@ -96,6 +110,12 @@ class BenchParameters(param.Parameterized):
     )
     J_flywheel = Quantity(
         0.25, bounds=(0.0, 100.0), unit="kg m^2", doc="Share of J2 beyond torque meter 7: flywheel and brake disc."
+    )
+    J_armature = Quantity(
+        0.006,
+        bounds=(1e-5, 100.0),
+        unit="kg m^2",
+        doc="Share of J1 at the clutch's end of a compliant drive shaft: the clutch armature and hub.",
     )
     J_motor = Quantity(0.0131, bounds=(1e-4, 100.0), unit="kg m^2", doc="Motor rotor inertia of the 4 kW data set.")
     fill = Quantity(
@@ -196,6 +216,72 @@ class BenchParameters(param.Parameterized):
         unit="Hz",
         live=True,
         doc="Frequency of the load torque ripple.",
+    )
+    shafts = param.Selector(
+        default="rigid",
+        objects=list(SHAFTS),
+        doc="The shafts either side of the coupling: 'rigid' as in the paper, or 'compliant' springs with "
+        "dampers, torque meters 4 and 7 reading their twist (model.drivetrain).",
+    )
+    drive_stiffness = Quantity(
+        round(torsion_stiffness(0.03, 0.3), -2),
+        bounds=(100.0, 1e8),
+        unit="N m/rad",
+        doc="Torsional stiffness from the clutch through meter 4 to the pump: a 30 mm steel shaft of 0.3 m.",
+    )
+    drive_damping = Quantity(
+        0.5,
+        bounds=(0.0, 1e4),
+        unit="N m s/rad",
+        doc="Torsional damping of the drive shaft; 2 % of critical between motor rotor and pump.",
+    )
+    driven_stiffness = Quantity(
+        round(torsion_stiffness(0.03, 0.3), -2),
+        bounds=(100.0, 1e8),
+        unit="N m/rad",
+        doc="Torsional stiffness from the turbine wheel through meter 7 to the flywheel: 30 mm steel, 0.3 m.",
+    )
+    driven_damping = Quantity(
+        0.5,
+        bounds=(0.0, 1e4),
+        unit="N m s/rad",
+        doc="Torsional damping of the driven shaft; 0.7 % of critical between turbine wheel and flywheel.",
+    )
+    motor_friction = Quantity(
+        0.05,
+        bounds=(0.0, 100.0),
+        unit="N m",
+        doc="Coulomb friction of the motor's two sealed ball bearings (SKF: mu = 0.0015).",
+    )
+    motor_viscous = Quantity(
+        9e-4,
+        bounds=(0.0, 10.0),
+        unit="N m s/rad",
+        doc="Viscous friction of the motor's cooling fan: about 20 W, 0.5 % of 4 kW, at rated speed.",
+    )
+    pump_friction = Quantity(
+        0.1,
+        bounds=(0.0, 100.0),
+        unit="N m",
+        doc="Coulomb friction of the pump shaft's bearings and the casing's lip seal.",
+    )
+    pump_viscous = Quantity(
+        2e-4,
+        bounds=(0.0, 10.0),
+        unit="N m s/rad",
+        doc="Viscous friction of the pump side: the spinning casing's windage.",
+    )
+    turbine_friction = Quantity(
+        0.05,
+        bounds=(0.0, 100.0),
+        unit="N m",
+        doc="Coulomb friction of the turbine shaft's two ball bearings: what keeps an unloaded coupling slipping.",
+    )
+    turbine_viscous = Quantity(
+        2e-4,
+        bounds=(0.0, 10.0),
+        unit="N m s/rad",
+        doc="Viscous friction of the turbine side: the flywheel's windage.",
     )
     heat_capacity = Quantity(
         11000.0, bounds=(10.0, 1e7), unit="J/K", doc="Oil (1.5 kg) plus casing (9 kg) heat capacity."
@@ -367,7 +453,8 @@ def check_parameters(base=None, **overrides):
     ------
     ParameterError
         For an unknown name, a non-numeric value, a value outside its range,
-        ``r1 >= r2``, ``J_flywheel >= J2`` or ``Lm`` not below ``Ls`` and ``Lr``.
+        ``r1 >= r2``, ``J_flywheel >= J2``, compliant shafts without a flywheel or with ``J_armature >= J1``,
+        or ``Lm`` not below ``Ls`` and ``Lr``.
     """
     values = dict(base.as_dict() if isinstance(base, BenchParameters) else base or {})
     values.update(overrides)
@@ -378,6 +465,12 @@ def check_parameters(base=None, **overrides):
     if merged["J_flywheel"] >= merged["J2"]:
         raise ParameterError(
             message("parameter.flywheel_not_below_J2", J_flywheel=merged["J_flywheel"], J2=merged["J2"])
+        )
+    if merged["shafts"] == "compliant" and merged["J_flywheel"] < MIN_SHAFT_INERTIA:
+        raise ParameterError(message("parameter.compliant_without_flywheel", J_flywheel=merged["J_flywheel"]))
+    if merged["shafts"] == "compliant" and merged["J_armature"] >= merged["J1"]:
+        raise ParameterError(
+            message("parameter.armature_not_below_J1", J_armature=merged["J_armature"], J1=merged["J1"])
         )
     if merged["Lm"] >= min(merged["Ls"], merged["Lr"]):
         raise ParameterError(message("parameter.Lm_not_below_Ls_Lr", Lm=merged["Lm"]))

@@ -34,8 +34,9 @@ from .parameters import make_parameters
 from .scenario import load_scenario
 from .schema import RPM
 from .simulator import pack
+from .simulator import steady_state as steady_state_of
 from .stability import DYNAMIC
-from .steady import motor_speed_at, operating_point
+from .steady import line_point, operating_point
 
 INPUTS = ("motor_torque", "load_torque")
 """Where the ripple enters: the motor's air-gap torque, or the slipping brake's torque."""
@@ -132,22 +133,15 @@ def steady_state(params):
     """
     m = np.zeros(len(bench.MODES), dtype=np.int64)
     m[M.motor_on] = m[M.clutch_engaged] = m[M.brake_slip] = 1
-    y = np.zeros(bench.N_STATE)
-    y[S.oil_temperature] = params.ambient_temperature
     if params.coupling == "rigid":
-        speed = motor_speed_at(params, params.brake_torque)
-        if speed is None:
+        point = line_point(params, params.brake_torque)
+        if point is None:
             raise ModelInputError(message("api.response_no_steady_point", load_Nm=params.brake_torque))
-        y[S.motor_speed] = y[S.pump_speed] = y[S.turbine_speed] = speed
-        return y, m
+        return steady_state_of(params, point), m
     point = operating_point(params, "released")
     if point["turbine_speed"] <= 0.0:
         raise ModelInputError(message("api.response_turbine_held", load_Nm=params.brake_torque))
-    y[S.fill] = params.fill
-    y[S.fluid_velocity] = point["fluid_velocity"]
-    y[S.motor_speed] = y[S.pump_speed] = point["motor_speed"]
-    y[S.turbine_speed] = point["turbine_speed"]
-    return y, m
+    return steady_state_of(params, point), m
 
 
 def linearised(params, input, output):

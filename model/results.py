@@ -15,11 +15,23 @@ def _columns(rows, params):
     """Schema columns from raw rows ``[time, state..., observed...]``."""
     state = rows[:, 1 : 1 + bench.N_STATE]
     obs = rows[:, 1 + bench.N_STATE :]
-    c2, wm, w1, w2, fill = (
-        state[:, i] for i in (S.fluid_velocity, S.motor_speed, S.pump_speed, S.turbine_speed, S.fill)
+    c2, wm, wa, w1, w2, wf, fill = (
+        state[:, i]
+        for i in (
+            S.fluid_velocity,
+            S.motor_speed,
+            S.armature_speed,
+            S.pump_speed,
+            S.turbine_speed,
+            S.flywheel_speed,
+            S.fill,
+        )
     )
-    kinetic = 0.5 * (params.J_motor * wm**2 + params.J1 * w1**2 + params.J2 * w2**2) + fluid_kinetic_energy(
-        c2, params.rho, circulating_area(params.A2, fill), params.Phi
+    ja, jf = params.J_armature, params.J_flywheel
+    shafts = params.J_motor * wm**2 + ja * wa**2 + (params.J1 - ja) * w1**2 + (params.J2 - jf) * w2**2 + jf * wf**2
+    kinetic = 0.5 * shafts + fluid_kinetic_energy(c2, params.rho, circulating_area(params.A2, fill), params.Phi)
+    spring = 0.5 * (
+        params.drive_stiffness * state[:, S.drive_twist] ** 2 + params.driven_stiffness * state[:, S.driven_twist] ** 2
     )
     with np.errstate(divide="ignore", invalid="ignore"):
         slip = np.where(np.abs(w1) > 1e-9, 1.0 - w2 / w1, np.nan)
@@ -45,6 +57,10 @@ def _columns(rows, params):
         "hydraulic_loss_W": obs[:, OBS.loss_power],
         "motor_current_A": obs[:, OBS.motor_current],
         "relay_thermal_state": state[:, S.relay_heat] / TRIP_LEVEL,
+        "flywheel_speed_rpm": wf * RPM,
+        "energy_friction_loss_J": state[:, S.energy_friction_loss],
+        "energy_damping_loss_J": state[:, S.energy_damping_loss],
+        "energy_spring_J": spring,
     }
 
 
@@ -160,8 +176,8 @@ class Result:
         Returns
         -------
         numpy.ndarray
-            Motor work less brake, hydraulic and clutch losses and the kinetic energy gained [J];
-            zero up to the integration error.
+            Motor work less the brake's, hydraulic, clutch, friction and damping losses and the kinetic and
+            spring energy gained [J]; zero up to the integration error.
         """
         c = self.columns
         return (
@@ -169,5 +185,8 @@ class Result:
             - c["energy_brake_J"]
             - c["energy_hydraulic_loss_J"]
             - c["energy_clutch_loss_J"]
+            - c["energy_friction_loss_J"]
+            - c["energy_damping_loss_J"]
             - (c["energy_kinetic_J"] - c["energy_kinetic_J"][0])
+            - (c["energy_spring_J"] - c["energy_spring_J"][0])
         )

@@ -27,6 +27,10 @@ COLUMNS = (
     ("hydraulic_loss_W", "W", "Hydraulic loss power, Eq. (9)"),
     ("motor_current_A", "A", "Motor stator line current (empty for the constant-torque motor)"),
     ("relay_thermal_state", "-", "Overload relay's thermal state, 1 at its trip"),
+    ("flywheel_speed_rpm", "rpm", "Flywheel speed, beyond torque meter 7 (the turbine's on rigid shafts)"),
+    ("energy_friction_loss_J", "J", "Energy lost in the bearings and to windage"),
+    ("energy_damping_loss_J", "J", "Energy lost in the compliant shafts' damping"),
+    ("energy_spring_J", "J", "Energy stored in the compliant shafts' twist"),
 )
 
 COLUMN_NAMES = tuple(name for name, _, _ in COLUMNS)

@@ -88,7 +88,7 @@ def pack(params):
     ----------
     params : BenchParameters
         Validated bench parameters; the selectors (motor model, relay class,
-        coupling, characteristic) are coded as numbers, a table's points appended.
+        coupling, shafts, characteristic) are coded as numbers, a table's points appended.
 
     Returns
     -------
@@ -100,6 +100,7 @@ def pack(params):
     trip_class = values["relay_class"]
     values["relay_time_constant"] = bench.RELAY_OFF if trip_class == "off" else relay.time_constant(float(trip_class))
     values["coupling"] = bench.COUPLING_RIGID if values["coupling"] == "rigid" else 0.0
+    values["shafts"] = bench.SHAFTS_COMPLIANT if values["shafts"] == "compliant" else 0.0
     table = characteristic.TABLES.get(values["characteristic"])
     packed = np.zeros(bench.N_PACKED)
     if table is None:
@@ -116,6 +117,34 @@ def pack(params):
         packed[bench.TABLE_FACTORS : bench.TABLE_FACTORS + n] = table.capacity_factor
     packed[: bench.TABLE_SLIPS] = [float(values[name]) for name in bench.PACKED_PARAMETERS]
     return packed
+
+
+def steady_state(params, point):
+    """The state (``bench.STATE``) of the bench at a steady operating ``point``, the clock at 0.
+
+    Parameters
+    ----------
+    params : BenchParameters
+        The bench parameters.
+    point : dict
+        As ``steady.operating_point`` gives: speeds [rad/s], ``fluid_velocity`` [m/s] and the meters'
+        torques [N m], which set compliant shafts' twists.
+
+    Returns
+    -------
+    numpy.ndarray
+        The state, the oil at the ambient temperature, the clutch's and the brake's energies at 0.
+    """
+    y = np.zeros(bench.N_STATE)
+    y[S.motor_speed] = y[S.armature_speed] = y[S.pump_speed] = point["motor_speed"]
+    y[S.turbine_speed] = y[S.flywheel_speed] = point["turbine_speed"]
+    y[S.fluid_velocity] = point["fluid_velocity"]
+    y[S.fill] = 0.0 if params.coupling == "rigid" else params.fill
+    y[S.oil_temperature] = params.ambient_temperature
+    if params.shafts == "compliant":
+        y[S.drive_twist] = point["pump_torque"] / params.drive_stiffness
+        y[S.driven_twist] = point["turbine_torque"] / params.driven_stiffness
+    return y
 
 
 def _check_option(name, value, low, high):
@@ -220,18 +249,15 @@ class Simulator:
         m[M.brake_locked] = initial.brake == "locked"
         y = np.zeros(bench.N_STATE)
         if initial.steady:
-            point = operating_point(self.params, initial.brake)
-            y[S.motor_speed] = y[S.pump_speed] = point["motor_speed"]
-            y[S.turbine_speed] = point["turbine_speed"]
-            y[S.fluid_velocity] = point["fluid_velocity"]
+            y = steady_state(self.params, operating_point(self.params, initial.brake))
         else:
             y[S.motor_speed] = (
                 synchronous_speed(self.params.motor_frequency, self.params.motor_pole_pairs)
                 if initial.motor_speed_rpm == NO_LOAD
                 else initial.motor_speed_rpm / RPM
             )
-            y[S.pump_speed] = initial.pump_speed_rpm / RPM
-            y[S.turbine_speed] = initial.turbine_speed_rpm / RPM
+            y[S.pump_speed] = y[S.armature_speed] = initial.pump_speed_rpm / RPM
+            y[S.turbine_speed] = y[S.flywheel_speed] = initial.turbine_speed_rpm / RPM
             y[S.fluid_velocity] = initial.fluid_velocity_m_s
         temperature = initial.oil_temperature_C
         y[S.oil_temperature] = self.params.ambient_temperature if temperature is None else temperature
@@ -257,7 +283,12 @@ class Simulator:
         dydt = np.empty(bench.N_STATE)
         obs = np.empty(bench.N_OBS)
         bench.evaluate(self._y, self._p, m, dydt, obs)
-        return obs[OBS.pump_torque], obs[OBS.fluid_torque]
+        return obs[OBS.clutch_torque], obs[OBS.brake_torque]
+
+    @property
+    def _braked_speed(self):
+        """The speed [rad/s] of the body the brake grips: the flywheel, which a rigid shaft joins to the turbine."""
+        return self._y[S.flywheel_speed]
 
     def _settle(self):
         """Choose stick or slip for clutch and brake, and arm the events.
@@ -268,15 +299,15 @@ class Simulator:
         """
         y, m = self._y, self._m
         # On a rigid shaft each element carries what the other passes: a turning brake sets the clutch's load.
-        clutch_torque = self._required_torques(brake_slip=np.sign(y[S.turbine_speed]))[0]
+        clutch_torque = self._required_torques(brake_slip=np.sign(self._braked_speed))[0]
         if m[M.clutch_engaged] == 0:
             m[M.clutch_slip] = 0
-        elif y[S.motor_speed] != y[S.pump_speed]:
-            m[M.clutch_slip] = np.sign(y[S.motor_speed] - y[S.pump_speed])
+        elif y[S.motor_speed] != y[S.armature_speed]:
+            m[M.clutch_slip] = np.sign(y[S.motor_speed] - y[S.armature_speed])
         else:
             m[M.clutch_slip] = 0 if abs(clutch_torque) <= self.params.clutch_capacity else np.sign(clutch_torque)
-        if y[S.turbine_speed] != 0.0:
-            m[M.brake_slip] = np.sign(y[S.turbine_speed])
+        if self._braked_speed != 0.0:
+            m[M.brake_slip] = np.sign(self._braked_speed)
         else:
             brake_torque = self._required_torques(clutch_slip=m[M.clutch_slip])[1]
             capacity = bench.brake_capacity(self._p, m)
@@ -297,15 +328,25 @@ class Simulator:
             raise ModelInputError(message("run.chattering", events=MAX_EVENTS, time_s=self.time))
 
     def _snap_clutch(self):
-        y, jm, j1 = self._y, self.params.J_motor, self.params.J1
-        w = (jm * y[S.motor_speed] + j1 * y[S.pump_speed]) / (jm + j1)
-        y[S.energy_clutch_loss] += 0.5 * (jm * y[S.motor_speed] ** 2 + j1 * y[S.pump_speed] ** 2 - (jm + j1) * w * w)
-        y[S.motor_speed] = y[S.pump_speed] = w
+        """Join the clutch's halves at its lock, sharing their momentum: the motor and the armature, with the
+        pump where a rigid shaft joins it."""
+        y, jm = self._y, self.params.J_motor
+        joined = (S.armature_speed,) if self.params.shafts == "compliant" else (S.armature_speed, S.pump_speed)
+        j1 = self.params.J_armature if self.params.shafts == "compliant" else self.params.J1
+        w = (jm * y[S.motor_speed] + j1 * y[joined[0]]) / (jm + j1)
+        y[S.energy_clutch_loss] += 0.5 * (jm * y[S.motor_speed] ** 2 + j1 * y[joined[0]] ** 2 - (jm + j1) * w * w)
+        y[S.motor_speed] = w
+        y[list(joined)] = w
 
     def _snap_turbine(self):
+        """Stop the braked body at the brake's grip: the flywheel, with the turbine where a rigid shaft joins them."""
         y = self._y
+        if self.params.shafts == "compliant":
+            y[S.energy_brake] += 0.5 * self.params.J_flywheel * y[S.flywheel_speed] ** 2
+            y[S.flywheel_speed] = 0.0
+            return
         y[S.energy_brake] += 0.5 * self.params.J2 * y[S.turbine_speed] ** 2
-        y[S.turbine_speed] = 0.0
+        y[S.turbine_speed] = y[S.flywheel_speed] = 0.0
 
     def _fluid_energy(self, fill):
         return fluid_kinetic_energy(

@@ -36,9 +36,19 @@ from . import bench
 from .bench import M, S
 from .steady import steady_velocity
 
-DYNAMIC = (S.fluid_velocity, S.motor_speed, S.pump_speed, S.turbine_speed)
+DYNAMIC = (
+    S.fluid_velocity,
+    S.motor_speed,
+    S.armature_speed,
+    S.pump_speed,
+    S.turbine_speed,
+    S.flywheel_speed,
+    S.drive_twist,
+    S.driven_twist,
+)
 """The states whose modes bound the step, the fluid's first; the others (temperature, fill, energies, relay
-heat) are far slower."""
+heat) are far slower.  On rigid shafts the armature follows the pump, the flywheel the turbine, and the
+twists stay at 0, adding modes at 0."""
 PUMP_POINTS = 5
 TURBINE_POINTS = 9
 """Pump speeds from rest to the highest, turbine speeds from its negative to it: the grid of operating points,
@@ -81,7 +91,7 @@ def step_amplification(jacobians, h):
     Parameters
     ----------
     jacobians : numpy.ndarray
-        Jacobians [1/s] of the rates of ``DYNAMIC`` (the fluid's first), shape ``(..., 4, 4)``.
+        Jacobians [1/s] of the rates of ``DYNAMIC`` (the fluid's first), shape ``(..., n, n)``.
     h : float
         Step [s].
 
@@ -108,7 +118,7 @@ def scheme_step_limit(jacobians):
     Parameters
     ----------
     jacobians : numpy.ndarray
-        Jacobians [1/s] of the rates of ``DYNAMIC`` (the fluid's first), shape ``(n, 4, 4)``.
+        Jacobians [1/s] of the rates of ``DYNAMIC`` (the fluid's first), shape ``(k, n, n)``.
 
     Returns
     -------
@@ -180,8 +190,8 @@ def operating_points(y0, params, top_speed):
         np.linspace(0.0, top_speed, PUMP_POINTS), np.linspace(-top_speed, top_speed, TURBINE_POINTS)
     ):
         y = y0.copy()
-        y[S.motor_speed] = y[S.pump_speed] = w1
-        y[S.turbine_speed] = w2
+        y[S.motor_speed] = y[S.armature_speed] = y[S.pump_speed] = w1
+        y[S.turbine_speed] = y[S.flywheel_speed] = w2
         y[S.fluid_velocity] = steady_velocity(w1, w2, params, y0[S.fill]) if y0[S.fill] > 0.0 else 0.0
         points.append(y)
     return points

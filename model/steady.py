@@ -15,6 +15,7 @@ from scipy.optimize import brentq
 
 from . import coupling, motor
 from .characteristic import loss_coefficient
+from .drivetrain import friction_torque
 from .errors import ScenarioError
 from .messages import message
 from .parameters import make_parameters
@@ -164,14 +165,14 @@ def _highest_root(function, high, points=400):
 
 
 def motor_speed_at(params, torque):
-    """The highest speed below synchronism at which the motor gives ``torque``.
+    """The highest speed below synchronism at which the motor gives ``torque`` and turns its own bearings.
 
     Parameters
     ----------
     params : BenchParameters or types.SimpleNamespace
         The bench parameters (the motor's).
-    torque : float
-        The torque [N m].
+    torque : float or callable
+        The torque [N m] on the motor's shaft, or a function of the speed [rad/s] giving it.
 
     Returns
     -------
@@ -179,15 +180,51 @@ def motor_speed_at(params, torque):
         The speed [rad/s]; None where the motor never gives ``torque`` below synchronism.
     """
     w_top = motor.synchronous_speed(params.motor_frequency, params.motor_pole_pairs)
-    return _highest_root(lambda w: _motor_curve(params)(w) - torque, w_top)
+    load = torque if callable(torque) else (lambda w: torque)
+    drive = _motor_curve(params)
+    return _highest_root(lambda w: drive(w) - _motor_friction(params, w) - load(w), w_top)
+
+
+def _motor_friction(params, w):
+    return friction_torque(w, params.motor_friction, params.motor_viscous)
+
+
+def _pump_friction(params, w):
+    return friction_torque(w, params.pump_friction, params.pump_viscous)
+
+
+def _turbine_friction(params, w):
+    return friction_torque(w, params.turbine_friction, params.turbine_viscous)
+
+
+def line_point(params, load):
+    """The steady point of a rigid line (``coupling="rigid"``): the motor turns pump and turbine as one against
+    ``load`` [N m] and every body's bearings.
+
+    Returns
+    -------
+    dict of float or None
+        As ``operating_point`` gives, the fluid at rest; None where the motor cannot carry the load.
+    """
+    w = motor_speed_at(params, lambda w: load + _pump_friction(params, w) + _turbine_friction(params, w))
+    if w is None:
+        return None
+    return {
+        "motor_speed": w,
+        "turbine_speed": w,
+        "torque": load + _turbine_friction(params, w),
+        "fluid_velocity": 0.0,
+        "pump_torque": load + _pump_friction(params, w) + _turbine_friction(params, w),
+        "turbine_torque": load,
+    }
 
 
 def operating_point(params, brake="released"):
     """The steady operating point with the motor on and the clutch engaged.
 
-    The motor curve meets the coupling's steady torque.  Where the brake can
-    hold the coupling's stall torque the turbine stays at rest; otherwise it
-    turns, and the coupling carries the brake's torque.
+    The motor curve meets the coupling's steady torque and the bearings' friction.  Where the brake can
+    hold the coupling's stall torque the turbine stays at rest; otherwise it turns, and the coupling carries
+    the brake's torque and the turbine's friction.
 
     Parameters
     ----------
@@ -200,8 +237,9 @@ def operating_point(params, brake="released"):
     Returns
     -------
     dict of float
-        ``motor_speed`` [rad/s] (the pump turns with it), ``turbine_speed``
-        [rad/s], ``fluid_velocity`` [m/s] and ``torque`` [N m].
+        ``motor_speed`` [rad/s] (the pump turns with it), ``turbine_speed`` [rad/s], ``fluid_velocity``
+        [m/s], ``torque`` [N m] (the coupling's), and the torques that meters 4 and 7 read, ``pump_torque``
+        and ``turbine_torque`` [N m].
 
     Raises
     ------
@@ -213,29 +251,52 @@ def operating_point(params, brake="released"):
     return dict(_operating_point(tuple(values.items()), brake))
 
 
+FRICTION_ITERATIONS = 50
+"""Most rounds of the turbine's friction about the running point; it converges in a few, its torque being a
+few thousandths of the coupling's."""
+
+
 @functools.lru_cache(maxsize=1024)
 def _operating_point(items, brake):
     params = SimpleNamespace(**dict(items))
-    drive = _motor_curve(params)
     capacity = params.brake_lock_torque if brake == "locked" else params.brake_torque
-    w_top = motor.synchronous_speed(params.motor_frequency, params.motor_pole_pairs)
-    w_stall = _highest_root(lambda w: drive(w) - steady_torque(w, 0.0, params), w_top)
+    w_stall = motor_speed_at(params, lambda w: steady_torque(w, 0.0, params) + _pump_friction(params, w))
     if w_stall is not None and steady_torque(w_stall, 0.0, params) <= capacity:
+        torque = steady_torque(w_stall, 0.0, params)
         return {
             "motor_speed": w_stall,
             "turbine_speed": 0.0,
-            "torque": steady_torque(w_stall, 0.0, params),
+            "torque": torque,
             "fluid_velocity": steady_velocity(w_stall, 0.0, params),
+            "pump_torque": torque + _pump_friction(params, w_stall),
+            "turbine_torque": torque,
         }
-    w1 = motor_speed_at(params, capacity)
-    if w1 is None:
-        name = "brake_lock_torque" if brake == "locked" else "brake_torque"
-        most = max(drive(w) for w in np.linspace(0.0, w_top, 100))
-        raise ScenarioError(message("run.no_steady_point", most_Nm=most, name=name, load_Nm=capacity))
-    w2 = brentq(lambda w: steady_torque(w1, w, params) - capacity, 0.0, w1, xtol=1e-13, rtol=1e-14)
+    w2 = None
+    for _ in range(FRICTION_ITERATIONS):
+        load = capacity + (0.0 if w2 is None else _turbine_friction(params, w2))
+        w1 = motor_speed_at(params, lambda w, load=load: load + _pump_friction(params, w))
+        if w1 is None:
+            name = "brake_lock_torque" if brake == "locked" else "brake_torque"
+            drive = _motor_curve(params)
+            w_top = motor.synchronous_speed(params.motor_frequency, params.motor_pole_pairs)
+            most = max(drive(w) for w in np.linspace(0.0, w_top, 100))
+            raise ScenarioError(message("run.no_steady_point", most_Nm=most, name=name, load_Nm=capacity))
+        previous = w2
+        w2 = brentq(
+            lambda w, w1=w1: steady_torque(w1, w, params) - capacity - _turbine_friction(params, w),
+            0.0,
+            w1,
+            xtol=1e-13,
+            rtol=1e-14,
+        )
+        if previous is not None and abs(w2 - previous) <= 1e-12 * max(1.0, w2):
+            break
+    torque = capacity + _turbine_friction(params, w2)
     return {
         "motor_speed": w1,
         "turbine_speed": w2,
-        "torque": capacity,
+        "torque": torque,
         "fluid_velocity": steady_velocity(w1, w2, params),
+        "pump_torque": torque + _pump_friction(params, w1),
+        "turbine_torque": capacity,
     }

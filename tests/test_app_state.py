@@ -97,10 +97,14 @@ def test_a_change_held_by_a_paused_browser_recomputes_the_whole_run():
 
 
 def pump_momentum_error(run, j1):
-    """How far the pump's speeds miss (J_motor + J1) dw/dt = M_motor - M_fluid of the stuck motor-and-pump body,
-    integrated from the run's torques, as a share of the largest change of speed."""
-    time, speed = run["time_s"], run["pump_speed_rpm"] / RPM
-    rate = (run["motor_torque_Nm"] - run["fluid_torque_Nm"]) / (run.parameters["J_motor"] + j1)
+    """How far the pump's speeds miss (J_motor + J1) dw/dt = M_motor - M_fluid - M_bearings of the stuck
+    motor-and-pump body, integrated from the run's torques, as a share of the largest change of speed; each
+    bearing's friction is ``b w + M_c tanh(w / 0.1)``."""
+    time, speed, p = run["time_s"], run["pump_speed_rpm"] / RPM, run.parameters
+    bearings = sum(
+        p[f"{body}_viscous"] * speed + p[f"{body}_friction"] * np.tanh(speed / 0.1) for body in ("motor", "pump")
+    )
+    rate = (run["motor_torque_Nm"] - run["fluid_torque_Nm"] - bearings) / (p["J_motor"] + j1)
     predicted = speed[0] + cumulative_trapezoid(rate, time, initial=0.0)
     assert np.all(run["motor_speed_rpm"] == run["pump_speed_rpm"]), "the clutch stays stuck"
     return np.max(np.abs(speed - predicted)) / np.max(np.abs(speed - speed[0]))

@@ -9,6 +9,7 @@ from model import coupling, make_parameters, simulate
 from model.characteristic import SLIP_FLOOR, TABLES, read_table, table_loss_coefficient
 from model.errors import ModelInputError
 from model.fit import fit
+from model.parameters import FRICTIONLESS
 from model.steady import characteristic, steady_torque
 
 TABLE = TABLES["example"]
@@ -42,7 +43,7 @@ def test_the_example_table_meets_the_paper_at_rated_slip_and_limits_the_start():
 
 def test_a_run_settles_at_the_tables_slip():
     """Run-up to the brake's 26.6 N m: the final slip is where the table gives 26.6 N m."""
-    result = simulate("runup", characteristic="example", duration=20.0)
+    result = simulate("runup", characteristic="example", duration=20.0, **FRICTIONLESS)
     end = result.row(-1)
     w1 = end["pump_speed_rpm"] * math.pi / 30
     slips = np.linspace(0.02, 0.05, 30001)

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from model import simulate
+from model.parameters import FRICTIONLESS
 from model.schema import RPM
 
 MOTOR_TORQUE = 30.0
@@ -20,7 +21,12 @@ def held_turbine_start(duration, clutch_capacity, events=()):
     """The bench from rest, clutch engaged, turbine held, the constant motor on from t = 0."""
     scenario = {
         "duration": duration,
-        "parameters": {"motor_model": "constant", "motor_torque": MOTOR_TORQUE, "clutch_capacity": clutch_capacity},
+        "parameters": {
+            "motor_model": "constant",
+            "motor_torque": MOTOR_TORQUE,
+            "clutch_capacity": clutch_capacity,
+            **FRICTIONLESS,
+        },
         "initial": {"motor": "on", "clutch": "engaged", "brake": "locked"},
         "events": list(events),
     }

@@ -11,6 +11,7 @@ from model import dimensionless, make_parameters, simulate
 from model.compare import align, metrics, torques_from_speeds
 from model.fit import FitCancelledError, fit, round_to_uncertainty
 from model.importer import Recording, read_recording
+from model.parameters import FRICTIONLESS
 from tests.test_importer import ROOT
 
 TRUTH = {"L": 2.4, "Phi": 0.26, "J2": 0.42}
@@ -65,8 +66,9 @@ def test_alignment_finds_the_event_onset(shift):
 @pytest.mark.parametrize("characteristic", ["paper", "example"])
 def test_torques_from_speeds_follow_the_model(characteristic):
     """Eq. (18) backwards on simulated speeds gives back the simulated meter torques, with either
-    characteristic."""
-    result = simulate("mode2", sample_interval=0.002, characteristic=characteristic)
+    characteristic, on the frictionless bench Eq. (18) describes (meter 4 also carries the pump's bearings,
+    0.13 N m, which the speeds cannot tell from the fluid's torque)."""
+    result = simulate("mode2", sample_interval=0.002, characteristic=characteristic, **FRICTIONLESS)
     torques = torques_from_speeds(
         result["time_s"],
         result["pump_speed_rpm"],

@@ -5,13 +5,19 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from model import dimensionless, simulate
-from model.parameters import make_parameters
+from model.parameters import FRICTIONLESS, make_parameters
 
 W0 = 1436 * np.pi / 30
 PUMP_TORQUE, LOAD = 30.0, 20.0
 SETUP = {
     "duration": 2.0,
-    "parameters": {"fill": 1.0, "motor_model": "constant", "motor_torque": PUMP_TORQUE, "brake_torque": LOAD},
+    "parameters": {
+        "fill": 1.0,
+        "motor_model": "constant",
+        "motor_torque": PUMP_TORQUE,
+        "brake_torque": LOAD,
+        **FRICTIONLESS,  # Eq. (17) has none
+    },
     "initial": {
         "motor": "on",
         "clutch": "engaged",

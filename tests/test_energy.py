@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from model import BUILTIN_NAMES, Simulator, simulate
+from model.parameters import FRICTIONLESS
 from tests.conftest import DATA, reference_table
 
 TOLERANCE = 3e-7
@@ -50,8 +51,8 @@ def test_energy_closes_in_reverse_flow():
 
 
 def test_angular_momentum_is_conserved_without_drive_or_load():
-    """Motor off and brake free: the fluid only moves momentum between pump and turbine."""
-    result = simulate(str(DATA / "reverse_flow.toml"))
+    """Motor off, brake free and frictionless bearings: the fluid only moves momentum between pump and turbine."""
+    result = simulate(str(DATA / "reverse_flow.toml"), **FRICTIONLESS)
     p = result.parameters
     momentum = (p["J_motor"] + p["J1"]) * result["pump_speed_rpm"] + p["J2"] * result["turbine_speed_rpm"]
     assert np.ptp(momentum) < 1e-6 * momentum[0]
@@ -69,7 +70,7 @@ def test_fill_changes_during_a_run_keep_energy_closed():
 
 def test_long_stall_melts_the_plug_and_saves_the_motor():
     """Held turbine with the motor's relay off: the oil heats to the plug, drains, and the motor runs free."""
-    result = simulate("braking", duration=240.0, sample_interval=0.5, relay_class="off")
+    result = simulate("braking", duration=240.0, sample_interval=0.5, relay_class="off", **FRICTIONLESS)
     labels = [event["label"] for event in result.events]
     assert "fusible plug melted" in labels and "coupling drained" in labels
     melted = next(e["time_s"] for e in result.events if e["label"] == "fusible plug melted")

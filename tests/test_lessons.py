@@ -468,11 +468,11 @@ def test_no_setup_a_lesson_plays_or_asks_for_leaves_the_inputs_range_or_warns_un
 @pytest.mark.parametrize(
     ("run", "problem"),
     [
-        ({"fill_percent": 85.0}, "warns of ['parameter.over_fill'], not []"),
+        ({"fill_percent": 82.0}, "warns of ['parameter.over_fill'], not []"),
         ({"fill_percent": 90.0}, "warns of ['parameter.over_fill', 'run.relay_tripped'], not []"),
         ({"fill_percent": 120.0}, "fill_percent = 120.0 is outside its input's range"),
         ({"fill_percent": 80.0, "expects_warning": "run.plug_melted"}, "warns of [], not ['run.plug_melted']"),
-        ({"fill_percent": 85.0, "expects_warning": "parameter.over_fill"}, None),
+        ({"fill_percent": 82.0, "expects_warning": "parameter.over_fill"}, None),
     ],
 )
 def test_a_setup_that_leaves_the_range_or_warns_unasked_is_found(run, problem):

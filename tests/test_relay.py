@@ -7,6 +7,7 @@ import pytest
 
 from model import ModelInputError, Simulator, make_parameters, relay, simulate
 from model.motor import stator_current
+from model.parameters import FRICTIONLESS
 
 DEFAULTS = make_parameters()
 RATED_RPM = 1436.0
@@ -37,7 +38,7 @@ def test_the_current_is_the_equivalent_circuits(rpm):
 
 def test_the_default_motor_draws_its_rated_current_at_rated_speed():
     assert phasor_current(RATED_RPM) == pytest.approx(7.8, abs=0.05)
-    result = simulate("braking", duration=0.5)
+    result = simulate("braking", duration=0.5, **FRICTIONLESS)
     assert result["motor_current_A"][0] == pytest.approx(7.8, abs=0.05)
     assert result["relay_thermal_state"][0] == pytest.approx(
         (result["motor_current_A"][0] / 7.8) ** 2 / relay.TRIP_LEVEL, rel=1e-9
@@ -65,7 +66,7 @@ def test_the_coupling_saves_the_motor_from_stalling_but_not_from_its_relay():
     on a rigid shaft it stands at its locked-rotor current.  Each relay trips at the closed-form time."""
     trips = {}
     for coupling in ("fluid", "rigid"):
-        result = simulate("locked_start", coupling=coupling)
+        result = simulate("locked_start", coupling=coupling, **FRICTIONLESS)
         trip = next(e["time_s"] for e in result.events if e["label"] == "relay tripped")
         before = result["time_s"] < trip
         current = result["motor_current_A"][before][-1]

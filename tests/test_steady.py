@@ -1,14 +1,16 @@
-"""Steady operation against the closed form of Eq. (16) with dc2/dt = 0."""
+"""Steady operation against the closed form of Eq. (16) with dc2/dt = 0: the paper's frictionless bench
+(``FRICTIONLESS``), then with the bearings' friction."""
 
 import numpy as np
 import pytest
 from scipy.optimize import minimize_scalar
 
 from model import capacity_factor, characteristic, make_parameters, operating_point, simulate
+from model.parameters import FRICTIONLESS
 from model.steady import steady_torque
 from tests.test_motor import phasor_torque
 
-P = make_parameters()
+P = make_parameters(**FRICTIONLESS)
 R1E_SQ = P.r2**2 - P.fill * (P.r2**2 - P.r1**2)
 
 
@@ -21,7 +23,7 @@ def closed_form(w1, w2, fill=P.fill):
 
 @pytest.fixture(scope="module")
 def settled_runup():
-    return simulate("runup", duration=12.0).row(-1)
+    return simulate("runup", duration=12.0, **FRICTIONLESS).row(-1)
 
 
 def test_runup_settles_on_the_closed_form(settled_runup):
@@ -42,7 +44,7 @@ def test_rated_slip_is_in_the_catalogue_range(settled_runup):
 
 def test_locked_turbine_does_not_stall_the_motor():
     """Locked at service fill, the motor settles on the stable side of its breakdown torque."""
-    end = simulate("braking", duration=8.0, relay_class="off").row(-1)
+    end = simulate("braking", duration=8.0, relay_class="off", **FRICTIONLESS).row(-1)
     breakdown = minimize_scalar(lambda w: -phasor_torque(w), bounds=(1.0, 156.0), method="bounded").x
     w1 = end["motor_speed_rpm"] * np.pi / 30
     assert end["turbine_speed_rpm"] == 0.0
@@ -58,6 +60,22 @@ def test_operating_point_solves_the_closed_form():
     assert torque == pytest.approx(P.brake_torque, rel=1e-9)
     assert point["fluid_velocity"] == pytest.approx(c2, rel=1e-9)
     assert phasor_torque(point["motor_speed"]) == pytest.approx(P.brake_torque, rel=1e-9)
+
+
+def test_the_operating_point_turns_the_bearings_too():
+    """With the default bearings the coupling carries the load and the turbine's friction, and the motor that
+    and the pump's and its own, each ``b w + M_c tanh(w / 0.1)`` written out here."""
+    params = make_parameters()
+    point = operating_point(params, "released")
+    w1, w2 = point["motor_speed"], point["turbine_speed"]
+
+    def bearings(body, w):
+        return getattr(params, f"{body}_viscous") * w + getattr(params, f"{body}_friction") * np.tanh(w / 0.1)
+
+    _, torque = closed_form(w1, w2)
+    assert torque == pytest.approx(params.brake_torque + bearings("turbine", w2), rel=1e-9)
+    assert phasor_torque(w1) == pytest.approx(torque + bearings("pump", w1) + bearings("motor", w1), rel=1e-9)
+    assert point["turbine_torque"] == params.brake_torque
 
 
 def test_characteristic_is_the_catalogue_curve():
@@ -82,7 +100,7 @@ def test_torque_capacity_falls_with_fill():
 
 
 def test_empty_coupling_transmits_nothing():
-    end = simulate("braking", duration=3.0, fill=0.0).row(-1)
+    end = simulate("braking", duration=3.0, fill=0.0, **FRICTIONLESS).row(-1)
     assert end["turbine_torque_Nm"] == 0.0
     assert end["motor_speed_rpm"] == pytest.approx(1500.0, abs=1e-6)
 

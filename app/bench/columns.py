@@ -11,11 +11,15 @@ ENERGY_SPLIT = (
     ("energy_brake_J", "figures.brake_work", "#8c564b"),
     ("energy_hydraulic_loss_J", "figures.hydraulic_loss", "#9467bd"),
     ("energy_clutch_loss_J", "figures.clutch_loss", "#bcbd22"),
+    ("energy_friction_loss_J", "figures.friction_loss", "#7f7f7f"),
+    ("energy_shafts_J", "figures.shaft_energy", "#c49c94"),
     ("energy_kinetic_J", "figures.kinetic_energy", "#aec7e8"),
 )
 """Where the energy goes, stacked: (column, legend's catalogue key, colour)."""
 ENERGY_IN = "energy_in_J"
-"""Motor work plus the kinetic energy at the start: what the stack adds up to while energy closes."""
+"""Motor work plus the kinetic and spring energy at the start: what the stack adds up to while energy closes."""
+SHAFT_ENERGY = "energy_shafts_J"
+"""The compliant shafts' share: the energy in their twist and what their damping has lost."""
 STACKED = tuple(column for column, _, _ in ENERGY_SPLIT)
 SENT = (*PLOTTED, "fill", "fluid_torque_Nm", "hydraulic_loss_W", *STACKED, ENERGY_IN)
 """The columns a page receives: the plotted ones, and what the energy plot, the power flow, the schematic and
@@ -34,7 +38,10 @@ def run_data(result=None, columns=SENT):
     """``columns`` of a model Result or a dict of columns (empty without one), ``ENERGY_IN`` computed."""
     if result is None:
         return {name: [] for name in columns}
-    derived = {ENERGY_IN: lambda: result["energy_motor_J"] + result["energy_kinetic_J"][0]}
+    derived = {
+        ENERGY_IN: lambda: result["energy_motor_J"] + result["energy_kinetic_J"][0] + result["energy_spring_J"][0],
+        SHAFT_ENERGY: lambda: result["energy_spring_J"] + result["energy_damping_loss_J"],
+    }
     return {name: derived[name]() if name in derived else result[name] for name in columns}
 
 

@@ -52,7 +52,15 @@ PARAMETERS = {
     "plug_temperature": 140.0,
     "drain_time": 2.0,
     "relay_class": "off",
+    "motor_friction": 0.0,
+    "motor_viscous": 0.0,
+    "pump_friction": 0.0,
+    "pump_viscous": 0.0,
+    "turbine_friction": 0.0,
+    "turbine_viscous": 0.0,
 }
+CREEP_SPEED = 0.1
+"""Speed [rad/s] over which a bearing's Coulomb friction rounds off through zero: ``tanh(w / 0.1)``."""
 STEP_ON = [{"time": 0.0, "action": "motor_on"}]
 CASES = {
     "runup": {
@@ -110,6 +118,21 @@ CASES = {
         "parameters": {},
         "initial": {"motor": "off", "clutch": "engaged", "brake": "released"},
         "events": [*STEP_ON, {"time": 1.0, "action": "set", "fill": 0.6}, {"time": 2.0, "action": "set", "fill": 0.8}],
+    },
+    # Bearings and windage on every shaft (issue 21, D4): the run-up, then the load taken off, when the
+    # turbine's own friction keeps the coupling slipping.
+    "friction": {
+        "duration": 6.0,
+        "parameters": {
+            "motor_friction": 0.05,
+            "motor_viscous": 9e-4,
+            "pump_friction": 0.1,
+            "pump_viscous": 2e-4,
+            "turbine_friction": 0.05,
+            "turbine_viscous": 2e-4,
+        },
+        "initial": {"motor": "off", "clutch": "engaged", "brake": "released"},
+        "events": [*STEP_ON, {"time": 3.0, "action": "set", "brake_torque": 0.0}],
     },
     # Hot oil in a stalled coupling reaches the plug, which melts; the oil drains and the motor runs free.
     "drain": {
@@ -184,6 +207,11 @@ def brake_capacity(p, mode):
     return p["brake_lock_torque"] if mode["locked"] else p["brake_torque"]
 
 
+def friction(p, body, w):
+    """A body's bearing and windage friction: viscous, and Coulomb rounded off through rest."""
+    return p[f"{body}_viscous"] * w + p[f"{body}_friction"] * math.tanh(w / CREEP_SPEED)
+
+
 def rates(p, mode, y):
     """dy/dt, the clutch torque and torque meter 7's reading.
 
@@ -193,25 +221,26 @@ def rates(p, mode, y):
     c2, wm, w1, w2, temperature, fill = y[: FILL + 1]
     torque, loss, dc2 = fluid(p, c2, w1, w2, fill)
     drive = motor(p, wm) if mode["motor"] else 0.0
+    f_motor, f_pump, f_turbine = friction(p, "motor", wm), friction(p, "pump", w1), friction(p, "turbine", w2)
     jm, j1 = p["J_motor"], p["J1"]
     if mode["clutch"] == 0:
         # One body: a single acceleration keeps the two speeds equal to the last bit.
-        dwm = dw1 = (drive - torque) / (jm + j1)
-        clutch = drive - jm * dwm
+        dwm = dw1 = (drive - f_motor - torque - f_pump) / (jm + j1)
+        clutch = drive - f_motor - jm * dwm
     else:
         clutch = 0.0 if mode["clutch"] is None else mode["clutch"] * p["clutch_capacity"]
-        dwm, dw1 = (drive - clutch) / jm, (clutch - torque) / j1
+        dwm, dw1 = (drive - f_motor - clutch) / jm, (clutch - torque - f_pump) / j1
     if mode["turbine"] == 0:
         brake, dw2 = torque, 0.0
     else:
         brake = mode["turbine"] * brake_capacity(p, mode)
-        dw2 = (torque - brake) / p["J2"]
+        dw2 = (torque - f_turbine - brake) / p["J2"]
     dfill = -fill / p["drain_time"] if mode["plug"] == DRAINING else 0.0
     # The oil leaving through the plug takes its kinetic energy with it.
     outflow = -kinetic(p, c2, dfill)
     d_temperature = (loss - p["cooling_conductance"] * (temperature - p["ambient_temperature"])) / p["heat_capacity"]
     dydt = [dc2, dwm, dw1, dw2, d_temperature, dfill, drive * wm, brake * w2, loss + outflow, clutch * (wm - w1)]
-    return dydt, clutch, torque - (p["J2"] - p["J_flywheel"]) * dw2
+    return dydt, clutch, torque - f_turbine - (p["J2"] - p["J_flywheel"]) * dw2
 
 
 class Switch:
