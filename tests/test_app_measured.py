@@ -1,4 +1,5 @@
-"""Measured data in the dashboard's state: upload, mapping, alignment, metrics, fit, isolation."""
+"""Measured data in the dashboard's state: upload or a recording of the run, mapping, alignment, metrics, fit,
+isolation."""
 
 import time
 
@@ -6,10 +7,13 @@ import numpy as np
 import pytest
 
 from app.bench.state import BenchSession
+from app.measured import state
 from app.measured.state import MeasuredSession, parse_mapping
+from model import simulate
 from model.compare import metrics
 from model.fit import round_to_uncertainty
-from model.importer import MAX_BYTES, read_recording
+from model.importer import MAX_BYTES, import_csv, read_recording
+from model.sensors import PRESETS, as_recorder
 from tests.test_importer import ROOT
 
 SAMPLE = ROOT / "assets" / "synthetic-braking.csv"
@@ -124,3 +128,107 @@ def test_sessions_do_not_share_uploads():
     first, second = MeasuredSession(bench=BenchSession()), MeasuredSession(bench=BenchSession())
     upload(first)
     assert second.recording is None and second.table == {} and second.filename == ""
+
+
+# --- a simulated recording of the present run ----------------------------------------------------------
+
+
+def record(measured, recorder="bench", seed=3):
+    measured.record(recorder, seed)
+    finish(measured)
+    assert measured.error == ""
+
+
+def test_a_recording_of_the_run_is_what_the_model_records_of_the_mode_at_the_inputs(measured):
+    bench = measured.bench
+    bench.param.update(mode="mode2", fill_percent=70.0, J2=0.5)
+    record(measured, "logger", 5)
+    expected = simulate("mode2", recorder=as_recorder("logger", seed=5), fill=0.7, **_but_fill(bench))
+    recording = measured.recording
+    assert recording.columns.keys() == expected.columns.keys()
+    for channel, values in expected.columns.items():
+        np.testing.assert_array_equal(recording[channel], values, err_msg=channel)
+    # It is the run on show: an ideal recorder's turbine speed is the bench's own, not the defaults' run.
+    record(measured, "ideal", 0)
+    run, ideal = bench.run, measured.recording
+    shown = np.interp(ideal["time_s"], run["time_s"], run["turbine_speed_rpm"])
+    assert np.abs(ideal["turbine_speed_rpm"] - shown).max() < 1.0
+    default = simulate("mode2", recorder="ideal")
+    assert np.abs(default["turbine_speed_rpm"] - shown).max() > 50.0
+    assert measured.table["turbine_speed_rpm"]["rmse"] < 0.5 and measured.revision > 0
+
+
+def _but_fill(bench):
+    return {name: value for name, value in bench.model_parameters().items() if name != "fill"}
+
+
+def test_a_recording_says_it_is_simulated_with_its_recorder_and_its_download_too(measured):
+    record(measured, "bench", 3)
+    origin = measured.recording.origin
+    assert (origin.id, origin.values["recorder"], origin.values["seed"]) == ("recording.simulated", "bench", 3)
+    assert measured.simulated and measured.filename == "braking-bench-seed3.csv"
+    assert [str(line) for line in measured.report] == ["1201 samples, one every 5 ms, from 0 to 6 s"]
+    text = measured.csv()
+    assert text.startswith("# braking simulated with the recorder 'bench' (seed 3): not a measurement\n")
+    assert measured.csv_filename() == "braking-bench-seed3.csv"
+    again = import_csv(text.encode("utf-8"))
+    for channel, values in measured.recording.columns.items():
+        np.testing.assert_allclose(again[channel], values, rtol=1e-8, atol=1e-9, err_msg=channel)
+    upload(measured)
+    assert not measured.simulated and measured.csv_filename() == "synthetic-braking-imported.csv"
+    assert not measured.csv().startswith("#")
+
+
+def test_another_seed_draws_other_noise_the_same_seed_the_same(measured):
+    record(measured, "bench", 3)
+    first = measured.recording
+    record(measured, "bench", 3)
+    np.testing.assert_array_equal(measured.recording["turbine_torque_Nm"], first["turbine_torque_Nm"])
+    record(measured, "bench", 4)
+    other = measured.recording
+    np.testing.assert_array_equal(other["time_s"], first["time_s"])
+    difference = other["turbine_torque_Nm"] - first["turbine_torque_Nm"]
+    # Two draws of the bench preset's 0.3 N·m white noise differ by 0.3·√2 rms.
+    assert 0.3 < np.std(difference) < 0.55
+    assert not np.array_equal(other["turbine_speed_rpm"], first["turbine_speed_rpm"]), "the encoders' angles"
+
+
+def test_the_fit_on_a_recording_finds_the_input_it_was_recorded_at(measured):
+    record(measured, "bench", 1)
+    measured.bench.L = 2.6  # the run on show moves away; the recording stays, made at L = 2.0
+    before = measured.table["turbine_speed_rpm"]["rmse"]
+    assert before > 8.0
+    measured.fit_names = ["L"]
+    measured.start_fit()
+    finish(measured)
+    assert measured.fit_status == "done"
+    assert measured.fit_result.values["L"] == pytest.approx(2.0, rel=0.01)
+    measured.apply_fit()
+    # Down to about the tachometers' 10 rpm steps, 2.9 rpm rms, and their 2.5 ms lag.
+    assert measured.table["turbine_speed_rpm"]["rmse"] < 0.4 * before
+
+
+def test_the_card_offers_every_preset_of_the_model():
+    assert state.RECORDERS.keys() == PRESETS.keys()
+
+
+@pytest.mark.parametrize("seed", [-1, 2**32, 1.5, None, "3", True])
+def test_a_bad_seed_is_told_and_nothing_is_recorded(measured, seed):
+    record(measured, "bench", 3)
+    revision = measured.revision
+    measured.record("bench", seed)
+    assert str(measured.error) == f"the seed must be a whole number from 0 to 4294967295, not {seed!r}"
+    assert not measured.busy and measured.revision == revision and measured.recording.origin.values["seed"] == 3
+
+
+def test_an_unknown_recorder_is_told(measured):
+    measured.record("oscilloscope", 0)
+    assert "not 'oscilloscope'" in measured.error and not measured.busy and measured.recording is None
+
+
+def test_a_manual_bench_is_recorded_over_its_first_minute_at_most(measured, monkeypatch):
+    monkeypatch.setattr(state, "MAX_RECORDED_S", 10.0)
+    measured.bench.mode = "manual"
+    assert measured.bench.computed_until > 10.0
+    record(measured, "logger", 0)
+    assert measured.recording["time_s"][-1] == pytest.approx(10.0)

@@ -363,6 +363,21 @@ def test_a_language_added_by_one_file_words_every_message(pseudo):
     assert OPEN + "the file is binary or undecodable" in dashboard.measured_panel.error.object
 
 
+def test_a_recording_of_the_run_is_told_in_the_language_naming_its_recorder(pseudo):
+    dashboard = Dashboard(state=BenchSession(language=pseudo))
+    dashboard.open_measured.value = True
+    page_loaded(dashboard)
+    measured, panel = dashboard.measured, dashboard.measured_panel
+    measured.record("bench", 3)
+    _finish(measured)
+    texts = _texts_of(panel, [])
+    assert ("Card", f"{OPEN}Measured data: simulated with the recorder {CLOSE}'bench'{OPEN}, seed {CLOSE}3") in texts
+    assert any("'bench'" in text and "not a measurement" in text for where, text in texts if where == "Str")
+    measured.record("bench", -1)
+    texts.append(("Alert", panel.error.object))
+    assert [(where, text) for where, text in texts if _unwrapped_words(text, {"'bench'"})] == []
+
+
 def test_a_lesson_speaks_english_where_its_file_has_not_the_language(pseudo):
     lesson = lessons()[0]
     assert lesson.title[pseudo] == lesson.title["en"] and lesson.title["fr"] != lesson.title["en"]

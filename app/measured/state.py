@@ -1,26 +1,45 @@
-"""Measured bench data in the dashboard: upload, mapping, alignment, metrics and the fit.
+"""Measured bench data in the dashboard: upload or record, mapping, alignment, metrics and the fit.
 
 ``MeasuredSession`` has no Panel import.  An upload is read from memory by
-``model.importer`` and never written to disk; it belongs to one session.  The
-parse of an upload and the fit each run in a worker process (``workers.Job``),
-so that a 20 MiB file or a long fit never stalls the other sessions; ``poll``,
-called on the session's own thread while ``busy``, takes in what they send.
+``model.importer`` and never written to disk; it belongs to one session.  A
+class without a bench records the present run instead with a simulated
+recorder (``model.sensors``): that recording is the measurement as an upload
+would be, its ``origin`` saying it is simulated.  The parse of an upload, a
+recording and the fit each run in a worker process (``workers.Job``), so that a
+20 MiB file or a long fit never stalls the other sessions; ``poll``, called on
+the session's own thread while ``busy``, takes in what they send.
 """
+
+import io
+from pathlib import Path
 
 import numpy as np
 import param
 
-from model import ModelInputError
+from model import ModelInputError, simulate
 from model.compare import align, metrics
 from model.fit import fit, round_to_uncertainty
 from model.importer import MAX_BYTES, RecordingError, import_csv
 from model.messages import joined
 from model.schema import COLUMN_NAMES
+from model.sensors import as_recorder
 
 from ..bench.state import BenchSession
 from ..i18n import message
 from ..inputs import BY_PARAMETER, FIT_CHOICES
 from ..serving.workers import Job
+
+RECORDERS = {
+    "bench": "measured.recorder_bench",
+    "logger": "measured.recorder_logger",
+    "ideal": "measured.recorder_ideal",
+}
+"""The recorder presets (``model.sensors.PRESETS``) the card offers, each by the catalogue key of its label."""
+MAX_SEED = 2**32 - 1
+"""The largest seed of a recorder's noise the card takes."""
+MAX_RECORDED_S = 60.0
+"""A manual bench is recorded over its first minute at most: ten minutes at a tenth of the bench recorder's
+5 ms would hold a worker for 8 s and 670 MB."""
 
 
 def parse_mapping(text):
@@ -59,7 +78,7 @@ class MeasuredSession(param.Parameterized):
     report = param.List(default=[], doc="What the recording's import did, as Messages.")
     table = param.Dict(default={}, doc="Metrics per channel against the run on show.")
     revision = param.Integer(default=0, doc="Increments when the overlay changes (recording or offset).")
-    reading = param.String(default="", doc="The upload being read in a worker, if any.")
+    reading = param.String(default="", doc="What a worker reads or records, as the Message the card shows.")
     fit_names = param.ListSelector(default=["L", "Phi", "J2"], objects=list(FIT_CHOICES))
     fit_status = param.Selector(default="idle", objects=["idle", "running", "done", "cancelled", "failed"])
     fit_evaluations = param.Integer(default=0)
@@ -72,6 +91,7 @@ class MeasuredSession(param.Parameterized):
         self.fit_result = None
         self._upload = None
         self._reader = None
+        self._pending = None
         self._fitter = None
         self.bench.param.watch(self._rescore, "revision")
 
@@ -97,29 +117,98 @@ class MeasuredSession(param.Parameterized):
     def _import(self, filename, data):
         try:
             mapping = parse_mapping(self.mapping)
-            if self._reader is not None:
-                self._reader.cancel()
-            self._reader = Job(read_upload, data, mapping, name=filename)
         except ModelInputError as error:
             self.error = message("measured.in_file", file=filename, problem=error.message)
             return
-        self.param.update(reading=filename, error="", busy=True)
+        reading = message("measured.reading", name=filename)
+        self._work(filename, reading, "measured.unreadable", read_upload, data, mapping, name=filename)
+
+    def record(self, recorder, seed):
+        """Record the present run (the mode, its bench actions, the inputs) in a worker, as the ``recorder``
+        preset's sensors would with noise of ``seed``; the recording then is the measurement."""
+        if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed <= MAX_SEED:
+            self.error = message("measured.bad_seed", largest=MAX_SEED, value=seed)
+            return
+        try:
+            sensors = as_recorder(recorder, seed=seed)
+        except ModelInputError as error:
+            self.error = error.message
+            return
+        bench = self.bench
+        duration = min(bench.computed_until, MAX_RECORDED_S) if bench.is_manual else None
+        self._work(
+            f"{bench.mode}-{recorder}-seed{seed}.csv",
+            message("measured.recording_run", recorder=recorder, seed=seed),
+            "measured.record_failed",
+            simulate,
+            bench.scenario_with_actions(),
+            duration=duration,
+            recorder=sensors,
+            **bench.model_parameters(),
+        )
+
+    def _work(self, name, reading, failure, function, /, *args, **kwargs):
+        """``function`` makes the recording ``name`` in a worker, in place of one being made; the card says
+        ``reading`` meanwhile, and the message ``failure`` if the worker crashes."""
+        if self._reader is not None:
+            self._reader.cancel()
+            self._reader = None
+        try:
+            self._reader = Job(function, *args, **kwargs)
+        except ModelInputError as error:
+            self.param.update(reading="", error=message("measured.in_file", file=name, problem=error.message))
+            return
+        self._pending = (name, failure)
+        self.param.update(reading=reading, error="", busy=True)
 
     def _take_recording(self):
-        job, filename = self._reader, self.reading
+        job, (name, failure) = self._reader, self._pending
         self._reader = None
         self.reading = ""
         if job.state != "done":
-            problem = job.message if job.state == "refused" else message("measured.unreadable")
-            self.error = message("measured.in_file", file=filename, problem=problem)
+            problem = job.message if job.state == "refused" else message(failure)
+            self.error = message("measured.in_file", file=name, problem=problem)
             return job.message if job.state == "failed" else None
         self.recording = job.result
-        self.param.update(filename=filename, report=self.recording.report(), error="")
+        self.param.update(filename=name, report=self._report(), error="")
         if self.offset != 0.0:
             self.offset = 0.0  # a new recording starts unaligned; _on_offset redraws it
         else:
             self._on_offset()
         return None
+
+    def _report(self):
+        """What the card tells of the recording: an upload's import, a simulated recording's samples."""
+        recording = self.recording
+        if not recording.origin:
+            return recording.report()
+        time_s = recording["time_s"]
+        return [
+            message(
+                "measured.recorded",
+                samples=len(time_s),
+                interval_ms=1000.0 * (time_s[1] - time_s[0]),
+                end_s=time_s[-1],
+            )
+        ]
+
+    @property
+    def simulated(self):
+        """Whether the measurement is a simulated recording (``model.sensors``), not a bench's."""
+        return self.recording is not None and bool(self.recording.origin)
+
+    def csv(self):
+        """The recording as CSV in the model's schema, a simulated one's origin its first line."""
+        buffer = io.StringIO()
+        if self.recording is not None:
+            self.recording.to_csv(buffer)
+        return buffer.getvalue()
+
+    def csv_filename(self):
+        """A simulated recording's own name; an upload's, said to be read into the schema."""
+        if self.simulated or not self.filename:
+            return self.filename
+        return f"{Path(self.filename).stem}-imported.csv"
 
     def auto_align(self):
         if self.recording is None:

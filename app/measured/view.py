@@ -1,6 +1,8 @@
-"""The measured-data card: upload a recording, map its columns, align it, read the metrics, fit the model."""
+"""The measured-data card: upload a recording or record the run, map its columns, align it, read the metrics, fit
+the model."""
 
 import html
+import io
 
 import panel as pn
 import param
@@ -11,7 +13,7 @@ from model.messages import Message
 from ..i18n import message, render, word
 from ..inputs import BY_PARAMETER, FIT_CHOICES
 from ..widgets import number_input
-from .state import MeasuredSession
+from .state import MAX_SEED, RECORDERS, MeasuredSession
 
 
 def _named(line, names):
@@ -26,7 +28,7 @@ def _named(line, names):
 
 
 class MeasuredPanel(pn.viewable.Viewer):
-    """Upload a recording, map its columns, align it, read the metrics, fit the model to it."""
+    """Upload a recording or record the run, map its columns, align it, read the metrics, fit the model to it."""
 
     measured = param.ClassSelector(class_=MeasuredSession)
     language = param.String(default="en")
@@ -41,7 +43,15 @@ class MeasuredPanel(pn.viewable.Viewer):
             sizing_mode="stretch_width",
         )
         self.dropper.param.watch(self._on_upload, "value")
+        # Or a recording of the present run, by a simulated recorder, for a class without a bench.
+        self.recorder = pn.widgets.Select(value="bench", width=400)
+        self.seed = pn.widgets.IntInput(value=0, start=0, end=MAX_SEED, width=130)
+        self.record = pn.widgets.Button(color="default", align="end")
+        self.record.on_click(lambda _: m.record(self.recorder.value, self.seed.value))
         self.file = pn.pane.Str("", sizing_mode="stretch_width")
+        self.download = pn.widgets.FileDownload(
+            callback=lambda: io.StringIO(m.csv()), filename="recording.csv", color="light", disabled=True
+        )
         self.error = pn.pane.Alert("", alert_type="danger", visible=False, sizing_mode="stretch_width")
         self.mapping = pn.widgets.TextAreaInput.from_param(m.param.mapping, height=70, sizing_mode="stretch_width")
         self.remap = pn.widgets.Button(color="default")
@@ -63,7 +73,9 @@ class MeasuredPanel(pn.viewable.Viewer):
         self.fit_text = pn.pane.Str("", sizing_mode="stretch_width")
         self.card = pn.Card(
             self.dropper,
+            pn.Row(self.recorder, self.seed, self.record),
             self.file,
+            self.download,
             self.error,
             pn.Row(self.mapping, self.remap),
             pn.Row(self.offset, self.align),
@@ -83,8 +95,13 @@ class MeasuredPanel(pn.viewable.Viewer):
     @param.depends("language", watch=True)
     def relabel(self):
         say = lambda key: word(key, self.language)  # noqa: E731
-        self.card.title = say("measured.title")
         self.dropper.label = say("measured.recording")
+        self.recorder.param.update(
+            label=say("measured.recorder"), options={say(key): preset for preset, key in RECORDERS.items()}
+        )
+        self.seed.label = say("measured.seed")
+        self.record.label = say("measured.record")
+        self.download.label = say("measured.download")
         self.mapping.param.update(label=say("measured.mapping"), description=say("measured.mapping_example"))
         self.remap.label = say("measured.apply_mapping")
         self.offset.label = say("measured.offset")
@@ -108,13 +125,21 @@ class MeasuredPanel(pn.viewable.Viewer):
     def _on_recording(self, *_):
         m = self.measured
         if m.reading:
-            text = word("measured.reading", self.language, name=m.reading)
+            text = render(m.reading, self.language)
         elif m.filename:
-            text = "\n".join([m.filename, *(render(line, self.language) for line in m.report)])
+            # A simulated recording by what made it: the recorder, its seed, not a measurement.
+            name = render(m.recording.origin, self.language) if m.simulated else m.filename
+            text = "\n".join([name, *(render(line, self.language) for line in m.report)])
         else:
             text = word("measured.none", self.language, megabytes=MAX_BYTES // 2**20)
         # Panel's Str pane (1.9.6 and later) escapes its text: names from the upload are shown as typed.
         self.file.object = text
+        self.card.title = (
+            word("measured.title_simulated", self.language, **m.recording.origin.values)
+            if m.simulated
+            else word("measured.title", self.language)
+        )
+        self.download.param.update(filename=m.csv_filename() or self.download.filename, disabled=m.recording is None)
 
     def _on_error(self, *_):
         self.error.object = html.escape(render(self.measured.error, self.language))

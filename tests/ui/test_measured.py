@@ -1,10 +1,15 @@
-"""Measured data in the browser: upload and overlay, a bad file, a fit that sets the controls."""
+"""Measured data in the browser: upload and overlay, a bad file, a fit that sets the controls, a recording of
+the run by a simulated recorder."""
 
 import re
 
+import numpy as np
 import pytest
 from playwright.sync_api import expect
 
+from app.bench.state import BenchSession
+from model import simulate
+from model.sensors import as_recorder
 from tests.test_importer import ROOT
 from tests.ui.conftest import ALL_MODELS, named
 
@@ -84,3 +89,28 @@ def test_names_are_shown_as_text_not_html(dashboard, tmp_path):
     expect(dashboard.get_by_text("<img src=x onerror=alert(1)>.csv").first).to_be_visible()
     assert dashboard.locator("b", has_text="bold").count() == 0
     assert dashboard.locator("img[src=x]").count() == 0
+
+
+def test_a_recording_of_the_run_is_the_measurement_named_by_its_recorder(dashboard, tmp_path):
+    open_card(dashboard)
+    dashboard.get_by_label("Simulated recorder").select_option("bench: 5 ms, 1200-line encoders, 200 Hz torque meters")
+    dashboard.get_by_label("Seed of its noise").fill("7")
+    dashboard.get_by_label("Seed of its noise").press("Enter")
+    dashboard.get_by_role("button", name="Record the present run").click()
+    origin = "braking simulated with the recorder 'bench' (seed 7): not a measurement"
+    expect(dashboard.get_by_text(origin)).to_be_visible()
+    expect(dashboard.get_by_text("Measured data: simulated with the recorder 'bench', seed 7")).to_be_visible()
+    dashboard.wait_for_function(f"() => ({OVERLAY_ROWS})() === 1201")
+    dashboard.wait_for_function(DOTS_DRAWN)
+    # The dots are what the model's bench recorder writes of the page's run (the default braking bench).
+    expected = simulate("braking", recorder=as_recorder("bench", seed=7), **BenchSession().model_parameters())
+    for channel in ("turbine_speed_rpm", "turbine_torque_Nm"):
+        shown = dashboard.evaluate(f"() => Array.from({named('measured')}.data['{channel}'])")
+        np.testing.assert_array_equal(shown, expected[channel], err_msg=channel)
+    expect(dashboard.locator("table").get_by_text("Turbine torque M_T [N·m]", exact=True)).to_be_visible()
+    with dashboard.expect_download() as download:
+        dashboard.get_by_role("button", name="Download the recording (CSV)").click()
+    path = tmp_path / "recording.csv"
+    download.value.save_as(path)
+    assert download.value.suggested_filename == "braking-bench-seed7.csv"
+    assert path.read_text(encoding="utf-8").splitlines()[0] == f"# {origin}"
