@@ -10,6 +10,7 @@ import panel as pn
 import param
 
 from .bench.state import BenchSession
+from .bench.transmissibility import Transmissibility, TransmissibilityFigure
 from .bench.view import BenchView
 from .compat import sent_together
 from .design import SKIP_LINK_CSS, BenchDesign, LandmarkColumn, LandmarkRow, skip_link
@@ -17,7 +18,8 @@ from .families.state import Families
 from .families.view import FamilyPanel
 from .i18n import LANGUAGES, message, render, word
 from .inputs import INPUTS
-from .lessons.state import NO_LESSON, LessonSession, lessons
+from .lessons.files import NO_LESSON, lessons
+from .lessons.state import LessonSession
 from .lessons.view import LessonPanel
 from .measured.state import MeasuredSession
 from .measured.view import MeasuredPanel
@@ -122,6 +124,11 @@ class Dashboard(pn.viewable.Viewer):
         )
         self.start_lesson.on_click(lambda _: setattr(s, "lesson", lessons()[0].name))
         s.param.watch(lambda event: setattr(self.start_lesson, "visible", event.new == NO_LESSON), "lesson")
+        # Before the page's own watcher, so that a run's new curves go to the browser with the run.
+        self.transmissibility = Transmissibility(bench=s)
+        self.transmissibility_slot = tool_slot()
+        self.transmissibility_plot = None
+        self._transmissibility_drawn = None
         s.param.watch(
             self._on_state,
             [
@@ -158,11 +165,13 @@ class Dashboard(pn.viewable.Viewer):
             self.measured_slot,
             self.family_slot,
             self.bench,
+            self.transmissibility_slot,
             sizing_mode="stretch_width",
             html_attributes={"role": "main"},
         )
         self._set_presentation()
         self._on_messages()
+        self._show_transmissibility()
 
     def _on_state(self, *events):
         # One watcher and one sent_together block, so that a change reaches the browser as one message.
@@ -187,6 +196,22 @@ class Dashboard(pn.viewable.Viewer):
                 self._set_language()
             if changed & {"error", "warnings", "language"}:
                 self._on_messages()
+            if changed & {"revision", "language", "torque_unit", "speed_unit"}:
+                self._show_transmissibility()
+
+    def _show_transmissibility(self):
+        """The transmissibility plot while its state shows it, built the first time: most sessions set no ripple."""
+        t, s = self.transmissibility, self.state
+        self.transmissibility_slot.visible = t.shown
+        drawn = (t.revision, s.language, s.speed_unit, s.torque_unit)
+        if not t.shown or drawn == self._transmissibility_drawn:
+            return
+        if self.transmissibility_plot is None:
+            self.transmissibility_plot = TransmissibilityFigure()
+            plot = pn.pane.Bokeh(self.transmissibility_plot.figure, sizing_mode="stretch_width")
+            self.transmissibility_slot.objects = [plot]
+        self.transmissibility_plot.draw(t, s.language, s.speed_unit, s.torque_unit)
+        self._transmissibility_drawn = drawn
 
     def _set_language(self):
         language = self.state.language

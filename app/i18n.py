@@ -15,7 +15,7 @@ The model's English lives in the model, once: ``en.toml`` holds the dashboard's 
 catalogue is it with ``model.messages.TEMPLATES``.  Every other catalogue has exactly the English keys, less
 the model's groups no dashboard user meets (``model.messages.ENGLISH_ONLY``, shown in English), each with the
 same fields; ``add_catalogue`` refuses one that does not, naming what is wrong.  Adding a language is adding
-its file.  Lessons are content: their texts stay in their files (``lessons.state``).
+its file.  Lessons are content: their texts stay in their files (``lessons.files``).
 
 A ``Message`` (``model.messages``) is worded in a language by ``render``; a value of it that is a message,
 or a list of them, is worded in that language too, and a number is written in its decimal mark

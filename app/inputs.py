@@ -18,7 +18,7 @@ from model.parameters import COUPLINGS, describe
 from model.relay import TRIP_CLASSES
 
 from .i18n import ENGLISH, LANGUAGE_NAMES, Word, catalogue, message
-from .lessons.state import NO_LESSON, check_settings, lesson_choices
+from .lessons.files import NO_LESSON, check_settings, lesson_choices
 from .modes import MODES
 
 
@@ -150,6 +150,22 @@ def catalogued(key, identifiers):
     return {identifier: Word(f"inputs.{key}.choices.{identifier}") for identifier in identifiers}
 
 
+def ripple_inputs(where):
+    """The two inputs of the torque ripple of ``where`` ("motor" or "load"): its share [%] and its frequency."""
+    return (
+        Input(
+            f"{where}_ripple_percent",
+            "%",
+            parameter=f"{where}_ripple",
+            scale=100.0,
+            step=1.0,
+            slider=(0.0, 50.0),
+            url=f"{where}_ripple",
+        ),
+        Input(f"{where}_ripple_frequency", "Hz", parameter=f"{where}_ripple_frequency", step=0.5, slider=(0.5, 50.0)),
+    )
+
+
 INPUTS = (
     Input("mode", choices=catalogued("mode", MODES), default="braking"),
     Input("lesson", choices=lesson_choices(), default=NO_LESSON),
@@ -232,6 +248,9 @@ INPUTS = (
         step=1.0,
         slider=(0.0, 100.0),
     ),
+    # A torque ripple: an engine's pulsation at the motor, a compressor's at the brake (a mode may set it).
+    *ripple_inputs("motor"),
+    *ripple_inputs("load"),
     Input(
         "playback",
         Word("inputs.playback.unit"),

@@ -20,7 +20,8 @@ from app.bench.view import BenchCanvas
 from app.dashboard import URL_FIELDS, Dashboard
 from app.i18n import CatalogueError, Word, add_catalogue, catalogue, fields, is_english_only, remove_catalogue, render
 from app.inputs import BY_KEY, INPUTS
-from app.lessons.state import filled, lessons, to_html
+from app.lessons.files import lessons
+from app.lessons.state import filled, to_html
 from app.modes import MODES
 from model import ModelInputError, simulate
 from model.characteristic import CHOICES as CHARACTERISTICS
@@ -248,7 +249,7 @@ NOT_WORDS = (
     | set(BY_KEY["mode"].choices)
     | set(CHARACTERISTICS)
     | {summary.key for summary in SUMMARIES}
-    | {"kg", "m", "m²", "N", "s"}  # the units of the inputs' labels: kg·m², N·m, m, s
+    | {"kg", "m", "m²", "N", "s", "Hz"}  # the units of the inputs' labels: kg·m², N·m, m, s, Hz
 )
 """What is no word of a language: identifiers of parameters, inputs, columns, modes and tables, and units."""
 

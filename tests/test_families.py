@@ -12,7 +12,8 @@ import pytest
 from bokeh.core.validation import check_integrity
 from bokeh.document import Document
 
-from app.bench.state import SAMPLE_INTERVAL, BenchSession
+from app.bench.setups import SAMPLE_INTERVAL
+from app.bench.state import BenchSession
 from app.dashboard import Dashboard
 from app.families.state import MAX_PINS, PALETTE, SWEEP_RANGES, Families, pin_labels
 from app.families.view import FamilyPanel
@@ -135,6 +136,10 @@ def test_pin_labels_name_the_mode_where_modes_differ():
         "motor_torque": 26.6,
         "relay_class": "10",
         "brake_torque": 26.6,
+        "motor_ripple_percent": 0.0,
+        "motor_ripple_frequency": 25.0,
+        "load_ripple_percent": 0.0,
+        "load_ripple_frequency": 25.0,
     }
     assert pin_labels([{**defaults, "mode": "mode2"}]) == ["mode2"]
     assert pin_labels([defaults, {**defaults, "mode": "runup"}]) == ["braking", "runup"]

@@ -6,25 +6,18 @@ import re
 import numpy as np
 import pytest
 
-from app.bench.state import BenchSession, model_values, scenario_for
+from app.bench.setups import model_values, scenario_for
+from app.bench.state import BenchSession
 from app.dashboard import Dashboard
 from app.i18n import LANGUAGES
 from app.inputs import BY_KEY
-from app.lessons.state import (
-    LessonError,
-    LessonSession,
-    figure_text,
-    figure_values,
-    filled,
-    lessons,
-    parse_lesson,
-    shows,
-    to_html,
-)
+from app.lessons.figures import LessonError, figure_text, figure_values, shows
+from app.lessons.files import lessons, parse_lesson
+from app.lessons.state import LessonSession, filled, to_html
 from model import simulate
 from model.summary import time_to_stop
 
-EXPECTED = {"mode1", "mode2", "mode3", "mode4", "braking", "runup", "fill"}
+EXPECTED = {"mode1", "mode2", "mode3", "mode4", "braking", "runup", "fill", "vibration"}
 
 
 def test_every_built_in_mode_and_the_fill_have_a_lesson():
@@ -52,13 +45,17 @@ def _run(values, step=0.01):
         (np.linspace(10.0, 0.0, 101), "falls"),
         (np.full(101, 3.0), "holds"),
         (np.concatenate([np.linspace(0.0, 10.0, 51), np.linspace(9.8, 5.0, 50)]), "peaks"),
+        # Four periods: it passes higher tops than where it starts and ends, yet does not peak.
+        (5.0 + 4.0 * np.sin(2.0 * np.pi * 4.0 * np.linspace(0.0, 1.0, 101)), "ripples"),
+        # A rise with a ripple on it too small to count.
+        (np.linspace(0.0, 10.0, 101) + 0.05 * np.sin(2.0 * np.pi * 20.0 * np.linspace(0.0, 1.0, 101)), "rises"),
     ],
 )
 def test_a_trend_is_shown_by_its_shape_and_by_no_other(values, trend):
     run = _run(np.concatenate([[0.0, 10.0], values]))  # the run's range is [0, 10] whatever the shape
     checks = {
         name: shows(run, 0.02, 1.02, {"column": "turbine_torque_Nm", "trend": name})
-        for name in ("rises", "falls", "holds", "peaks")
+        for name in ("rises", "falls", "holds", "peaks", "ripples")
     }
     assert checks == {name: name == trend for name in checks}
 
@@ -497,3 +494,78 @@ def test_each_phase_shown_has_a_shade_of_its_own_and_neighbours_labels_on_lines_
     assert len(set(phases["color"])) == count, "five phases, five shades"
     heights = phases["label_y"]
     assert all(len({*heights[i : i + 3]}) == 3 for i in range(count - 2)), "three phases in a row: three lines"
+
+
+def _ripple(run, column, start, end):
+    """Half the swing of ``column`` over ``[start, end]`` [s] of ``run``."""
+    time = np.asarray(run["time_s"])
+    values = np.asarray(run[column])[(time > start - 1e-6) & (time < end + 1e-6)]
+    return float(np.ptp(values)) / 2.0
+
+
+def _rigid_line(frequency):
+    """The vibration's 20 % ripple at ``frequency`` [Hz] on a rigid line, run from near its steady speed: the
+    model refuses a rigid shaft under a steady start, so the line starts at one speed and settles."""
+    line = {
+        "duration": 6.0,
+        "initial": {"motor": "on", "clutch": "engaged", "brake": "released"}
+        | {f"{part}_speed_rpm": 1440.0 for part in ("motor", "pump", "turbine")},
+        "parameters": {"coupling": "rigid", "motor_ripple": 0.2, "motor_ripple_frequency": frequency},
+    }
+    return _ripple(simulate(line, sample_interval=0.001), "turbine_speed_rpm", 4.0, 6.0)
+
+
+def _quoted(text, before, after):
+    """The number ``text`` writes between ``before`` and ``after`` (with either decimal mark)."""
+    found = re.search(re.escape(before) + r"([\d.,]+)" + re.escape(after), " ".join(text.split()))
+    assert found, (before, after, text)
+    return float(found.group(1).replace(",", "."))
+
+
+def test_the_vibration_lessons_ripples_are_its_runs_and_a_rigid_lines_and_its_answers_follow():
+    """The coupling's ripples recomputed from runs of the vibration mode, the rigid shaft's from finely sampled
+    runs of a rigid line (the lesson takes them from the linearised response, the plot's dashed curve: a few per
+    cent off a run of a 20 % ripple), in English and in French; and each right answer is what those numbers say."""
+    lesson = filled("vibration")
+    # Sampled as the bench samples them, 8 samples a period or finer (app/bench/setups.py): the figures are what
+    # the time plots show, within a per cent of the ripple between the samples.
+    shown_every = {4.0: 0.01, 0.5: 0.01, 20.0: 0.005}
+    runs = {
+        frequency: simulate("vibration", motor_ripple_frequency=frequency, sample_interval=interval)
+        for frequency, interval in shown_every.items()
+    }
+    motor = _ripple(runs[4.0], "motor_speed_rpm", 2.0, 4.0)
+    flywheel = {frequency: _ripple(run, "turbine_speed_rpm", 2.0, 4.0) for frequency, run in runs.items()}
+    rigid = {frequency: _rigid_line(frequency) for frequency in runs}
+    step = lesson.steps
+    quoted = [
+        # text, (English around the number), (French around it), the run's value, decimals
+        (step[0].text, ("by ±", " rpm. Joined"), ("de ±", " tr/min. Relié"), motor, 1),
+        (step[1].text, ("", " rpm, against"), ("", " tr/min, contre"), flywheel[4.0], 1),
+        (step[2].text, ("", " rpm through the coupling"), ("", " tr/min à travers le coupleur"), flywheel[0.5], 1),
+        (step[3].text, ("", " rpm against"), ("", " tr/min contre"), flywheel[20.0], 2),
+    ]
+    for texts, english, french, value, digits in quoted:
+        assert _quoted(texts["en"], *english) == round(value, digits), english
+        assert _quoted(texts["fr"], *french) == round(value, digits), french
+        assert f"{round(value, digits):.{digits}f}".replace(".", ",") in texts["fr"]
+    quoted_rigid = [
+        (step[0].text, ("one, by ±", " rpm."), ("bloc, de ±", " tr/min."), 4.0),
+        (step[1].text, ("against ±", " rpm through"), ("contre ±", " tr/min à"), 4.0),
+        (step[2].text, ("coupling, ±", " rpm through"), ("coupleur, ±", " tr/min à travers un"), 0.5),
+        (step[3].text, ("against ±", " rpm:"), ("contre ±", " tr/min :"), 20.0),
+    ]
+    for texts, english, french, frequency in quoted_rigid:
+        shown = _quoted(texts["en"], *english)
+        assert shown == pytest.approx(rigid[frequency], rel=0.04, abs=0.01), english
+        assert _quoted(texts["fr"], *french) == shown, french
+    # Step 1: the motor ripples by several rpm; 2: the flywheel less than through a rigid shaft, and than the motor;
+    # 3: slow, about as much as a rigid shaft; 4: fast, a small fraction of it.
+    assert motor > 3.0 and step[0].choices[step[0].answer]["en"].startswith("Ripple")
+    assert flywheel[4.0] < 0.6 * rigid[4.0] and flywheel[4.0] < motor / 2.0
+    assert step[1].choices[step[1].answer]["en"] == "Less than through a rigid shaft"
+    assert (
+        flywheel[0.5] == pytest.approx(rigid[0.5], rel=0.1)
+        and step[2].choices[step[2].answer]["en"] == "About the same"
+    )
+    assert flywheel[20.0] < 0.1 * rigid[20.0] and step[3].choices[step[3].answer]["en"].startswith("A small fraction")

@@ -16,110 +16,50 @@ that time (``hold``; the browser stops revealing and answers ``held``).
 Every parameter a user types is checked by the model first: a bad one gets a
 message and is put back, and the last good run stays.  So is a mode or a
 parameter the model refuses with the other choices (a rigid shaft under a mode
-that starts in steady running).
+that starts in steady running).  Choosing a mode first sets the inputs its
+scenario sets (``setups.mode_inputs``: the vibration's ripple), since the
+inputs override a scenario's parameters.
 """
 
 import bisect
 import dataclasses
-import functools
 import io
 import math
 
 import param
 
-from model import ModelInputError, Simulator, relay, simulate
+from model import ModelInputError, Simulator, relay
 from model.characteristic import CHOICES as CHARACTERISTICS
 from model.characteristic import PAPER
 from model.messages import joined
 from model.parameters import check_parameters, is_live, make_parameters
-from model.scenario import Event, InitialState, Scenario, load_scenario
+from model.scenario import Event
 from model.steady import characteristic
 
-from ..i18n import LanguageSelector, message
-from ..inputs import BY_KEY, INPUTS, PARAMETER_INPUTS, is_number
-from ..modes import MANUAL
+from ..i18n import message
+from ..inputs import BY_KEY, PARAMETER_INPUTS, is_number
+from ..modes import MANUAL, MODES
 from .protocol import BENCH_ACTIONS, STATUSES
+from .setups import (
+    Inputs,
+    check_input,
+    mode_inputs,
+    model_values,
+    refusal,
+    sample_interval,
+    scenario_for,
+    setup_inputs,
+)
 
-MANUAL_DURATION = 600.0
-"""Longest manual session [s]."""
 MANUAL_HORIZON = 60.0
 """How far [s] a manual run is computed ahead of the playback time."""
 CHECKPOINT_INTERVAL = 10.0
 """Simulated time [s] between the checkpoints of a manual run, so that acting costs at most this much."""
-SAMPLE_INTERVAL = {"scripted": 0.01, MANUAL: 0.05}
 CHARACTERISTIC_SPEED_RPM = 1000.0
 """Pump speed of the published characteristic; the steady torque scales with the pump speed squared."""
 
 
-def manual_scenario():
-    """The bench at rest, motor off, clutch open, brake released, with no script."""
-    return Scenario(
-        MANUAL,
-        MANUAL_DURATION,
-        InitialState(),
-        title="Manual bench",
-        description="Everything at rest; run the bench with its buttons.",
-    )
-
-
-@functools.cache
-def scenario_for(mode):
-    """The scenario of a mode (scenarios are immutable, so one serves every session)."""
-    return manual_scenario() if mode == MANUAL else load_scenario(mode)
-
-
-def check_input(field, value):
-    """A Message if ``value`` is not a number inside the input's range, else None (a choice is checked by param)."""
-    spec = BY_KEY[field]
-    if spec.is_choice or spec.accepts(value):
-        return None
-    return message("input.out_of_range", input=spec.label.message(), value=value, range=spec.range_message())
-
-
-def refusal(error, mode):
-    """What the model's refusal ``error`` of a set-up on ``mode`` tells a dashboard user: its message, but the
-    refusal of a rigid shaft under a steady start in the dashboard's words, which the model's (English-only, to
-    a scenario file's author) are not."""
-    if error.message.id == "scenario.rigid_start":
-        return message("input.rigid_steady_start", mode=BY_KEY["mode"].choices[mode].message())
-    return error.message
-
-
-def model_values(fields):
-    """Model parameters (fill as a fraction) from input values ``{field: value}``."""
-    return {
-        BY_KEY[field].parameter: value if BY_KEY[field].is_choice else value / BY_KEY[field].scale
-        for field, value in fields.items()
-    }
-
-
-def lesson_inputs(settings):
-    """Every parameter input at its default but ``settings`` (``{input: value}``): a lesson's bench."""
-    return {**{field: BY_KEY[field].initial for field in PARAMETER_INPUTS}, **settings}
-
-
-def lesson_run(mode, settings):
-    """The run a bench shows once ``set_up(mode, **settings)``, computed as the session computes it."""
-    return simulate(
-        scenario_for(mode), sample_interval=SAMPLE_INTERVAL["scripted"], **model_values(lesson_inputs(settings))
-    )
-
-
-def _declaration(spec):
-    # Numbers are unbounded on purpose: the model checks them and answers with a message.
-    if spec.key == "language":
-        # Checked against the catalogues as they are when it is set: a language can be added while serving.
-        return LanguageSelector(default=spec.initial, objects=list(spec.choices), doc=spec.label["en"])
-    if spec.is_choice:
-        return param.Selector(default=spec.initial, objects=list(spec.choices), doc=spec.label["en"])
-    return param.Number(default=spec.initial, doc=spec.text())
-
-
-_Inputs = type("_Inputs", (param.Parameterized,), {spec.key: _declaration(spec) for spec in INPUTS})
-"""One parameter per input of ``inputs.INPUTS``."""
-
-
-class BenchSession(_Inputs):
+class BenchSession(Inputs):
     """One user's bench: choices, the computed run, the browser's playback, the messages."""
 
     status = param.Selector(
@@ -132,7 +72,10 @@ class BenchSession(_Inputs):
     cue = param.Dict(default={"seq": 0}, doc="Asks the browser to play until a time: {seq, until, restart}.")
 
     def __init__(self, **params):
-        super().__init__(**params)
+        # The mode's own inputs where not given: a link to the vibration mode gives its ripple.
+        mode = params.get("mode", BY_KEY["mode"].initial)
+        super().__init__(**{**(mode_inputs(mode) if mode in MODES else {}), **params})
+        self._setting_up = False
         self._good = {field: getattr(self, field) for field in (*PARAMETER_INPUTS, "playback", "mode")}
         self._user_events = []
         self._pending = set()
@@ -192,9 +135,10 @@ class BenchSession(_Inputs):
             return None
         return relay.trip_current(params.relay_current)
 
-    def model_parameters(self):
-        """The chosen values as model parameters (fill as a fraction)."""
-        return model_values({field: getattr(self, field) for field in PARAMETER_INPUTS})
+    def model_parameters(self, inputs=None):
+        """The chosen values, ``inputs`` (``{input: value}``) in the place of theirs, as model parameters (fill as
+        a fraction)."""
+        return model_values({**{field: getattr(self, field) for field in PARAMETER_INPUTS}, **(inputs or {})})
 
     def shown_run(self):
         """The run as far as the browser has played it: all of it once finished."""
@@ -249,11 +193,15 @@ class BenchSession(_Inputs):
             simulator.advance(stop)
             self._checkpoints.append(simulator.checkpoint())
 
-    def _new_simulator(self):
-        """The mode's scenario, with this session's actions, at the chosen parameters, not yet run; a
-        ModelInputError says why the model refuses them."""
-        interval = SAMPLE_INTERVAL[MANUAL] if self.is_manual else SAMPLE_INTERVAL["scripted"]
-        return Simulator(self.scenario_with_actions(), sample_interval=interval, **self.model_parameters())
+    def _new_simulator(self, inputs=None):
+        """The mode's scenario, with this session's actions, at the chosen parameters (``inputs`` in the place of
+        theirs), not yet run; a ModelInputError says why the model refuses them."""
+        scenario, parameters = self.scenario_with_actions(), self.model_parameters(inputs)
+        return Simulator(scenario, sample_interval=sample_interval(scenario, parameters), **parameters)
+
+    def _sampled_as_chosen(self):
+        """Whether the run is sampled as the present inputs would sample it: a ripple made faster wants finer."""
+        return self._simulator.sample_interval == sample_interval(self.scenario, self.model_parameters())
 
     def _recompute(self, keep_ghost=True, status=None, time=None, simulator=None):
         """Run the scenario, with this session's actions, anew (on ``simulator``, a ``_new_simulator`` made
@@ -326,8 +274,13 @@ class BenchSession(_Inputs):
         self._set_status("playing")
 
     def set_up(self, mode, **settings):
-        """``mode`` with every model parameter at its default but ``settings`` (how a lesson starts)."""
-        self.param.update(mode=mode, **lesson_inputs(settings))
+        """``mode`` with every model parameter at the mode's value (``setups.setup_inputs``) but ``settings`` (how
+        a lesson starts)."""
+        self._setting_up = True
+        try:
+            self.param.update(mode=mode, **setup_inputs(mode, settings))
+        finally:
+            self._setting_up = False
 
     def play_until(self, until, restart=False):
         """Ask the browser to play (from the start if ``restart``) and pause at ``until`` [s] (None: the end)."""
@@ -392,7 +345,7 @@ class BenchSession(_Inputs):
         self._set_status(status)
         if not names:
             self._publish(keep_until=time)
-        elif status == "playing" and all(is_live(name) for name in names):
+        elif status == "playing" and all(is_live(name) for name in names) and self._sampled_as_chosen():
             parameters = self.model_parameters()
             self._continue_from(time, "set", {name: parameters[name] for name in names})
         else:
@@ -444,15 +397,19 @@ class BenchSession(_Inputs):
     def _on_mode(self):
         if self.mode == self._good["mode"]:
             return  # put back, below
+        # The mode's own inputs first, as the inputs override its scenario's parameters; set_up gives them.
+        inputs = {} if self._setting_up else mode_inputs(self.mode)
         kept, self._user_events = self._user_events, []
         try:
-            simulator = self._new_simulator()
+            simulator = self._new_simulator(inputs)
         except ModelInputError as error:
             self._user_events = kept
             self.error = refusal(error, self.mode)
             self.mode = self._good["mode"]
             return
-        self._good["mode"] = self.mode
+        # Checked with the mode: the inputs that change with it (these, or set_up's) need no run of their own.
+        self._good.update({field: getattr(self, field) for field in PARAMETER_INPUTS}, mode=self.mode, **inputs)
+        self.param.update(**inputs)
         self.error = ""
         self.time = 0.0
         self._recompute(status="finished", time=None, simulator=simulator)
@@ -471,8 +428,8 @@ class BenchSession(_Inputs):
                 values[field] = BY_KEY[field].from_link(text, name=names.get(field, field))
             except ModelInputError as error:
                 problems.append(error.message)
-        inputs = {field: values.get(field, BY_KEY[field].initial) for field in PARAMETER_INPUTS}
         mode = values.get("mode", BY_KEY["mode"].initial)
+        inputs = setup_inputs(mode, {field: value for field, value in values.items() if field in PARAMETER_INPUTS})
         try:
             Simulator(scenario_for(mode), **model_values(inputs))
         except ModelInputError as error:

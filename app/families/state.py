@@ -27,7 +27,8 @@ from model.parameters import check_parameters, fill_warning
 from model.schema import COLUMN_NAMES, CSV_FLOAT_FORMAT
 from model.summary import summarize
 
-from ..bench.state import SAMPLE_INTERVAL, BenchSession, check_input, model_values
+from ..bench.setups import check_input, model_values, sample_interval
+from ..bench.state import BenchSession
 from ..i18n import message
 from ..inputs import BY_KEY, PARAMETER_INPUTS, is_number
 from ..serving import workers
@@ -84,7 +85,7 @@ def run_alarms(result):
 def sweep_run(scenario, parameters):
     """One run of a sweep, in a worker: ``{"columns": schema columns, "summary": model.summary figures}`` and
     its ``run_alarms``."""
-    result = simulate(scenario, sample_interval=SAMPLE_INTERVAL["scripted"], **parameters)
+    result = simulate(scenario, sample_interval=sample_interval(scenario, parameters), **parameters)
     return {
         "columns": {name: result[name] for name in COLUMN_NAMES},
         "summary": summarize(result),

@@ -8,7 +8,8 @@ import param
 from panel.custom import JSComponent
 
 from ..i18n import word
-from .state import NO_LESSON, LessonSession, to_html
+from .files import NO_LESSON
+from .state import LessonSession, to_html
 
 _MATH_MARKS = re.compile(r"[$\\]")
 """What a question's LaTeX adds that a screen reader should not spell out."""

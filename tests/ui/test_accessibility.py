@@ -9,7 +9,7 @@ import pytest
 from playwright.sync_api import expect
 
 from app.i18n import word
-from app.lessons.state import by_name
+from app.lessons.files import by_name
 from tests.ui.conftest import wait_for_data
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 from playwright.sync_api import expect
 
-from model import relay, simulate
+from model import frequency_response, relay, simulate
 from model.parameters import describe
 from model.schema import REQUIRED_COLUMNS
 from tests.ui.conftest import ALL_MODELS, LIVE, column, ghost_column, live, named, wait_for_data
@@ -338,3 +338,44 @@ def test_the_current_plot_draws_the_relays_trip_level_and_says_when_there_is_no_
     page.wait_for_function(f"() => {note}")
     assert page.evaluate(f"() => {named('current_note')}.text").startswith("The constant-torque motor has no")
     expect(page.get_by_label("Overload relay trip class", exact=True)).to_be_disabled()
+
+
+CURVES, MARKER = named("transmissibility_curves"), named("transmissibility_marker")
+
+
+def test_the_vibration_mode_draws_its_transmissibility_and_ripples_the_turbine_on_the_time_plot(dashboard):
+    dashboard.get_by_label("Mode").select_option("Vibration")
+    expect(dashboard.get_by_label("Motor torque ripple [%]", exact=True)).to_have_value("20")
+    expect(dashboard.get_by_label("Motor ripple frequency [Hz]", exact=True)).to_have_value("4")
+    dashboard.wait_for_function(
+        f"() => {CURVES}?.data.frequency_Hz.length === 200 && "
+        f"window.Bokeh.index.find_one({named('transmissibility')})?.has_finished() === true"
+    )
+    drawn = dashboard.evaluate(
+        f"""() => ['frequency_Hz', 'fluid_gain', 'rigid_gain'].map((c) => Array.from({CURVES}.data[c]))"""
+    )
+    lines = dashboard.evaluate(
+        f"() => [{named('transmissibility_fluid')}, {named('transmissibility_rigid')}]"
+        f".map((line) => line.visible && line.data_source === {CURVES} ? line.glyph.y.field : null)"
+    )
+    assert lines == ["fluid_gain", "rigid_gain"], "two curves: the coupling and the rigid shaft"
+    for gains, coupling in zip(drawn[1:], ("fluid", "rigid"), strict=True):
+        expected = frequency_response("vibration", frequencies=drawn[0], coupling=coupling)["gain"]
+        np.testing.assert_allclose(gains, expected, rtol=1e-9)
+    assert dashboard.evaluate(f"() => Array.from({MARKER}.data.frequency_Hz)") == [4.0, 4.0]
+    assert dashboard.evaluate(f"() => {named('ripple_span')}.location") == 4.0
+    # Played, the turbine's speed grows into the plot and swings at the ripple's 4 Hz.
+    dashboard.get_by_label("Playback speed [× real time]", exact=True).fill("2")
+    dashboard.get_by_label("Playback speed [× real time]", exact=True).press("Enter")
+    dashboard.get_by_role("button", name="Play", exact=True).click()
+    dashboard.wait_for_function(f"() => {LIVE}.data.time_s.length > 120 && {LIVE}.data.time_s.length < 300")
+    first = rows(dashboard)
+    dashboard.wait_for_function(f"() => {LIVE}.data.time_s.length > {first + 100}")
+    time, speed = np.array(
+        dashboard.evaluate(f"() => [Array.from({LIVE}.data.time_s), Array.from({LIVE}.data.turbine_speed_rpm)]")
+    )
+    late = speed[time > 1.0] - np.mean(speed[time > 1.0])
+    crossings = np.count_nonzero(np.diff(np.sign(late)))
+    periods = (time[-1] - 1.0) * 4.0
+    assert abs(crossings - 2 * periods) <= 2, (crossings, periods)
+    assert np.ptp(late) > 4.0, "±2.3 rpm at the flywheel"

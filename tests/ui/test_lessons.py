@@ -6,8 +6,10 @@ import numpy as np
 import pytest
 from playwright.sync_api import expect
 
-from app.bench.state import BenchSession, lesson_run
-from app.lessons.state import LessonSession, filled, lessons
+from app.bench.setups import lesson_run
+from app.bench.state import BenchSession
+from app.lessons.files import lessons
+from app.lessons.state import LessonSession, filled
 from tests.ui.conftest import column, live, named, wait_for_data
 
 LESSON = "mode2"
