@@ -134,6 +134,23 @@ def _metrics_lines(table):
     return lines
 
 
+def _exclusions(texts):
+    """The ``--exclude CHANNEL[,CHANNEL...]=START:END`` options as ``fit``'s ``exclude``."""
+    exclude = {}
+    for text in texts:
+        channels, _, interval = text.partition("=")
+        names = [name.strip() for name in channels.split(",")]
+        try:
+            start, end = (float(bound) for bound in interval.split(":"))
+        except ValueError:
+            start = end = float("nan")
+        if not (start < end and all(names)):
+            raise ModelInputError(message("cli.exclude_syntax", text=text))
+        for name in names:
+            exclude.setdefault(name, []).append((start, end))
+    return exclude
+
+
 def _offset(args, recording, result):
     if args.align:
         return align(recording, result)
@@ -172,10 +189,18 @@ def _fit(args):
     recording = _recording(args.measured, args)
     overrides = dict(_parse_assignment(text) for text in args.set)
     names = [name.strip() for name in args.fit.split(",") if name.strip()]
+    exclude = _exclusions(args.exclude)
     scenario = args.mode or args.scenario
     offset = _offset(args, recording, simulate(scenario, sample_interval=0.005, **overrides))
     result = fit(
-        recording, scenario, names, offset=offset, fit_offset=args.fit_offset, recorder=args.recorder, **overrides
+        recording,
+        scenario,
+        names,
+        offset=offset,
+        fit_offset=args.fit_offset,
+        exclude=exclude or None,
+        recorder=args.recorder,
+        **overrides,
     )
     print("\n".join(result.lines()))
     if result.offset is not None:
@@ -259,6 +284,13 @@ def build_parser():
     )
     fitter.add_argument(
         "--recorder", choices=sensors.PRESETS, help="the recorder that made the recording, whose lags the fit models"
+    )
+    fitter.add_argument(
+        "--exclude",
+        action="append",
+        default=[],
+        metavar="CHANNEL[,CHANNEL]=START:END",
+        help="leave these channels' samples from START to END s of the recording's time out of the fit",
     )
     fitter.set_defaults(handler=_fit)
     return parser

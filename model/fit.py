@@ -1,6 +1,9 @@
 """Calibrate bench parameters to a measured recording by bounded least squares."""
 
 import dataclasses
+import math
+from collections.abc import Iterable, Mapping
+from numbers import Real
 
 import numpy as np
 from scipy.optimize import least_squares
@@ -145,6 +148,43 @@ def _check_names(names):
         raise ModelInputError(message("fit.twice"))
 
 
+def _excluding(recording, channels, exclude):
+    """``recording`` with the samples that ``exclude`` names (``fit``) set to NaN, which residuals and
+    metrics skip; ModelInputError for an ``exclude`` not of that form."""
+    if not isinstance(exclude, Mapping):
+        raise ModelInputError(message("api.exclude_not_mapping", value=repr(exclude)))
+    time_s = np.asarray(recording["time_s"], dtype=float)
+    columns = dict(recording.columns)
+    for channel, intervals in exclude.items():
+        if channel not in channels:
+            raise ModelInputError(message("api.exclude_channel", channel=channel, channels=", ".join(channels)))
+        left_out = np.zeros(time_s.size, dtype=bool)
+        for start, end in _intervals(channel, intervals):
+            left_out |= (time_s >= start) & (time_s <= end)
+        columns[channel] = np.where(left_out, np.nan, np.asarray(recording[channel], dtype=float))
+    return dataclasses.replace(recording, columns=columns)
+
+
+def _intervals(channel, value):
+    """``value``, a list of ``(start, end)`` [s] with ``start < end`` (either end may be infinite), as pairs
+    of floats; ModelInputError naming ``channel`` for anything else."""
+    wrong = ModelInputError(message("api.exclude_not_intervals", channel=channel, value=repr(value)))
+    if isinstance(value, str) or not isinstance(value, Iterable):
+        raise wrong
+    pairs = []
+    for interval in value:
+        try:
+            start, end = interval
+        except (TypeError, ValueError):
+            raise wrong from None
+        if not all(isinstance(b, Real) and not isinstance(b, bool) and not math.isnan(b) for b in (start, end)):
+            raise wrong
+        if not start < end:
+            raise ModelInputError(message("api.exclude_reversed", channel=channel, start=start, end=end))
+        pairs.append((float(start), float(end)))
+    return pairs
+
+
 def fit(
     recording,
     scenario,
@@ -153,6 +193,7 @@ def fit(
     offset=0.0,
     fit_offset=False,
     channels=None,
+    exclude=None,
     progress=None,
     cancelled=None,
     max_evaluations=200,
@@ -183,6 +224,13 @@ def fit(
         Fit the offset too, within a quarter of the recording's span of ``offset``.
     channels : list of str, optional
         Channels compared; by default those of ``compare.COMPARED`` the recording has.
+    exclude : dict, optional
+        ``{channel: [(start, end), ...]}``: the samples of a compared channel whose recorded time lies in
+        ``[start, end]`` [s] (the recording's own clock, before ``offset``; an end may be infinite) are left
+        out of the residuals and of the metrics before and after, as missing values are; a channel left
+        with none leaves the fit.  For a torque meter's reading as a clutch or brake locks: it jumps at a
+        time that moves with the parameters, which the Jacobian's linear model misses, and the standard
+        errors come out optimistic (docs/measured.md).
     progress : callable, optional
         ``progress(evaluations, cost)``, called after every simulation.
     cancelled : callable, optional
@@ -204,7 +252,7 @@ def fit(
     ------
     ModelInputError
         For a parameter that cannot be fitted, a recording with no channel to
-        compare, or no overlap with the run.
+        compare, an ``exclude`` that is not as above or leaves no sample, or no overlap with the run.
     FitCancelledError
         When ``cancelled()`` turned true.
     """
@@ -217,6 +265,12 @@ def fit(
     channels = [c for c in (channels or COMPARED) if c in recording.columns]
     if not channels:
         raise ModelInputError(message("fit.no_channel"))
+    if exclude is not None:
+        recording = _excluding(recording, channels, exclude)
+        # A channel excluded throughout has no spread to weigh it by: it leaves the fit.
+        channels = [c for c in channels if np.isfinite(recording[c]).any()]
+        if not channels:
+            raise ModelInputError(message("api.exclude_everything"))
     spans = {c: float(np.nanstd(recording[c])) or 1.0 for c in channels}
     duration = min(scenario.duration, float(recording["time_s"][-1] + offset))
     if duration <= 0:

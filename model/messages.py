@@ -216,6 +216,10 @@ TEMPLATES = {
     "cli.cannot_write": "cannot write {path!r}: {reason}",
     "cli.map_option": "add --map {option}",
     "cli.no_common_channel": "the recording and the run share no channel over a common time span",
+    "cli.exclude_syntax": (
+        "--exclude expects CHANNEL[,CHANNEL...]=START:END in seconds with START before END, "
+        "such as --exclude pump_torque_Nm,turbine_torque_Nm=1.0:1.1, not {text!r}"
+    ),
     # what a caller of the Python API passes
     "api.option_out_of_range": "{name} must be a number in ({low:g}, {high:g}], not {value!r}",
     "api.step_unstable": (
@@ -244,6 +248,16 @@ TEMPLATES = {
     "api.response_no_torque": "the {input} ripple is a share of a torque that is 0 here; give it a torque",
     "api.unknown_recorder": "recorder must be a Recorder or one of {choices}, not {name!r}",
     "api.torques_need_samples": "torques from speeds need at least 3 samples, not {samples}",
+    "api.exclude_not_mapping": (
+        "exclude must map channels to lists of (start, end) in seconds, "
+        "such as {{'turbine_torque_Nm': [(1.0, 1.1)]}}, not {value}"
+    ),
+    "api.exclude_not_intervals": (
+        "exclude[{channel!r}] must be a list of (start, end) pairs of seconds, such as [(1.0, 1.1)], not {value}"
+    ),
+    "api.exclude_reversed": "exclude: {channel}'s interval {start:g} to {end:g} s must start before it ends",
+    "api.exclude_channel": "exclude names {channel!r}, which the fit does not compare; it compares {channels}",
+    "api.exclude_everything": "exclude leaves no sample to fit",
 }
 """Id -> English template; ``{field}`` as ``str.format`` takes it."""
 

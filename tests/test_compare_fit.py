@@ -1,5 +1,6 @@
 """Metrics, alignment, torques from speeds, and the fit's recovery of known parameters."""
 
+import math
 import re
 import subprocess
 import sys
@@ -7,7 +8,8 @@ import sys
 import numpy as np
 import pytest
 
-from model import dimensionless, make_parameters, simulate
+from model import ModelInputError, dimensionless, make_parameters, simulate
+from model.cli import main
 from model.compare import align, metrics, torques_from_speeds
 from model.fit import FitCancelledError, fit, round_to_uncertainty
 from model.importer import Recording, read_recording
@@ -159,6 +161,52 @@ def test_fit_can_be_cancelled_and_reports_progress():
 def test_fit_rejects_bad_names(names, message):
     with pytest.raises(ValueError, match=message):
         fit(synthetic(), "runup", names)
+
+
+def test_excluded_samples_leave_the_fit_on_the_recordings_own_clock():
+    """The recorder started 0.3 s into the run: the first half second of its own clock holds 51 samples,
+    where the run's clock would hold 21."""
+    recording = synthetic("mode2", shift=0.3)
+    everywhere = [(-math.inf, math.inf)]
+    result = fit(
+        recording, "mode2", ["L"], offset=0.3, exclude={"turbine_torque_Nm": [(0.0, 0.5)], "pump_speed_rpm": everywhere}
+    )
+    assert result.after["turbine_speed_rpm"]["samples"] - result.after["turbine_torque_Nm"]["samples"] == 51
+    assert "pump_speed_rpm" not in result.after and "pump_speed_rpm" not in result.before
+
+
+@pytest.mark.parametrize(
+    "exclude, words",
+    [
+        ([(1.0, 1.1)], "exclude must map channels to lists of (start, end) in seconds"),
+        ({"turbine_torque_Nm": (1.0, 1.1)}, "exclude['turbine_torque_Nm'] must be a list of (start, end) pairs"),
+        ({"turbine_torque_Nm": [(1.0, math.nan)]}, "must be a list of (start, end) pairs of seconds"),
+        ({"turbine_torque_Nm": [("1.0", "1.1")]}, "must be a list of (start, end) pairs of seconds"),
+        ({"turbine_torque_Nm": [(1.1, 1.0)]}, "turbine_torque_Nm's interval 1.1 to 1 s must start before it ends"),
+        ({"M_T": [(1.0, 1.1)]}, "exclude names 'M_T', which the fit does not compare; it compares pump_speed_rpm,"),
+        (dict.fromkeys(NOISE, [(0.0, math.inf)]), "exclude leaves no sample to fit"),
+    ],
+)
+def test_a_bad_exclusion_is_refused_in_one_line_naming_the_option(exclude, words):
+    with pytest.raises(ModelInputError) as refusal:
+        fit(synthetic(), "runup", ["L"], exclude=exclude)
+    assert words in str(refusal.value) and "\n" not in str(refusal.value)
+
+
+@pytest.mark.parametrize(
+    "option, words",
+    [
+        ("turbine_torque_Nm=1.2:0.9", "--exclude expects CHANNEL[,CHANNEL...]=START:END in seconds"),
+        ("turbine_torque_Nm=1.2", "not 'turbine_torque_Nm=1.2'"),
+        ("0.9:1.2", "such as --exclude pump_torque_Nm,turbine_torque_Nm=1.0:1.1"),
+        ("M_T=0.9:1.2", "exclude names 'M_T', which the fit does not compare"),
+    ],
+)
+def test_a_bad_exclude_option_is_one_line_with_status_2(capsys, option, words):
+    sample = str(ROOT / "assets" / "synthetic-braking.csv")
+    assert main(["fit", sample, "--mode", "braking", "--fit", "L", "--exclude", option]) == 2
+    said = capsys.readouterr().err
+    assert said.count("\n") == 1 and words in said, said
 
 
 def cli(*args):

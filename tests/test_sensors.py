@@ -13,7 +13,7 @@ from model.cli import main
 from model.compare import MAX_WINDOW_S, resolution, smoothing_window, speed_noise, torques_from_speeds
 from model.fit import fit
 from model.importer import import_csv
-from model.sensors import PRESETS, Recorder, as_recorder, meter_torque, pulse_speeds
+from model.sensors import PRESETS, TORQUES, Recorder, as_recorder, meter_torque, pulse_speeds
 
 T = np.linspace(0.0, 2.0, 20001)
 
@@ -91,6 +91,13 @@ def test_the_command_line_writes_a_recorders_csv_and_fits_through_its_lags(tmp_p
     assert (tmp_path / "r.csv").read_text().startswith("# mode2 simulated with the recorder 'logger' (seed 2)")
     assert main(["fit", out, "--mode", "mode2", "--fit", "Phi", "--recorder", "logger", "--set", "Phi=0.36"]) == 0
     assert capsys.readouterr().out.startswith("Phi = 0.3")
+    lock = ["--exclude", "pump_torque_Nm,turbine_torque_Nm=0.98:1.12", "--exclude", "oil_temperature_C=-inf:inf"]
+    assert main(["fit", out, "--mode", "mode2", "--fit", "Phi", "--recorder", "logger", *lock]) == 0
+    after = capsys.readouterr().out.split("after:")[1]
+    samples = {line.split()[0]: int(line.split()[-1]) for line in after.strip().splitlines()[1:]}
+    # The logger's samples at 1.0, 1.05 and 1.1 s are out of the torques; the temperature is out of the fit.
+    speeds = {"motor_speed_rpm": 61, "pump_speed_rpm": 61, "turbine_speed_rpm": 61}
+    assert samples == {**speeds, "pump_torque_Nm": 58, "turbine_torque_Nm": 58}
     assert main(["run", "--mode", "mode2", "--seed", "2", "--out", out]) == 2
     assert capsys.readouterr().err.endswith("--seed sets a recorder's noise; give --recorder too\n")
 
@@ -152,15 +159,19 @@ def test_a_recorder_is_a_value_with_its_resolution():
     assert as_recorder(custom) is custom and as_recorder(custom, seed=4).seed == 4
 
 
-def _fit_z(seed, recorder):
-    """The fitted L and Phi's distances from their true values, in standard errors, on a logger's speeds."""
+SHAFT_SPEEDS = ("pump_speed_rpm", "turbine_speed_rpm")
+
+
+def _fit_z(seed, recorder, channels=SHAFT_SPEEDS, exclude=None):
+    """The fitted L and Phi's distances from their true values, in standard errors, on a logger's recording."""
     truth = make_parameters()
     recording = simulate("mode2", duration=3.0, recorder=as_recorder("logger", seed))
     fitted = fit(
         recording,
         "mode2",
         ["L", "Phi"],
-        channels=["pump_speed_rpm", "turbine_speed_rpm"],
+        channels=list(channels),
+        exclude=exclude,
         recorder=recorder,
         L=1.2 * truth.L,
         Phi=1.2 * truth.Phi,
@@ -174,3 +185,23 @@ def test_the_fit_on_a_recorders_speeds_finds_the_truth_within_two_standard_error
         assert sum(abs(z[name]) <= 2.0 for z in distances) >= 18, name
     # Fitted as if the speeds were instantaneous, the tachometers' 25 ms lag biases Phi far beyond its error.
     assert abs(_fit_z(0, None)["Phi"]) > 5.0
+
+
+LOCK_S = (1.0, 1.1)
+"""Mode 2's clutch engages at 1.0 s and locks at 1.03 s; the logger's meters (8 ms time constant) have
+settled from the jumps by 1.1 s [s]."""
+
+
+def test_with_the_meters_the_fits_errors_are_honest_once_the_clutchs_lock_is_left_out():
+    """Honest errors put 95.4 % of the distances within 2, so 18 of 20 or more with probability 0.94, and
+    their RMS within [0.69, 1.31] with probability 0.95 (chi-squared, 20 degrees of freedom); the seeds
+    are fixed, so the outcome is too.  The RMS also catches errors too large, which the count cannot.
+    With the meters' jumps in, Phi's errors are some 40 % optimistic and both fail."""
+    exclude = {channel: [LOCK_S] for channel in TORQUES}
+    left_out = [_fit_z(seed, "logger", SHAFT_SPEEDS + TORQUES, exclude) for seed in range(20)]
+    for name in ("L", "Phi"):
+        assert sum(abs(z[name]) <= 2.0 for z in left_out) >= 18, name
+        assert 0.69 <= math.sqrt(np.mean([z[name] ** 2 for z in left_out])) <= 1.31, name
+    kept = [_fit_z(seed, "logger", SHAFT_SPEEDS + TORQUES)["Phi"] for seed in range(20)]
+    assert sum(abs(z) <= 2.0 for z in kept) < 18
+    assert math.sqrt(np.mean(np.square(kept))) > 1.31
