@@ -1,28 +1,47 @@
 """No valid input hangs or crashes the simulator.
 
 Random parameter sets across the ranges that ``python -m model params`` publishes, in every built-in
-mode: each run either ends with finite values and its energy balance closed to 0.05 %, within a few
-seconds, or is refused with a one-line message that names a parameter.  The cases the random search
-first found are kept as named tests beside it.
+mode: each run either ends with finite values and its energy balance closed to what the integrator's
+tolerances allow, within a few seconds, or is refused with a one-line message that names a parameter.  The
+cases the random search first found are kept as named tests beside it.  The draws are numpy's, each from its
+own seed: hypothesis spent some 20 ms drawing each set, a fifth of the time of 1000 runs.
 """
 
+import inspect
 import math
 import time
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
 
 from model import ModelInputError, simulate
 from model.parameters import SELECTORS, describe, parameter_names
+from model.scenario import BUILTIN_NAMES, load_scenario
 
-MODES = ("mode1", "mode2", "mode3", "mode4", "braking", "runup", "locked_start")
 WALL_LIMIT_S = 10.0
 """Generous for a loaded machine: the step budget refuses a stiff bench in well under a second here."""
-ENERGY_TOLERANCE = 5e-4
+DRAWS = 400
+"""Random runs, each drawn from its own seed.  The plug's draining oil left out of the energy balance failed
+11 runs of 1000: a fault so rare is met in 400 with a probability of 0.98."""
+LONGEST_S = 6.0
+"""Random runs end by then [s]: every mode's scripted actions are over by 4 s, and with random parameters
+what follows from them nearly always comes sooner (of 1000 runs, 43 melted the plug and 150 tripped the
+relay by 6 s, against 45 and 154 in the modes' full lengths, up to 40 s, in 60 % of the time)."""
 DERIVED = {"r1": ("r2", 0.05, 0.95), "J_flywheel": ("J2", 0.0, 0.99), "Lm": ("Ls", 0.5, 0.999)}
 """Parameters drawn as a share of another, so that most draws keep the rules between values."""
+RIPPLES = ("motor_ripple", "load_ripple")
+RIPPLE_ONE_IN = 4
+"""Each ripple is drawn in one run of four and is 0 in the others: up to 500 Hz, it holds the integrator to
+steps of a fraction of its period, and a run takes several times as long."""
+AT_AN_END_ONE_IN = 10
+"""A number is one end of its range in one draw of ten: there the bench degenerates (no oil, no clutch, no
+flywheel, no cooling), as a uniform draw would never find."""
+RTOL, ATOL = (inspect.signature(simulate).parameters[name].default for name in ("rtol", "atol"))
+ENERGIES = ("energy_motor_J", "energy_brake_J", "energy_hydraulic_loss_J", "energy_clutch_loss_J", "energy_kinetic_J")
+"""The terms of ``Result.energy_residual``."""
+STEPS_OF_ERROR = 50
+"""Steps' worth of local error the energy balance may gather over a run: the worst of 1000 runs gathered 13
+(a 6 mJ run of mode 3); the clutch's loss 0.1 % short fails 40 runs of the 400."""
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -31,33 +50,52 @@ def compiled():
     simulate("runup", duration=0.1)
 
 
-def _number(name):
+def _number(rng, name):
     low, high = describe(name)["min"], describe(name)["max"]
+    if rng.integers(AT_AN_END_ONE_IN) == 0:
+        return float(rng.choice([low, high]))
     if name == "motor_pole_pairs":
-        return st.integers(int(low), int(high)).map(float)
+        return float(rng.integers(int(low), int(high) + 1))
     if low > 0.0 and high / low > 100.0:  # wide ranges: every decade equally likely
-        return st.floats(math.log(low), math.log(high)).map(lambda x: min(high, max(low, math.exp(x))))
-    return st.floats(low, high)
+        return min(high, max(low, math.exp(rng.uniform(math.log(low), math.log(high)))))
+    return float(rng.uniform(low, high))
 
 
-@st.composite
-def parameter_sets(draw):
-    values = {name: draw(_number(name)) for name in parameter_names() if name not in DERIVED and name not in SELECTORS}
-    values.update({name: draw(st.sampled_from(describe(name)["choices"])) for name in SELECTORS})
-    if values["coupling"] == "rigid" and draw(st.integers(0, 3)):
+def draw(index):
+    """The mode and parameter set of random run ``index``, the same on every machine."""
+    rng = np.random.default_rng([20260101, index])
+    mode = str(rng.choice(BUILTIN_NAMES))
+    values = {name: _number(rng, name) for name in parameter_names() if name not in DERIVED and name not in SELECTORS}
+    values.update({name: str(rng.choice(describe(name)["choices"])) for name in SELECTORS})
+    if values["coupling"] == "rigid" and rng.integers(4):
         values["coupling"] = "fluid"  # most modes start the shafts apart, which a rigid shaft refuses
     values["Ls"] = values["Lr"] = min(values["Ls"], values["Lr"])
     for name, (base, low, high) in DERIVED.items():
-        share = draw(st.floats(low, high)) * values[base]
+        share = rng.uniform(low, high) * values[base]
         values[name] = min(describe(name)["max"], max(describe(name)["min"], share))
-    return values
+    for name in RIPPLES:
+        if rng.integers(RIPPLE_ONE_IN):
+            values[name] = 0.0
+    return mode, values
 
 
-def outcome(mode, values):
-    """``"ran"`` after the checks of a finished run, or the message of a refusal."""
+def energy_tolerance(result):
+    """What the integrator's error control lets the energy balance miss by [J].
+
+    A step is accepted when each state's error is about ``ATOL + RTOL |y|`` at most, the energies' in
+    joules, and the kinetic energy's follows from the speeds' to the same relative tolerance; a run's
+    steps add their errors, STEPS_OF_ERROR of them here.  ATOL sets the floor: a micro-joule run closes its
+    balance to some 1e-8 J, not to a share of its energy.
+    """
+    return STEPS_OF_ERROR * sum(ATOL + RTOL * float(np.max(np.abs(result[name]))) for name in ENERGIES)
+
+
+def outcome(mode, values, duration=None):
+    """``"ran"`` after the checks of a finished run (``duration`` [s] long, by default the mode's), or the
+    message of a refusal."""
     start = time.perf_counter()
     try:
-        result = simulate(mode, **values)
+        result = simulate(mode, duration=duration, **values)
     except ModelInputError as refusal:
         message = str(refusal)
         assert "\n" not in message, message
@@ -70,19 +108,16 @@ def outcome(mode, values):
             assert np.isnan(column[result["motor_torque_Nm"] != 0.0]).all(), "a constant motor has no circuit"
         elif name != "slip":  # slip is undefined, NaN, while the pump stands still
             assert np.isfinite(column).all(), f"{mode}: {name} is not finite"
-    energies = ("energy_motor_J", "energy_brake_J", "energy_hydraulic_loss_J", "energy_kinetic_J")
-    scale = max(float(np.max(np.abs(result[name]))) for name in energies)
     residual = float(np.max(np.abs(result.energy_residual())))
-    assert residual <= ENERGY_TOLERANCE * scale + 1e-9, f"{mode}: energy residual {residual:g} J of {scale:g} J"
+    tolerance = energy_tolerance(result)
+    assert residual <= tolerance, f"{mode}: energy residual {residual:g} J, more than {tolerance:g} J"
     return "ran"
 
 
-@settings(
-    max_examples=1000, derandomize=True, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow]
-)
-@given(mode=st.sampled_from(MODES), values=parameter_sets())
-def test_every_valid_input_runs_or_is_refused_by_name(mode, values):
-    outcome(mode, values)
+@pytest.mark.parametrize("index", range(DRAWS))
+def test_every_valid_input_runs_or_is_refused_by_name(index):
+    mode, values = draw(index)
+    outcome(mode, values, min(LONGEST_S, load_scenario(mode).duration))
 
 
 @pytest.mark.parametrize(
