@@ -14,7 +14,7 @@ from collections.abc import Mapping
 from model import ModelInputError
 from model.characteristic import CHOICES as CHARACTERISTICS
 from model.characteristic import PAPER
-from model.parameters import COUPLINGS, describe
+from model.parameters import COUPLINGS, SHAFTS, describe
 from model.relay import TRIP_CLASSES
 
 from .i18n import ENGLISH, LANGUAGE_NAMES, Word, catalogue, message
@@ -219,6 +219,19 @@ INPUTS = (
         choices={name: characteristic_label(name) for name in CHARACTERISTICS},
     ),
     Input("coupling", parameter="coupling", choices=catalogued("coupling", COUPLINGS)),
+    Input("shafts", parameter="shafts", choices=catalogued("shafts", SHAFTS)),
+    *(
+        Input(
+            f"{side}_stiffness",
+            "kN·m/rad",
+            parameter=f"{side}_stiffness",
+            scale=1e-3,
+            step=1.0,
+            slider=(1.0, 200.0),
+            active_when=("shafts", "compliant"),
+        )
+        for side in ("drive", "driven")
+    ),
     Input(
         "motor_model",
         parameter="motor_model",

@@ -77,11 +77,15 @@ TEMPLATES = {
     "run.part_fluid": "the fluid",
     "run.part_pump_shaft": "the pump shaft",
     "run.part_turbine_shaft": "the turbine shaft",
+    "run.part_drive_shaft": "the compliant drive shaft",
+    "run.part_driven_shaft": "the compliant driven shaft",
     "run.advice_motor": "raise J_motor or Rr, or use fewer pole pairs or a higher supply frequency",
     "run.advice_constant_motor": "lower motor_torque, raise J_motor, or use fewer pole pairs or a higher frequency",
     "run.advice_fluid": "raise Phi or lower L",
     "run.advice_pump_shaft": "raise J1",
     "run.advice_turbine_shaft": "raise J2",
+    "run.advice_drive_shaft": "lower drive_stiffness or drive_damping, or raise J_armature",
+    "run.advice_driven_shaft": "lower driven_stiffness or driven_damping, or raise J_flywheel",
     "run.no_steady_point": (
         "initial.steady: below its synchronous speed the motor gives at most {most_Nm:.3g} N m, "
         "so it cannot carry {name} = {load_Nm:.3g} N m; lower {name}, strengthen the "

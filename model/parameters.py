@@ -227,13 +227,13 @@ class BenchParameters(param.Parameterized):
         round(torsion_stiffness(0.03, 0.3), -2),
         bounds=(100.0, 1e8),
         unit="N m/rad",
-        doc="Torsional stiffness from the clutch through meter 4 to the pump: a 30 mm steel shaft of 0.3 m.",
+        doc="Torsional stiffness from the clutch armature through meter 4 to the pump: 30 mm steel, 0.3 m.",
     )
     drive_damping = Quantity(
         0.5,
         bounds=(0.0, 1e4),
         unit="N m s/rad",
-        doc="Torsional damping of the drive shaft; 2 % of critical between motor rotor and pump.",
+        doc="Torsional damping of the drive shaft; 1.5 % of critical, the clutch stuck.",
     )
     driven_stiffness = Quantity(
         round(torsion_stiffness(0.03, 0.3), -2),

@@ -18,8 +18,11 @@ of ``C (j 2 pi f I - A)^-1 B + D``: the steady amplitude and phase of the
 output's ripple per newton-metre of the input's.
 
 With ``coupling="rigid"`` a rigid shaft takes the coupling's place: what the
-coupling damps is the difference between the two curves.  The shafts are
-rigid on either side of the coupling, so the only elasticity is the fluid's.
+coupling damps is the difference between the two curves.  With
+``shafts="compliant"`` the state also holds the armature's and the flywheel's
+speeds and the shafts' twists, and the curves show the shafts' torsional
+modes: on the default bench a rigid line rings at 72 Hz, 13.7 N m at meter 7
+per N m of motor ripple, where the coupling passes at most 0.34.
 
 [1] T. Khatir, M. Bouchetara, D. Boutchicha, Mechanika 20(4), 2014.
 """
@@ -44,6 +47,7 @@ OUTPUTS = {
     "motor_speed_rpm": ("state", S.motor_speed),
     "pump_speed_rpm": ("state", S.pump_speed),
     "turbine_speed_rpm": ("state", S.turbine_speed),
+    "flywheel_speed_rpm": ("state", S.flywheel_speed),
     "pump_torque_Nm": ("observed", OBS.pump_torque),
     "turbine_torque_Nm": ("observed", OBS.turbine_torque),
     "fluid_torque_Nm": ("observed", OBS.fluid_torque),
@@ -144,6 +148,25 @@ def steady_state(params):
     return steady_state_of(params, point), m
 
 
+def rippling_torque(params, input):
+    """The steady torque [N m] whose share ``input``'s ripple is: the motor's air-gap torque at the steady point,
+    which carries the load and every bearing, or the slipping brake's.
+
+    Raises
+    ------
+    ModelInputError
+        When that torque is not positive, so that no ripple of it can be linearised.
+    """
+    if input == "motor_torque":
+        y, m = steady_state(params)
+        torque = bench.motor_drive(y[S.motor_speed], pack(params), m)[0]
+    else:
+        torque = params.brake_torque
+    if not torque > 0.0:
+        raise ModelInputError(message("api.response_no_torque", input=input))
+    return torque
+
+
 def linearised(params, input, output):
     """``A``, ``B``, ``C`` and ``D`` of the bench about ``steady_state`` (module docstring).
 
@@ -185,9 +208,7 @@ def linearised(params, input, output):
     # The ripple is a share of its torque: a share of NUDGE / torque at the crest of sin (1 Hz, t = 1/4 s)
     # adds NUDGE newton-metres.
     amplitude, frequency = _RIPPLE[input]
-    torque = bench.motor_drive(y[S.motor_speed], p, m)[0] if input == "motor_torque" else params.brake_torque
-    if not torque > 0.0:
-        raise ModelInputError(message("api.response_no_torque", input=input))
+    torque = rippling_torque(params, input)
     crest = y.copy()
     crest[S.clock] = 0.25
     sides = []

@@ -45,6 +45,12 @@ _STIFFNESS = {
     S.fluid_velocity: ("run.part_fluid", "Phi, L, fill", "run.advice_fluid"),
     S.pump_speed: ("run.part_pump_shaft", "J1", "run.advice_pump_shaft"),
     S.turbine_speed: ("run.part_turbine_shaft", "J2", "run.advice_turbine_shaft"),
+    S.armature_speed: ("run.part_drive_shaft", "drive_stiffness, drive_damping, J_armature", "run.advice_drive_shaft"),
+    S.flywheel_speed: (
+        "run.part_driven_shaft",
+        "driven_stiffness, driven_damping, J_flywheel",
+        "run.advice_driven_shaft",
+    ),
 }
 """The state a stiff mode moves most -> the id of the part's name, the parameters that set its time constant,
 the id of what to change."""
@@ -548,7 +554,11 @@ class Simulator:
         fastest = int(np.argmax(np.abs(values)))
         moved = parts[int(np.argmax(np.abs(vectors[:, fastest])))]
         clutch_stuck = self._m[M.clutch_engaged] == 1 and self._m[M.clutch_slip] == 0
-        if moved == S.pump_speed and clutch_stuck:
+        if self.params.shafts == "compliant" and values[fastest].imag != 0.0:
+            # A compliant shaft's mode swings the bodies either side of it: name the shaft, not a body.
+            drive_side = (S.motor_speed, S.armature_speed, S.pump_speed)
+            moved = S.armature_speed if moved in drive_side else S.flywheel_speed
+        elif moved == S.pump_speed and clutch_stuck:
             moved = S.motor_speed  # a stuck clutch makes motor and pump one shaft, and the motor's slope its stiffness
         part, names, advice = _STIFFNESS[moved]
         if moved == S.motor_speed and self.params.motor_model == "constant":

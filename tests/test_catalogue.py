@@ -249,7 +249,7 @@ NOT_WORDS = (
     | set(BY_KEY["mode"].choices)
     | set(CHARACTERISTICS)
     | {summary.key for summary in SUMMARIES}
-    | {"kg", "m", "m²", "N", "s", "Hz"}  # the units of the inputs' labels: kg·m², N·m, m, s, Hz
+    | {"kg", "m", "m²", "N", "s", "Hz", "kN", "rad"}  # the inputs' units: kg·m², N·m, m, s, Hz, kN·m/rad
 )
 """What is no word of a language: identifiers of parameters, inputs, columns, modes and tables, and units."""
 

@@ -37,7 +37,16 @@ AT_AN_END_ONE_IN = 10
 """A number is one end of its range in one draw of ten: there the bench degenerates (no oil, no clutch, no
 flywheel, no cooling), as a uniform draw would never find."""
 RTOL, ATOL = (inspect.signature(simulate).parameters[name].default for name in ("rtol", "atol"))
-ENERGIES = ("energy_motor_J", "energy_brake_J", "energy_hydraulic_loss_J", "energy_clutch_loss_J", "energy_kinetic_J")
+ENERGIES = (
+    "energy_motor_J",
+    "energy_brake_J",
+    "energy_hydraulic_loss_J",
+    "energy_clutch_loss_J",
+    "energy_friction_loss_J",
+    "energy_damping_loss_J",
+    "energy_kinetic_J",
+    "energy_spring_J",
+)
 """The terms of ``Result.energy_residual``."""
 STEPS_OF_ERROR = 50
 """Steps' worth of local error the energy balance may gather over a run: the worst of 1000 runs gathered 13

@@ -22,7 +22,8 @@ from bokeh.models import ColumnDataSource, CustomJSTickFormatter, InlineStyleShe
 from bokeh.plotting import figure
 
 from model import ModelInputError, frequency_response
-from model.parameters import COUPLINGS, describe
+from model.parameters import COUPLINGS, describe, make_parameters
+from model.response import rippling_torque
 
 from ..i18n import word
 from .columns import UNITS
@@ -79,13 +80,12 @@ def gain_at(frequency, gains):
 def ripple_amplitude(values, output, coupling):
     """The amplitude [``output``'s unit] of the ripple that the one of model parameters ``values`` (``ripple_path``)
     makes in ``output`` at its own frequency, by the linearised response with ``coupling``: the gain times the
-    ripple's torque, its share of the load, which the motor carries in steady running."""
+    ripple's torque, its share of the torque that ripples in steady running (``response.rippling_torque``)."""
     source, _ = ripple_path(values)
     share, frequency = (values[name] for name in RIPPLES[source])
-    response = frequency_response(
-        input=source, output=output, frequencies=[frequency], **{**values, "coupling": coupling}
-    )
-    return float(response["gain"].iloc[0]) * share * values["brake_torque"]
+    bench = {**values, "coupling": coupling}
+    response = frequency_response(input=source, output=output, frequencies=[frequency], **bench)
+    return float(response["gain"].iloc[0]) * share * rippling_torque(make_parameters(**bench), source)
 
 
 class Transmissibility(param.Parameterized):
