@@ -227,7 +227,6 @@ INPUTS = (
             parameter=f"{side}_stiffness",
             scale=1e-3,
             step=1.0,
-            slider=(1.0, 200.0),
             active_when=("shafts", "compliant"),
         )
         for side in ("drive", "driven")

@@ -152,7 +152,7 @@ def _motor_curve(params):
     )
 
 
-def _highest_root(function, high, points=400):
+def _highest_root(function, high, points):
     """The highest root of ``function`` in (0, high], scanning down from ``high``."""
     grid = np.linspace(high, 0.0, points)
     values = [function(w) for w in grid]
@@ -164,7 +164,11 @@ def _highest_root(function, high, points=400):
     return None
 
 
-def motor_speed_at(params, torque):
+ROOT_POINTS = 400
+"""Points of the scan down from synchronism for the motor curve's highest crossing of a load."""
+
+
+def motor_speed_at(params, torque, near=None):
     """The highest speed below synchronism at which the motor gives ``torque`` and turns its own bearings.
 
     Parameters
@@ -173,6 +177,9 @@ def motor_speed_at(params, torque):
         The bench parameters (the motor's).
     torque : float or callable
         The torque [N m] on the motor's shaft, or a function of the speed [rad/s] giving it.
+    near : float, optional
+        A speed [rad/s] the root is known to lie within one scan step of (the last round's, when only the
+        bearings' small torque has changed): searched there first, instead of scanning.
 
     Returns
     -------
@@ -182,7 +189,16 @@ def motor_speed_at(params, torque):
     w_top = motor.synchronous_speed(params.motor_frequency, params.motor_pole_pairs)
     load = torque if callable(torque) else (lambda w: torque)
     drive = _motor_curve(params)
-    return _highest_root(lambda w: drive(w) - _motor_friction(params, w) - load(w), w_top)
+
+    def surplus(w):
+        return drive(w) - _motor_friction(params, w) - load(w)
+
+    if near is not None:
+        spacing = w_top / (ROOT_POINTS - 1)
+        low, high = max(0.0, near - spacing), min(w_top, near + spacing)
+        if surplus(low) * surplus(high) < 0.0:
+            return brentq(surplus, low, high, xtol=1e-13, rtol=1e-14)
+    return _highest_root(surplus, w_top, ROOT_POINTS)
 
 
 def _motor_friction(params, w):
@@ -271,10 +287,10 @@ def _operating_point(items, brake):
             "pump_torque": torque + _pump_friction(params, w_stall),
             "turbine_torque": torque,
         }
-    w2 = None
+    w1 = w2 = None
     for _ in range(FRICTION_ITERATIONS):
         load = capacity + (0.0 if w2 is None else _turbine_friction(params, w2))
-        w1 = motor_speed_at(params, lambda w, load=load: load + _pump_friction(params, w))
+        w1 = motor_speed_at(params, lambda w, load=load: load + _pump_friction(params, w), near=w1)
         if w1 is None:
             name = "brake_lock_torque" if brake == "locked" else "brake_torque"
             drive = _motor_curve(params)
