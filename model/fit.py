@@ -265,6 +265,9 @@ def fit(
     channels = [c for c in (channels or COMPARED) if c in recording.columns]
     if not channels:
         raise ModelInputError(message("fit.no_channel"))
+    for channel in channels:
+        if np.isinf(recording[channel]).any():
+            raise ModelInputError(message("fit.not_finite", channel=channel))
     if exclude is not None:
         recording = _excluding(recording, channels, exclude)
         # A channel excluded throughout has no spread to weigh it by: it leaves the fit.
@@ -340,6 +343,10 @@ def fit(
         sigma = np.full(solution.x.size, np.inf)
         correlation = np.full((solution.x.size, solution.x.size), np.nan)
     errors = sigma * scale
+    unknowns = [*names, "offset"] if fit_offset else names
+    undetermined = [name for name, error in zip(unknowns, errors, strict=True) if not math.isfinite(error)]
+    if undetermined:
+        raise ModelInputError(message("fit.undetermined", names=", ".join(undetermined)))
     near = 1e-4 * (high - low)
     at_bound = {}
     for index, name in enumerate(names):

@@ -119,7 +119,12 @@ _SPELLINGS = {
     "current": {"a": "ampere", "ma": "milliampere"},
     "ratio": {"-": "dimensionless", "": "dimensionless", "%": "percent", "1": "dimensionless"},
 }
-_UNIT_IN_HEADER = re.compile(r"^(?P<name>.*?)\s*[\[(](?P<unit>[^\])]*)[\])]\s*$")
+MAX_HEADER_CELL = 200
+"""Most characters a header cell may have: a recorder names a channel in a few dozen."""
+MAX_COLUMNS = 1000
+"""Most columns a table may have: recorders log tens of channels."""
+IGNORED_SHOWN = 5
+"""Ignored columns named in a recording's summary; the others are counted."""
 _CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f]")
 _SNIFF_LINES = 2000
 """Lines read to find the table; a file whose first data row lies further down is read whole for it."""
@@ -235,8 +240,13 @@ class Recording:
         ]
         lines += self.conversions
         if self.ignored_columns:
-            columns = ", ".join(repr(column) for column in self.ignored_columns)
-            lines.append(message("recording.ignored_columns", columns=columns))
+            shown = self.ignored_columns[:IGNORED_SHOWN]
+            columns = ", ".join(repr(column) for column in shown)
+            more = len(self.ignored_columns) - len(shown)
+            if more:
+                lines.append(message("recording.ignored_many", count=len(self.ignored_columns), columns=columns))
+            else:
+                lines.append(message("recording.ignored_columns", columns=columns))
         lines.append(message("recording.rows", rows=len(self.columns["time_s"]), skipped=self.skipped_rows))
         return lines
 
@@ -348,6 +358,35 @@ def _syntax(separator, decimals):
     return _Syntax(separator, re.compile(number), re.compile(rf"(?>{number})?(?:\n(?>{number})?)*+"), marks)
 
 
+def unit_in_header(cell):
+    """A header cell's name and its unit in brackets at its end, ``"M_T [N m]"`` -> ``("M_T", "N m")``.
+
+    The unit is what follows the first ``[`` or ``(`` after the last closing bracket before the final one,
+    so it holds no closing bracket; the name is what precedes it, stripped.  One pass over the cell:
+    a backtracking pattern took seconds over a long cell of brackets.
+
+    Parameters
+    ----------
+    cell : str
+        A header cell.
+
+    Returns
+    -------
+    tuple of str or None
+        ``(name, unit)``, or None for a cell that ends in no bracketed unit.
+    """
+    body = cell.rstrip()
+    if not body or body[-1] not in "])":
+        return None
+    inside = body[:-1]
+    after = max(inside.rfind("]"), inside.rfind(")")) + 1
+    openers = [index for index in (inside.find("[", after), inside.find("(", after)) if index >= 0]
+    if not openers:
+        return None
+    opener = min(openers)
+    return inside[:opener].rstrip(), inside[opener + 1 :]
+
+
 def _split(line, separator):
     cells = line.split(separator)
     if '"' in line:
@@ -407,6 +446,15 @@ def find_table(lines, dialect=recorders.GENERIC):
     trailing = len(header) > 1 and header[-1] == ""
     if trailing:  # many recorders end every line with a separator
         header = header[:-1]
+    if len(header) > MAX_COLUMNS:
+        raise RecordingError(message("recording.too_many_columns", count=len(header), limit=MAX_COLUMNS), start + 1)
+    for cell in header:
+        if len(cell) > MAX_HEADER_CELL:
+            raise RecordingError(
+                message("recording.header_cell_too_long", length=len(cell), limit=MAX_HEADER_CELL),
+                start + 1,
+                value=f"{cell[:40]}...",
+            )
     first, units = start + 1, None
     if dialect.units_row and first < len(lines):
         candidate = _split(lines[first], syntax.separator)[: len(header)]
@@ -527,8 +575,7 @@ def map_columns(table, mapping=None, dialect=recorders.GENERIC):
     known.update({_normalise(name): name for name in COLUMN_NAMES})
     columns = []
     for index, cell in enumerate(table.header):
-        match = _UNIT_IN_HEADER.match(cell)
-        label, unit = (match["name"], match["unit"]) if match else (cell, None)
+        label, unit = unit_in_header(cell) or (cell, None)
         if unit is None and table.units is not None and table.units[index]:
             unit = table.units[index]
         channel = mapping.get(cell) or (cell if cell in COLUMN_NAMES else known.get(_normalise(label)))
@@ -577,7 +624,8 @@ def _convert(values, kind, unit, channel):
         converted = _UNITS.Quantity(values, unit).to(target).magnitude
     else:
         factor = _UNITS.Quantity(1.0, unit).to(target).magnitude
-        converted = values * factor
+        with np.errstate(over="ignore"):  # an overflow is refused by its row and column after (_check_finite)
+            converted = values * factor
         if channel == "time_s":
             return converted, message("recording.time_scaled", unit=unit, factor=factor)
         return converted, message("recording.scaled", channel=channel, unit=unit, target=UNITS[channel], factor=factor)
@@ -616,7 +664,17 @@ def _numbers(cells, rows, column, syntax, allow_empty):
     for mark in syntax.marks.replace(".", ""):
         joined = joined.replace(mark, ".")
     texts = joined.split("\n")
-    return np.array([text or "nan" for text in texts] if empty else texts, dtype=float), empty
+    numbers = np.array([text or "nan" for text in texts] if empty else texts, dtype=float)
+    _check_finite(numbers, cells, rows, column)
+    return numbers, empty
+
+
+def _check_finite(numbers, cells, rows, column):
+    """Refuse a number that overflows to infinity (``1e999``), naming its row and column; NaN is an empty cell."""
+    infinite = np.isinf(numbers)
+    if infinite.any():
+        at = int(np.argmax(infinite))
+        raise RecordingError(message("recording.not_finite", cell=cells[at]), rows[at], column, cells[at])
 
 
 def convert(table, columns):
@@ -655,6 +713,7 @@ def convert(table, columns):
             kind = KINDS[UNITS[column.channel]]
             unit = _parse_unit(kind, column.unit if column.unit is not None else UNITS[column.channel], column.source)
             values[column.channel], note = _convert(numbers, kind, unit, column.channel)
+            _check_finite(values[column.channel], cells, table.rows, column.source)
             if note:
                 conversions.append(note)
         sources[column.channel] = column.source

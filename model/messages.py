@@ -130,6 +130,11 @@ TEMPLATES = {
     "recording.neither_number_nor_timestamp": "{cell!r} is neither a number nor a timestamp",
     "recording.timestamps_unreadable": "the timestamps cannot be read",
     "recording.not_a_number": "{cell!r} is not a number",
+    "recording.not_finite": "{cell!r} is too large a number: it overflows to infinity here",
+    "recording.too_many_columns": "the header has {count} columns, more than the {limit} a recording may have",
+    "recording.header_cell_too_long": (
+        "a header cell of {length} characters is longer than the {limit} a column's name may have"
+    ),
     "recording.time_not_increasing": "time {time_s:g} s does not increase (previous {previous_s:g} s)",
     "recording.time_not_finite": "time holds values that are not finite",
     "recording.mapped": "{source!r} -> {channel}",
@@ -140,6 +145,7 @@ TEMPLATES = {
     "recording.timestamps": "time: timestamps -> s from {first}",
     "recording.empty_cells": "{count} empty cells read as missing values",
     "recording.ignored_columns": "ignored columns: {columns}",
+    "recording.ignored_many": "{count} columns ignored, the first: {columns}",
     "recording.rows": "{rows} rows read, {skipped} skipped",
     # model/fit.py
     "fit.no_names": "name at least one parameter to fit; fittable: {fittable}",
@@ -151,6 +157,11 @@ TEMPLATES = {
     ),
     "fit.no_channel": "the recording has no channel to fit: it needs a speed, torque or temperature",
     "fit.no_overlap": "the recording and the run do not overlap with offset {offset_s:g} s",
+    "fit.not_finite": "the recording's {channel} holds an infinite value: it cannot be fitted",
+    "fit.undetermined": (
+        "the recording cannot tell {names}: the uncertainty would be infinite (no channel compared depends on "
+        "it, or two unknowns trade off exactly); fit fewer parameters or compare more channels"
+    ),
     "fit.cancelled": "fit cancelled after {evaluations} simulations",
     "fit.value": "{name} = {value:.6g} ± {stderr:.2g}",
     "fit.value_unit": "{name} = {value:.6g} ± {stderr:.2g} {unit}",

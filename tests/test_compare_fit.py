@@ -284,3 +284,19 @@ def test_a_parameter_pushed_to_its_bound_is_flagged():
 )
 def test_a_fitted_value_keeps_the_digits_its_standard_error_allows(value, stderr, rounded):
     assert round_to_uncertainty(value, stderr) == rounded
+
+
+def test_a_fit_the_recording_cannot_determine_is_refused_naming_the_unknown():
+    """Locked throughout, the turbine's speed is 0 whatever J2: its uncertainty would be infinite (issue 22, F6),
+    and the fit says so instead of printing ``J2 = 0.35 ± inf``."""
+    run = simulate("locked_start", duration=2.0, sample_interval=0.01)
+    held = Recording({"time_s": run["time_s"], "turbine_speed_rpm": run["turbine_speed_rpm"]}, {}, [])
+    with pytest.raises(ModelInputError, match="cannot tell J2: the uncertainty would be infinite"):
+        fit(held, "locked_start", ["J2"])
+
+
+def test_a_recording_with_an_infinite_value_is_refused_before_fitting():
+    recording = synthetic()
+    recording.columns["turbine_speed_rpm"][5] = np.inf
+    with pytest.raises(ModelInputError, match="turbine_speed_rpm holds an infinite value"):
+        fit(recording, "runup", ["L"])

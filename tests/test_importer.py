@@ -2,6 +2,8 @@
 
 import codecs
 import io
+import re
+import time
 
 import numpy as np
 import pytest
@@ -11,7 +13,7 @@ from hypothesis import strategies as st
 from app.measured.state import read_upload
 from model import ModelInputError, recorders, simulate
 from model.cli import main
-from model.importer import RecordingError, import_csv, read_recording
+from model.importer import RecordingError, import_csv, read_recording, unit_in_header
 from model.schema import COLUMN_NAMES
 from tests.conftest import DATA
 
@@ -328,3 +330,62 @@ def test_a_new_recorder_dialect_is_one_entry(monkeypatch):
     np.testing.assert_allclose(recording["turbine_speed_rpm"], [0.0, 600.0, 1300.0])
     assert recording.ignored_columns == ["Bemerkung"]
     check(import_csv(table_text(";", ",")))  # a file without the signature is read as before
+
+
+# --- issue 22: hostile headers and overflowing numbers ----------------------------------------------------------
+
+OLD_UNIT_PATTERN = re.compile(r"^(?P<name>.*?)\s*[\[(](?P<unit>[^\])]*)[\])]\s*$")
+"""The backtracking pattern the importer read units with, kept as the truth its one-pass reading must give."""
+
+
+@settings(max_examples=400, deadline=None)
+@given(st.text(alphabet="ab []()\t", max_size=14))
+def test_the_one_pass_unit_reading_reads_as_the_old_pattern_did(cell):
+    match = OLD_UNIT_PATTERN.match(cell)
+    assert unit_in_header(cell) == ((match["name"], match["unit"]) if match else None)
+
+
+def test_a_long_header_of_brackets_is_refused_at_once():
+    """A 20 000-character cell of ``(`` held the old pattern 13 s (issue 22, F2): refused by its length now."""
+    start = time.perf_counter()
+    with pytest.raises(RecordingError, match="header cell of 20000 characters"):
+        import_csv(("Time [s]," + "(" * 20000 + "\n0,1\n1,2\n").encode())
+    assert time.perf_counter() - start < 0.5
+    assert unit_in_header("(" * 10**6 + "]") == ("", "(" * (10**6 - 1))
+
+
+def test_a_header_of_too_many_columns_is_refused():
+    header = ",".join(["Time [s]", *(f"c{i}" for i in range(1000))])
+    with pytest.raises(RecordingError, match="1001 columns, more than the 1000"):
+        import_csv(f"{header}\n{','.join(['0'] * 1001)}\n".encode())
+
+
+@pytest.mark.parametrize("cell", ["1e999", "-1e999"])
+def test_a_number_that_overflows_is_named_by_row_and_column(cell):
+    with pytest.raises(RecordingError) as refused:
+        import_csv(f"Time [s],M_T [N m]\n0,1\n0.1,{cell}\n".encode())
+    assert (refused.value.row, refused.value.column, refused.value.value) == (3, "M_T [N m]", cell)
+    assert "overflows to infinity" in str(refused.value)
+
+
+def test_a_number_that_overflows_in_its_unit_is_named_too():
+    """9e307 is a finite number, but 9e307 daN m is 9e308 N m, past the largest float (1.8e308)."""
+    with pytest.raises(RecordingError, match="overflows") as refused:
+        import_csv(b"Time [s],M_T [daN m]\n0,1\n0.1,9e307\n")
+    assert refused.value.row == 3
+
+
+def test_the_command_line_refuses_an_overflowing_number(tmp_path, capsys):
+    path = tmp_path / "inf.csv"
+    path.write_text("Time [s],M_T [N m]\n0,1e999\n0.1,1\n")
+    assert main(["import-csv", str(path), "--out", str(tmp_path / "o.csv")]) == 2
+    assert "overflows to infinity" in capsys.readouterr().err
+    assert not (tmp_path / "o.csv").exists()
+
+
+def test_a_recording_of_many_ignored_columns_names_a_few_and_counts_them():
+    header = ",".join(["Time [s]", *(f"extra {i}" for i in range(900))])
+    recording = import_csv(f"{header}\n{','.join(['0'] * 901)}\n{','.join(['1'] * 901)}\n".encode())
+    summary = [str(line) for line in recording.report()]
+    ignored = [line for line in summary if "ignored" in line]
+    assert ignored == ["900 columns ignored, the first: 'extra 0', 'extra 1', 'extra 2', 'extra 3', 'extra 4'"]
